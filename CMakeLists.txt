@@ -1,0 +1,96 @@
+cmake_minimum_required(VERSION 3.16)
+project(quadrotor_sim)
+
+# catkin leaves the build type empty, which means unoptimised code. The
+# simulator is meant to run thousands of flights: default to Release.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type (default Release)" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+find_package(catkin REQUIRED COMPONENTS
+  message_generation
+  std_msgs
+)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+add_message_files(FILES
+  RotorSpeeds.msg
+)
+generate_messages(DEPENDENCIES std_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES quadrotor_sim_core
+  CATKIN_DEPENDS message_runtime std_msgs
+  DEPENDS EIGEN3
+)
+
+# ---------------------------------------------------------------------------
+# Core: the physics, with no ROS in it (Eigen and yaml-cpp only).
+add_library(quadrotor_sim_core
+  src/core/attitude.cpp
+  src/core/frames.cpp
+  src/core/airframe.cpp
+  src/core/allocation.cpp
+  src/core/model.cpp
+)
+target_include_directories(quadrotor_sim_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>
+  ${EIGEN3_INCLUDE_DIRS}
+)
+target_link_libraries(quadrotor_sim_core PUBLIC yaml-cpp)
+target_compile_options(quadrotor_sim_core PRIVATE -Wall -Wextra)
+
+# Offline runner: no ROS master needed.
+add_executable(quadrotor_sim_offline src/tools/offline_runner_main.cpp)
+target_link_libraries(quadrotor_sim_offline quadrotor_sim_core)
+
+# Core benchmark (prints figures; not a test).
+add_executable(quadrotor_sim_bench bench/core_bench.cpp)
+target_link_libraries(quadrotor_sim_bench quadrotor_sim_core)
+
+# ---------------------------------------------------------------------------
+# Install: everything runs from the install space as from devel.
+install(TARGETS quadrotor_sim_core
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
+)
+install(TARGETS quadrotor_sim_offline quadrotor_sim_bench
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+install(DIRECTORY include/quadrotor_sim/
+  DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
+)
+install(DIRECTORY config launch rviz
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
+)
+catkin_install_python(PROGRAMS
+  scripts/plot_flight.py
+  scripts/reproduce_seed001.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+
+# ---------------------------------------------------------------------------
+# Tests
+if(CATKIN_ENABLE_TESTING)
+  set(QS_TEST_DEFS
+    QS_AIRFRAME_DIR="${PROJECT_SOURCE_DIR}/config/airframes"
+  )
+  foreach(t attitude airframe allocation model integrator)
+    catkin_add_gtest(test_core_${t} test/core/test_${t}.cpp)
+    target_link_libraries(test_core_${t} quadrotor_sim_core gtest_main)
+    target_compile_definitions(test_core_${t} PRIVATE ${QS_TEST_DEFS})
+  endforeach()
+  catkin_add_gtest(test_offline_runner test/core/test_offline_runner.cpp)
+  target_link_libraries(test_offline_runner quadrotor_sim_core gtest_main)
+  target_compile_definitions(test_offline_runner PRIVATE ${QS_TEST_DEFS}
+    QS_OFFLINE_RUNNER="$<TARGET_FILE:quadrotor_sim_offline>")
+  add_dependencies(test_offline_runner quadrotor_sim_offline)
+endif()

@@ -1,0 +1,65 @@
+// Airframe description and its YAML loader (no ROS).
+#pragma once
+
+#include <Eigen/Core>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace quadrotor_sim {
+
+/// The most rotors one airframe may have. The state keeps its rotor speeds in
+/// fixed-capacity storage, so stepping the model never allocates.
+constexpr int kMaxRotors = 16;
+
+/// Rotor speeds (rad/s) or their squares, one entry per rotor in airframe order.
+using RotorVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRotors, 1>;
+
+/// Spin direction of a rotor seen from above (from body +z). A ccw rotor
+/// turns about +z; the air's reaction torque on the body is opposite to it.
+enum class Spin { kCw = -1, kCcw = 1 };
+
+/// +1 for ccw, -1 for cw: the sign of the rotor's angular velocity about body +z.
+inline double spin_sign(Spin s) { return static_cast<double>(static_cast<int>(s)); }
+
+struct RotorGeometry {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< body FLU, m
+  Spin spin = Spin::kCcw;
+};
+
+struct Airframe {
+  std::string source;  ///< file (or label) it came from, for messages
+  double mass = 0.0;                                    ///< m, kg
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();    ///< J, kg m^2, body frame
+  double gravity = 9.81;                                ///< g, m/s^2
+  Eigen::Vector3d drag_linear = Eigen::Vector3d::Zero();     ///< N/(m/s), body axes
+  Eigen::Vector3d drag_quadratic = Eigen::Vector3d::Zero();  ///< N/(m/s)^2, body axes
+  bool ground_enabled = true;
+  double ground_height = 0.0;  ///< m, world z of the ground plane
+  double thrust_coefficient = 0.0;  ///< k_f, N/(rad/s)^2
+  double torque_coefficient = 0.0;  ///< k_m, N m/(rad/s)^2
+  double time_constant = 0.0;       ///< tau_m, s
+  double min_speed = 0.0;           ///< rad/s
+  double max_speed = 0.0;           ///< rad/s
+  double rotor_inertia = 0.0;       ///< J_r, kg m^2 (0: no gyroscopic term)
+  std::vector<RotorGeometry> rotors;  ///< in command order
+
+  int rotor_count() const { return static_cast<int>(rotors.size()); }
+};
+
+/// An airframe file that cannot be used. what() names the file and the key.
+class AirframeError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Reads and validates an airframe YAML file (keys: see README "Airframe files").
+Airframe load_airframe(const std::string& path);
+
+/// The same from YAML text; `source` names it in error messages.
+Airframe parse_airframe(const std::string& yaml_text, const std::string& source);
+
+/// Checks every value the loader checks (for airframes built in code).
+void validate_airframe(const Airframe& airframe);
+
+}  // namespace quadrotor_sim

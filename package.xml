@@ -1,0 +1,24 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>quadrotor_sim</name>
+  <version>0.1.0</version>
+  <description>
+    A quadrotor simulator: a ROS-free physics core (quaternion attitude,
+    body-frame Newton-Euler with drag, rotor allocation from geometry, RK4),
+    an offline runner, and the ROS nodes, launch files and tests around it.
+  </description>
+  <maintainer email="maintainers@quadrotor-sim.org">quadrotor_sim maintainers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <build_depend>message_generation</build_depend>
+  <depend>std_msgs</depend>
+  <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
+  <exec_depend>message_runtime</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+
+  <test_depend>gtest</test_depend>
+</package>

@@ -1,0 +1,49 @@
+# Shared by the set-up scripts: paths, the Debian packages, and the build.
+# Sourced, not run.
+
+# Debian's python3 first: ROS 1's Python modules live there, and another
+# python3 earlier on PATH would break catkin.
+export PATH="/usr/bin:/bin:/usr/sbin:/sbin:${PATH}"
+
+QS_REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+QS_WS="${QUADROTOR_SIM_WS:-${QS_REPO}/.catkin_ws}"
+QS_JOBS="${QUADROTOR_SIM_JOBS:-2}"
+
+# Everything the package needs to build, run and test, from Debian 12.
+QS_DEBIAN_PACKAGES=(
+  build-essential cmake
+  catkin ros-base-dev ros-message-generation ros-message-runtime
+  libroscpp-dev libstd-msgs-dev
+  libeigen3-dev libyaml-cpp-dev libgtest-dev
+  python3-rostest python3-rospy python3-matplotlib python3-numpy
+)
+
+qs_log() { printf '[quadrotor_sim] %s\n' "$*"; }
+
+qs_install() {
+  if [ "$(id -u)" != 0 ]; then
+    qs_log "not root: skipping apt-get (install these yourself: ${QS_DEBIAN_PACKAGES[*]})"
+    return 0
+  fi
+  qs_log "installing Debian packages"
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
+    "${QS_DEBIAN_PACKAGES[@]}" >/dev/null
+}
+
+qs_build() {
+  qs_log "building in ${QS_WS}"
+  mkdir -p "${QS_WS}/src"
+  # The workspace sees this checkout through a link; catkin stops at the
+  # first package.xml, so it never descends into the workspace again.
+  ln -sfn "${QS_REPO}" "${QS_WS}/src/quadrotor_sim"
+  (cd "${QS_WS}" && catkin_make -j"${QS_JOBS}" \
+      -DPYTHON_EXECUTABLE=/usr/bin/python3 "$@")
+}
+
+qs_env() {
+  # shellcheck disable=SC1091
+  set +u
+  source "${QS_WS}/devel/setup.bash"
+  set -u
+}

@@ -1,0 +1,219 @@
+#include "quadrotor_sim/core/airframe.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Cholesky>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "quadrotor_sim/core/allocation.hpp"
+
+namespace quadrotor_sim {
+namespace {
+
+// Reads typed values out of one YAML document and turns every problem into
+// an AirframeError that names the file and the dotted key.
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw AirframeError(source_ + ": key '" + key + "': " + what);
+  }
+
+  YAML::Node child(const YAML::Node& map, const std::string& name,
+                   const std::string& key, bool required) const {
+    if (!map.IsMap()) fail(key, "expected a mapping");
+    const YAML::Node node = map[name];
+    if (!node && required) fail(key, "missing");
+    return node;
+  }
+
+  double number(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar()) fail(key, "expected a number");
+    double value = 0.0;
+    try {
+      value = node.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(key, "expected a number, got '" + node.Scalar() + "'");
+    }
+    if (!std::isfinite(value)) fail(key, "must be finite, got " + node.Scalar());
+    return value;
+  }
+
+  double number(const YAML::Node& map, const std::string& name,
+                const std::string& key) const {
+    return number(child(map, name, key, true), key);
+  }
+
+  std::vector<double> numbers(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsSequence()) fail(key, "expected a list of numbers");
+    std::vector<double> out;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      out.push_back(number(node[i], key + "[" + std::to_string(i) + "]"));
+    }
+    return out;
+  }
+
+  Eigen::Vector3d vector3(const YAML::Node& node, const std::string& key) const {
+    const std::vector<double> v = numbers(node, key);
+    if (v.size() != 3) fail(key, "expected 3 numbers, got " + std::to_string(v.size()));
+    return {v[0], v[1], v[2]};
+  }
+
+  bool boolean(const YAML::Node& node, const std::string& key) const {
+    try {
+      return node.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(key, "expected true or false");
+    }
+  }
+
+ private:
+  std::string source_;
+};
+
+std::string str(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+}  // namespace
+
+Airframe parse_airframe(const std::string& yaml_text, const std::string& source) {
+  const Reader in(source);
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw AirframeError(source + ": not valid YAML: " + e.what());
+  }
+  if (!root.IsMap()) throw AirframeError(source + ": expected a YAML mapping of airframe keys");
+
+  Airframe a;
+  a.source = source;
+  a.mass = in.number(root, "mass", "mass");
+
+  const YAML::Node inertia = in.child(root, "inertia", "inertia", true);
+  const std::vector<double> J = in.numbers(inertia, "inertia");
+  if (J.size() == 3) {
+    a.inertia = Eigen::Vector3d(J[0], J[1], J[2]).asDiagonal();
+  } else if (J.size() == 9) {
+    a.inertia = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(J.data());
+  } else {
+    in.fail("inertia", "expected [Ixx, Iyy, Izz] or a 3x3 list of 9, got " +
+                           std::to_string(J.size()) + " numbers");
+  }
+
+  a.gravity = in.number(root, "gravity", "gravity");
+
+  if (const YAML::Node drag = in.child(root, "drag", "drag", false)) {
+    if (!drag.IsMap()) in.fail("drag", "expected a mapping {linear: [..], quadratic: [..]}");
+    if (const YAML::Node lin = drag["linear"]) a.drag_linear = in.vector3(lin, "drag.linear");
+    if (const YAML::Node quad = drag["quadratic"]) a.drag_quadratic = in.vector3(quad, "drag.quadratic");
+  }
+
+  if (const YAML::Node ground = in.child(root, "ground", "ground", false)) {
+    if (!ground.IsMap()) in.fail("ground", "expected a mapping {enabled: .., height: ..}");
+    if (const YAML::Node en = ground["enabled"]) a.ground_enabled = in.boolean(en, "ground.enabled");
+    if (const YAML::Node h = ground["height"]) a.ground_height = in.number(h, "ground.height");
+  }
+
+  const YAML::Node rotors = in.child(root, "rotors", "rotors", true);
+  if (!rotors.IsMap()) in.fail("rotors", "expected a mapping");
+  a.thrust_coefficient = in.number(rotors, "thrust_coefficient", "rotors.thrust_coefficient");
+  a.torque_coefficient = in.number(rotors, "torque_coefficient", "rotors.torque_coefficient");
+  a.time_constant = in.number(rotors, "time_constant", "rotors.time_constant");
+  a.min_speed = in.number(rotors, "min_speed", "rotors.min_speed");
+  a.max_speed = in.number(rotors, "max_speed", "rotors.max_speed");
+  if (const YAML::Node jr = rotors["inertia"]) a.rotor_inertia = in.number(jr, "rotors.inertia");
+
+  const YAML::Node layout = in.child(rotors, "layout", "rotors.layout", true);
+  if (!layout.IsSequence()) in.fail("rotors.layout", "expected a list of {position, spin}");
+  for (std::size_t i = 0; i < layout.size(); ++i) {
+    const std::string key = "rotors.layout[" + std::to_string(i) + "]";
+    RotorGeometry g;
+    g.position = in.vector3(in.child(layout[i], "position", key + ".position", true),
+                            key + ".position");
+    const YAML::Node spin = in.child(layout[i], "spin", key + ".spin", true);
+    const std::string s = spin.IsScalar() ? spin.Scalar() : "";
+    if (s == "cw") {
+      g.spin = Spin::kCw;
+    } else if (s == "ccw") {
+      g.spin = Spin::kCcw;
+    } else {
+      in.fail(key + ".spin", "expected cw or ccw (seen from above), got '" + s + "'");
+    }
+    a.rotors.push_back(g);
+  }
+
+  validate_airframe(a);
+  return a;
+}
+
+void validate_airframe(const Airframe& a) {
+  const Reader in(a.source);
+  auto positive = [&](double x, const std::string& key) {
+    if (!(std::isfinite(x) && x > 0.0)) in.fail(key, "must be > 0, got " + str(x));
+  };
+  auto non_negative = [&](double x, const std::string& key) {
+    if (!(std::isfinite(x) && x >= 0.0)) in.fail(key, "must be >= 0, got " + str(x));
+  };
+  positive(a.mass, "mass");
+  if (!a.inertia.allFinite()) in.fail("inertia", "must be finite");
+  if (!a.inertia.isApprox(a.inertia.transpose(), 1e-12)) in.fail("inertia", "must be symmetric");
+  const Eigen::LLT<Eigen::Matrix3d> llt(a.inertia);
+  if (llt.info() != Eigen::Success || a.inertia.diagonal().minCoeff() <= 0.0) {
+    in.fail("inertia", "must be positive definite");
+  }
+  non_negative(a.gravity, "gravity");
+  for (int k = 0; k < 3; ++k) {
+    non_negative(a.drag_linear(k), "drag.linear");
+    non_negative(a.drag_quadratic(k), "drag.quadratic");
+  }
+  if (!std::isfinite(a.ground_height)) in.fail("ground.height", "must be finite");
+  positive(a.thrust_coefficient, "rotors.thrust_coefficient");
+  positive(a.torque_coefficient, "rotors.torque_coefficient");
+  positive(a.time_constant, "rotors.time_constant");
+  non_negative(a.min_speed, "rotors.min_speed");
+  positive(a.max_speed, "rotors.max_speed");
+  if (a.min_speed >= a.max_speed) {
+    in.fail("rotors.max_speed", "must be greater than rotors.min_speed (" + str(a.min_speed) + ")");
+  }
+  non_negative(a.rotor_inertia, "rotors.inertia");
+  const int n = a.rotor_count();
+  if (n == 0) in.fail("rotors.layout", "is empty");
+  if (n > kMaxRotors) {
+    in.fail("rotors.layout", "has " + std::to_string(n) + " rotors, at most " +
+                                 std::to_string(kMaxRotors) + " are supported");
+  }
+  for (int i = 0; i < n; ++i) {
+    const std::string key = "rotors.layout[" + std::to_string(i) + "].position";
+    if (!a.rotors[i].position.allFinite()) in.fail(key, "must be finite");
+    for (int j = 0; j < i; ++j) {
+      if ((a.rotors[i].position - a.rotors[j].position).norm() < 1e-6) {
+        in.fail(key, "duplicates rotors.layout[" + std::to_string(j) + "].position");
+      }
+    }
+  }
+  const Allocation allocation(a);
+  if (allocation.rank() < 4) {
+    in.fail("rotors.layout",
+            "cannot produce thrust and all three torques independently "
+            "(allocation matrix rank " + std::to_string(allocation.rank()) +
+            " < 4; check positions and spins)");
+  }
+}
+
+Airframe load_airframe(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw AirframeError(path + ": cannot open the airframe file");
+  std::stringstream text;
+  text << file.rdbuf();
+  return parse_airframe(text.str(), path);
+}
+
+}  // namespace quadrotor_sim

@@ -1,0 +1,227 @@
+#include "quadrotor_sim/core/model.hpp"
+
+#include <Eigen/LU>
+#include <cassert>
+#include <cmath>
+#include <sstream>
+
+#include "quadrotor_sim/core/integrator.hpp"
+
+namespace quadrotor_sim {
+
+bool State::all_finite() const {
+  return position.allFinite() && velocity.allFinite() && attitude.coeffs().allFinite() &&
+         body_rates.allFinite() && rotor_speeds.allFinite() && euler.allFinite();
+}
+
+void add_scaled(State& y, const State& k, double h) {
+  y.position += h * k.position;
+  y.velocity += h * k.velocity;
+  y.attitude.coeffs() += h * k.attitude.coeffs();
+  y.body_rates += h * k.body_rates;
+  y.rotor_speeds += h * k.rotor_speeds;
+  y.euler += h * k.euler;
+}
+
+Model::Model(Airframe airframe, ModelOptions options)
+    : airframe_(std::move(airframe)), options_(options), allocation_(airframe_) {
+  assert(airframe_.mass > 0.0 && "mass must be positive");
+  J_ = airframe_.inertia;
+  J_inv_ = J_.inverse();
+  assert(J_inv_.allFinite() && "inertia must be invertible");
+  spin_.resize(airframe_.rotor_count());
+  for (int i = 0; i < airframe_.rotor_count(); ++i) spin_(i) = spin_sign(airframe_.rotors[i].spin);
+  diagonal_inertia_ = J_.isDiagonal(0.0);
+  has_drag_ = !airframe_.drag_linear.isZero(0.0) || !airframe_.drag_quadratic.isZero(0.0);
+}
+
+Wrench Model::rotor_wrench(const RotorVector& Omega) const {
+  return allocation_.wrench(Omega.array().square().matrix());
+}
+
+RotorVector Model::clamp_speeds(const RotorVector& Omega) const {
+  return Omega.cwiseMax(airframe_.min_speed).cwiseMin(airframe_.max_speed);
+}
+
+State Model::derivative(const State& x, const Input& in) const {
+  const double m = airframe_.mass;
+  const double g = airframe_.gravity;
+  const double tau_m = airframe_.time_constant;
+  const double J_r = airframe_.rotor_inertia;
+  const Eigen::Vector3d& v = x.velocity;       // (u, v, w)
+  const Eigen::Vector3d& omega = x.body_rates;  // (p, q, r)
+  const RotorVector& Omega = x.rotor_speeds;
+
+  // Rotation body -> world. RK4 stages carry slightly non-unit quaternions.
+  const bool euler_model = options_.attitude_model == AttitudeModel::kEuler;
+  const Eigen::Matrix3d R =
+      euler_model ? rotation_from_euler({x.euler.x(), x.euler.y(), x.euler.z()})
+                  : x.attitude.normalized().toRotationMatrix();
+  const auto Rt = R.transpose();
+
+  State dx;
+
+  // One pass over the rotors:
+  //   [T, tau]^T = A Omega^2                      (allocation.hpp)
+  //   Omega_r    = sum_i s_i Omega_i              (seed 003 M_G, s_i from each spin)
+  //   Omega_dot  = (Omega_cmd - Omega) / tau_m    (motor lag)
+  const AllocationMatrix& A = allocation_.matrix();
+  const int n = static_cast<int>(Omega.size());
+  Eigen::Vector4d wrench = Eigen::Vector4d::Zero();
+  double Omega_r = 0.0;
+  dx.rotor_speeds.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const double Omega_i = Omega(i);
+    wrench += A.col(i) * (Omega_i * Omega_i);
+    Omega_r += spin_(i) * Omega_i;
+    dx.rotor_speeds(i) = (in.rotor_speed_commands(i) - Omega_i) / tau_m;
+  }
+  const double T = wrench(0);
+
+  if (options_.attitude_only) {
+    dx.position.setZero();
+    dx.velocity.setZero();
+  } else {
+    // Gravity in the body frame, R^T (0, 0, -g) = -g (third row of R).
+    const Eigen::Vector3d g_body = -g * R.row(2).transpose();
+    // Drag against the air: v_air = v - R^T wind (body frame), linear and
+    // quadratic per body axis, F_drag = -d v_air - e |v_air| v_air
+    // (seed 002 "-d/m u" terms, extended by the quadratic part).
+    Eigen::Vector3d F = Eigen::Vector3d(0.0, 0.0, T);  // F_thrust
+    if (has_drag_) {
+      const Eigen::Vector3d v_air = v - Rt * in.wind;
+      F -= airframe_.drag_linear.cwiseProduct(v_air) +
+           airframe_.drag_quadratic.cwiseProduct(v_air.cwiseAbs().cwiseProduct(v_air));
+    }
+    if (!in.external_force.isZero(0.0)) F += Rt * in.external_force;
+    // m (v_dot + omega x v) = F_thrust + F_drag + R^T F_ext + m R^T g
+    // (seed 002 "Body Frame" m v_dot + omega x m v = F; seed 003 eq. with
+    // m R^T g, here with z up so g_world = (0, 0, -g)).
+    dx.velocity = F / m + g_body - omega.cross(v);
+    // p_dot = R v (seed 003 "Kinematics").
+    dx.position = R * v;
+  }
+
+  // Rotor angular momentum about body z: h_r = J_r Omega_r e_z (seed 003 M_G).
+  const Eigen::Vector3d h_r(0.0, 0.0, J_r * Omega_r);
+  Eigen::Vector3d tau = wrench.tail<3>();
+  if (!in.external_torque.isZero(0.0)) tau += Rt * in.external_torque;
+  // J omega_dot = -omega x J omega + tau - omega x h_r   (seed 001 eq. 11, seed 003 M_G)
+  if (diagonal_inertia_) {
+    const Eigen::Vector3d J_omega = J_.diagonal().cwiseProduct(omega);
+    dx.body_rates = (tau - omega.cross(J_omega + h_r)).cwiseQuotient(J_.diagonal());
+  } else {
+    dx.body_rates = J_inv_ * (tau - omega.cross(J_ * omega + h_r));
+  }
+
+  if (euler_model) {
+    // eta_dot = W(eta) omega (seed 001 eq. 1); throws at pitch +-90 deg.
+    dx.euler = euler_rate_from_body_rate({x.euler.x(), x.euler.y(), x.euler.z()}, omega);
+    dx.attitude.coeffs().setZero();
+  } else {
+    // q_dot = 1/2 q (x) (0, omega) (seed 001 eq. 7).
+    dx.attitude = quaternion_derivative(x.attitude, omega);
+    dx.euler.setZero();
+  }
+  return dx;
+}
+
+Simulator::Simulator(Airframe airframe, SimulatorOptions options)
+    : model_(std::move(airframe), options.model), options_(options) {
+  reset(rest_state(Eigen::Vector3d(0.0, 0.0, model_.airframe().ground_height)));
+}
+
+bool Simulator::ground_active() const {
+  return options_.ground && model_.airframe().ground_enabled && !options_.model.attitude_only;
+}
+
+State Simulator::rest_state(const Eigen::Vector3d& position, double psi) const {
+  State x;
+  x.position = position;
+  x.attitude = quaternion_from_euler({0.0, 0.0, psi});
+  x.euler = Eigen::Vector3d(0.0, 0.0, psi);
+  x.rotor_speeds = RotorVector::Zero(model_.airframe().rotor_count());
+  return x;
+}
+
+void Simulator::reset(const State& state, double t) {
+  const int n = model_.airframe().rotor_count();
+  state_ = state;
+  if (state_.rotor_speeds.size() == 0) state_.rotor_speeds = RotorVector::Zero(n);
+  assert(state_.rotor_speeds.size() == n && "one rotor speed per rotor");
+  state_.rotor_speeds = model_.clamp_speeds(state_.rotor_speeds);
+  if (options_.model.attitude_model == AttitudeModel::kEuler) {
+    state_.attitude = quaternion_from_euler({state_.euler.x(), state_.euler.y(), state_.euler.z()});
+  } else {
+    state_.attitude.normalize();
+    const Euler e = euler_from_quaternion(state_.attitude);
+    state_.euler = Eigen::Vector3d(e.phi, e.theta, e.psi);
+  }
+  t_ = t;
+  on_ground_ = ground_active() && state_.position.z() <= model_.airframe().ground_height;
+  if (on_ground_) apply_ground_contact(state_);
+  last_error_.clear();
+}
+
+void Simulator::apply_ground_contact(State& x) {
+  // The ground holds the body: no penetration, no bounce, no sliding, no
+  // tipping. It settles level at its current heading; it leaves the ground
+  // as soon as a free step ends above it (thrust beyond weight).
+  const double psi = euler_from_quaternion(x.attitude.normalized()).psi;
+  x.position.z() = model_.airframe().ground_height;
+  x.velocity.setZero();
+  x.body_rates.setZero();
+  x.attitude = quaternion_from_euler({0.0, 0.0, psi});
+  x.euler = Eigen::Vector3d(0.0, 0.0, psi);
+}
+
+StepStatus Simulator::step(const Input& input, double h) {
+  assert(h > 0.0 && "the step must be positive");
+  assert(input.rotor_speed_commands.size() == model_.airframe().rotor_count() &&
+         "one command per rotor");
+  Input u = input;
+  u.rotor_speed_commands = model_.clamp_speeds(input.rotor_speed_commands);
+
+  State next;
+  try {
+    next = rk4_step(state_, t_, h,
+                    [&](const State& x, double /*t*/) { return model_.derivative(x, u); });
+  } catch (const SingularAttitudeError& e) {
+    last_error_ = std::string(e.what()) + " at t=" + std::to_string(t_) +
+                  "; last good state: " + describe(state_);
+    return StepStatus::kSingularAttitude;
+  }
+
+  if (model_.options().attitude_model == AttitudeModel::kEuler) {
+    next.attitude = quaternion_from_euler({next.euler.x(), next.euler.y(), next.euler.z()});
+  } else {
+    next.attitude.normalize();  // renormalise after each step
+  }
+  // The lag cannot leave [min, max] analytically; keep RK4 round-off inside too.
+  next.rotor_speeds = model_.clamp_speeds(next.rotor_speeds);
+
+  if (!next.all_finite()) {
+    last_error_ = "non-finite state after the step at t=" + std::to_string(t_) +
+                  "; last good state: " + describe(state_);
+    return StepStatus::kNonFinite;
+  }
+
+  on_ground_ = ground_active() && next.position.z() < model_.airframe().ground_height;
+  if (on_ground_) apply_ground_contact(next);
+
+  state_ = next;
+  t_ += h;
+  return StepStatus::kOk;
+}
+
+std::string describe(const State& x) {
+  std::ostringstream s;
+  const Eigen::IOFormat f(Eigen::StreamPrecision, Eigen::DontAlignCols, ", ", ", ", "", "", "[", "]");
+  s << "position " << x.position.format(f) << " velocity " << x.velocity.format(f)
+    << " attitude(wxyz) [" << x.attitude.w() << ", " << x.attitude.x() << ", " << x.attitude.y()
+    << ", " << x.attitude.z() << "] rates " << x.body_rates.format(f) << " rotors "
+    << x.rotor_speeds.transpose().format(f);
+  return s.str();
+}
+
+}  // namespace quadrotor_sim

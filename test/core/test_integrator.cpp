@@ -1,0 +1,78 @@
+// RK4: the textbook order on a scalar ODE and on the full model, and the
+// quaternion norm over a million steps.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "quadrotor_sim/core/integrator.hpp"
+#include "quadrotor_sim/core/model.hpp"
+#include "test_util.hpp"
+
+namespace qs = quadrotor_sim;
+using Eigen::Vector3d;
+
+namespace {
+
+// A tumbling, climbing, drifting flight: unequal rotors, drag, wind, no ground.
+qs::State tumble(double h, double duration) {
+  qs::Airframe a = qs::test::shipped("hummingbird_x");
+  a.drag_linear = Vector3d(0.1, 0.1, 0.2);
+  a.drag_quadratic = Vector3d(0.02, 0.02, 0.04);
+  qs::SimulatorOptions o;
+  o.ground = false;
+  qs::Simulator sim(a, o);
+  qs::State x0 = sim.rest_state(Vector3d(0, 0, 10), 0.2);
+  x0.body_rates = Vector3d(0.5, -0.3, 0.8);
+  x0.velocity = Vector3d(1.0, 0.5, -0.2);
+  sim.reset(x0);
+  qs::Input u;
+  u.rotor_speed_commands.resize(4);
+  u.rotor_speed_commands << 470.0, 430.0, 455.0, 440.0;
+  u.wind = Vector3d(2.0, -1.0, 0.0);
+  qs::test::run_for(sim, u, duration, h);
+  return sim.state();
+}
+
+double distance(const qs::State& a, const qs::State& b) {
+  return (a.position - b.position).norm() + (a.velocity - b.velocity).norm() +
+         a.attitude.angularDistance(b.attitude) + (a.body_rates - b.body_rates).norm();
+}
+
+}  // namespace
+
+TEST(Integrator, Rk4IsFourthOrderOnAScalarOde) {
+  // x' = -x + sin(t), x(0) = 1: x(t) = 1.5 e^-t + (sin t - cos t) / 2.
+  auto f = [](const Eigen::Matrix<double, 1, 1>& x, double t) {
+    return Eigen::Matrix<double, 1, 1>(-x(0) + std::sin(t));
+  };
+  auto error = [&](double h) {
+    Eigen::Matrix<double, 1, 1> x(1.0);
+    double t = 0.0;
+    const int n = static_cast<int>(std::lround(2.0 / h));
+    for (int k = 0; k < n; ++k, t = k * h) x = qs::rk4_step(x, t, h, f);
+    return std::abs(x(0) - (1.5 * std::exp(-2.0) + (std::sin(2.0) - std::cos(2.0)) / 2));
+  };
+  // The ratio tends to 2^4 = 16 as h -> 0 (15.5 at this h; 13.5 at h = 0.05).
+  const double ratio = error(0.0125) / error(0.00625);
+  EXPECT_GT(ratio, 14.5);
+  EXPECT_LT(ratio, 17.0);
+}
+
+TEST(Integrator, FullModelErrorFallsSixteenfoldWhenTheStepHalves) {
+  const double duration = 2.0;
+  // Steps well inside the motor time constant (12.5 ms), where the error is
+  // in its asymptotic regime.
+  const qs::State reference = tumble(0.00025, duration);
+  const double e1 = distance(tumble(0.004, duration), reference);
+  const double e2 = distance(tumble(0.002, duration), reference);
+  ASSERT_GT(e2, 0.0);
+  const double ratio = e1 / e2;
+  EXPECT_GT(ratio, 13.0) << e1 << " " << e2;
+  EXPECT_LT(ratio, 19.0) << e1 << " " << e2;
+}
+
+TEST(Integrator, QuaternionStaysUnitOverAMillionSteps) {
+  const qs::State x = tumble(0.001, 1000.0);  // 10^6 steps
+  EXPECT_NEAR(x.attitude.norm(), 1.0, 1e-12);
+  EXPECT_TRUE(x.all_finite());
+}

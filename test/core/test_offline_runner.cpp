@@ -1,0 +1,144 @@
+// quadrotor_sim_offline end to end: CSV layout, physics in the output, and
+// bad arguments ending with one line on stderr and exit code 2.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct Result {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string airframe(const std::string& name) {
+  return std::string(QS_AIRFRAME_DIR) + "/" + name + ".yaml";
+}
+
+Result run(const std::string& args) {
+  const std::string err_file = testing::TempDir() + "offline_runner_stderr.txt";
+  const std::string cmd = std::string(QS_OFFLINE_RUNNER) + " " + args + " 2>" + err_file;
+  Result r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_file);
+  std::stringstream s;
+  s << err.rdbuf();
+  r.err = s.str();
+  return r;
+}
+
+std::vector<std::vector<std::string>> csv(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::stringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream l(line);
+    std::string cell;
+    while (std::getline(l, cell, ',')) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+}  // namespace
+
+TEST(OfflineRunner, FreeFallCsvHasTheHeaderRowsAndPhysics) {
+  const Result r = run("--airframe " + airframe("hummingbird_x") +
+                       " --duration 1 --dt 0.001 --every 100 --rotor-speeds 0,0,0,0"
+                       " --initial-position 0,0,10");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = csv(r.out);
+  ASSERT_EQ(rows.size(), 12u);  // header + t = 0, 0.1, ..., 1.0
+  const std::string header = r.out.substr(0, r.out.find('\n'));
+  EXPECT_EQ(header, "t,x,y,z,qw,qx,qy,qz,roll,pitch,yaw,u,v,w,p,q,r,rotor1,rotor2,rotor3,rotor4");
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i].size(), 21u);
+    const double t = std::stod(rows[i][0]);
+    EXPECT_NEAR(t, 0.1 * (i - 1), 1e-12);
+    EXPECT_NEAR(std::stod(rows[i][3]), 10.0 - 9.81 * t * t / 2, 1e-9);
+  }
+}
+
+TEST(OfflineRunner, SquaredSpeedsAndAttitudeOnlyReproduceSeed001Section5) {
+  const Result r = run("--airframe " + airframe("seed001") +
+                       " --duration 10 --every 1000 --attitude-only"
+                       " --rotor-speeds-squared 110,110,90,90");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = csv(r.out);
+  ASSERT_EQ(rows.size(), 12u);
+  double last = 1.0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const double pitch = std::stod(rows[i][9]);
+    if (i > 1) EXPECT_LT(pitch, last);
+    EXPECT_NEAR(std::stod(rows[i][8]), 0.0, 1e-12);   // roll
+    EXPECT_NEAR(std::stod(rows[i][10]), 0.0, 1e-12);  // yaw
+    EXPECT_NEAR(std::stod(rows[i][3]), 0.0, 1e-12);   // z frozen
+    EXPECT_NEAR(std::stod(rows[i][17]), std::sqrt(110.0), 1e-9);
+    last = pitch;
+  }
+}
+
+TEST(OfflineRunner, EulerModelAndOutputFile) {
+  const std::string out = testing::TempDir() + "offline_runner_euler.csv";
+  const Result r = run("--airframe " + airframe("seed001") +
+                       " --duration 1 --dt 0.01 --attitude-only --attitude-model euler"
+                       " --rotor-speeds 0,0,0,0 --initial-rpy 0.1,0.7853981634,0 --initial-rates 0,1,0"
+                       " --output " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  std::ifstream f(out);
+  std::stringstream s;
+  s << f.rdbuf();
+  const auto rows = csv(s.str());
+  ASSERT_EQ(rows.size(), 102u);
+  EXPECT_NEAR(std::stod(rows[1][9]), 0.7853981634, 1e-9);
+  EXPECT_NEAR(std::stod(rows[1][15]), 1.0, 1e-12);  // q
+}
+
+TEST(OfflineRunner, BadArgumentsExitTwoWithOneLine) {
+  const std::string af = "--airframe " + airframe("hummingbird_x");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {af + " --duration 1", "--rotor-speeds"},
+      {af + " --duration 1 --rotor-speeds 1,2,3", "the airframe has 4 rotors, got 3"},
+      {af + " --duration 1 --rotor-speeds 1,2,x,4", "'x' is not a number"},
+      {af + " --duration 1 --rotor-speeds 1,2,3,4 --bogus 3", "unknown option '--bogus'"},
+      {af + " --duration 1 --rotor-speeds 1,2,3,4 --attitude-model matrix", "expected quaternion or euler"},
+      {af + " --duration 1 --rotor-speeds 1,2,3,4 --dt 0", "--dt: must be > 0"},
+      {af + " --rotor-speeds 1,2,3,4", "--duration S is required"},
+      {"--airframe missing.yaml --duration 1 --rotor-speeds 1,2,3,4", "missing.yaml: cannot open"},
+      {"--airframe " + std::string(QS_OFFLINE_RUNNER) + " --duration 1 --rotor-speeds 1,2,3,4",
+       "quadrotor_sim_offline"},
+  };
+  for (const auto& [args, says] : cases) {
+    const Result r = run(args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(says), std::string::npos) << args << ": " << r.err;
+  }
+}
+
+TEST(OfflineRunner, HelpExitsZero) {
+  const Result r = run("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("usage: quadrotor_sim_offline"), std::string::npos);
+}
