@@ -68,7 +68,7 @@ install(TARGETS quadrotor_sim_offline quadrotor_sim_bench
 install(DIRECTORY include/quadrotor_sim/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
 )
-install(DIRECTORY config launch rviz
+install(DIRECTORY config
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
 )
 catkin_install_python(PROGRAMS

@@ -6,7 +6,9 @@
 export PATH="/usr/bin:/bin:/usr/sbin:/sbin:${PATH}"
 
 QS_REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-QS_WS="${QUADROTOR_SIM_WS:-${QS_REPO}/.catkin_ws}"
+# The catkin workspace lives outside the checkout: ROS tools search a
+# package's folder recursively and must not find a workspace inside it.
+QS_WS="${QUADROTOR_SIM_WS:-${HOME}/quadrotor_sim_ws}"
 QS_JOBS="${QUADROTOR_SIM_JOBS:-2}"
 
 # Everything the package needs to build, run and test, from Debian 12.
@@ -34,8 +36,14 @@ qs_install() {
 qs_build() {
   qs_log "building in ${QS_WS}"
   mkdir -p "${QS_WS}/src"
-  # The workspace sees this checkout through a link; catkin stops at the
-  # first package.xml, so it never descends into the workspace again.
+  # The workspace sees this checkout through a link. Built from another
+  # checkout before: start clean rather than mix the two.
+  if [ -f "${QS_WS}/.quadrotor_sim_source" ] &&
+     [ "$(cat "${QS_WS}/.quadrotor_sim_source")" != "${QS_REPO}" ]; then
+    qs_log "the workspace was built from $(cat "${QS_WS}/.quadrotor_sim_source"): cleaning it"
+    rm -rf "${QS_WS}/build" "${QS_WS}/devel" "${QS_WS}/install"
+  fi
+  printf '%s\n' "${QS_REPO}" >"${QS_WS}/.quadrotor_sim_source"
   ln -sfn "${QS_REPO}" "${QS_WS}/src/quadrotor_sim"
   (cd "${QS_WS}" && catkin_make -j"${QS_JOBS}" \
       -DPYTHON_EXECUTABLE=/usr/bin/python3 "$@")
