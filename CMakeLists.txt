@@ -12,21 +12,34 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
 find_package(catkin REQUIRED COMPONENTS
+  geometry_msgs
   message_generation
+  nav_msgs
+  rosgraph_msgs
+  roscpp
+  roslib
+  sensor_msgs
   std_msgs
+  std_srvs
+  tf2_ros
 )
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 add_message_files(FILES
   RotorSpeeds.msg
+  SimulatorStatus.msg
 )
-generate_messages(DEPENDENCIES std_msgs)
+add_service_files(FILES
+  ApplyWrench.srv
+  SetPose.srv
+)
+generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES quadrotor_sim_core
-  CATKIN_DEPENDS message_runtime std_msgs
+  CATKIN_DEPENDS geometry_msgs message_runtime nav_msgs roscpp sensor_msgs std_msgs std_srvs tf2_ros
   DEPENDS EIGEN3
 )
 
@@ -38,6 +51,7 @@ add_library(quadrotor_sim_core
   src/core/airframe.cpp
   src/core/allocation.cpp
   src/core/model.cpp
+  src/core/imu.cpp
 )
 target_include_directories(quadrotor_sim_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -51,24 +65,38 @@ target_compile_options(quadrotor_sim_core PRIVATE -Wall -Wextra)
 add_executable(quadrotor_sim_offline src/tools/offline_runner_main.cpp)
 target_link_libraries(quadrotor_sim_offline quadrotor_sim_core)
 
+# ---------------------------------------------------------------------------
+# Nodes: thin ROS glue over the core.
+add_library(quadrotor_sim_nodes
+  src/nodes/simulated_vehicle.cpp
+  src/nodes/simulator_node.cpp
+)
+target_include_directories(quadrotor_sim_nodes PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(quadrotor_sim_nodes quadrotor_sim_core ${catkin_LIBRARIES})
+add_dependencies(quadrotor_sim_nodes ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+target_compile_options(quadrotor_sim_nodes PRIVATE -Wall -Wextra)
+
+add_executable(simulator_node src/nodes/simulator_main.cpp)
+target_link_libraries(simulator_node quadrotor_sim_nodes)
+
 # Core benchmark (prints figures; not a test).
 add_executable(quadrotor_sim_bench bench/core_bench.cpp)
 target_link_libraries(quadrotor_sim_bench quadrotor_sim_core)
 
 # ---------------------------------------------------------------------------
 # Install: everything runs from the install space as from devel.
-install(TARGETS quadrotor_sim_core
+install(TARGETS quadrotor_sim_core quadrotor_sim_nodes
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS quadrotor_sim_offline quadrotor_sim_bench
+install(TARGETS quadrotor_sim_offline quadrotor_sim_bench simulator_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/quadrotor_sim/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
 )
-install(DIRECTORY config
+install(DIRECTORY config launch
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
 )
 catkin_install_python(PROGRAMS
@@ -83,7 +111,7 @@ if(CATKIN_ENABLE_TESTING)
   set(QS_TEST_DEFS
     QS_AIRFRAME_DIR="${PROJECT_SOURCE_DIR}/config/airframes"
   )
-  foreach(t attitude airframe allocation model integrator)
+  foreach(t attitude airframe allocation model integrator imu)
     catkin_add_gtest(test_core_${t} test/core/test_${t}.cpp)
     target_link_libraries(test_core_${t} quadrotor_sim_core gtest_main)
     target_compile_definitions(test_core_${t} PRIVATE ${QS_TEST_DEFS})
@@ -93,4 +121,9 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_offline_runner PRIVATE ${QS_TEST_DEFS}
     QS_OFFLINE_RUNNER="$<TARGET_FILE:quadrotor_sim_offline>")
   add_dependencies(test_offline_runner quadrotor_sim_offline)
+
+  find_package(rostest REQUIRED)
+  foreach(t basics lockstep timeout processes)
+    add_rostest(test/simulator/sim_${t}.test DEPENDENCIES simulator_node)
+  endforeach()
 endif()

@@ -15,9 +15,11 @@ QS_JOBS="${QUADROTOR_SIM_JOBS:-2}"
 QS_DEBIAN_PACKAGES=(
   build-essential cmake
   catkin ros-base-dev ros-message-generation ros-message-runtime
-  libroscpp-dev libstd-msgs-dev
+  libroscpp-dev libroslib-dev libstd-msgs-dev libstd-srvs-dev libgeometry-msgs-dev
+  libnav-msgs-dev libsensor-msgs-dev libros-rosgraph-msgs-dev libtf2-ros-dev
   libeigen3-dev libyaml-cpp-dev libgtest-dev
-  python3-rostest python3-rospy python3-matplotlib python3-numpy
+  python3-rostest python3-rospy python3-tf2-ros python3-matplotlib python3-numpy
+  ros-core
 )
 
 qs_log() { printf '[quadrotor_sim] %s\n' "$*"; }

@@ -26,7 +26,7 @@ Euler euler_from_rotation(const Eigen::Matrix3d& R) {
   // R21/R11 = tan(psi).
   Euler e;
   const double s_theta = std::clamp(-R(2, 0), -1.0, 1.0);
-  e.theta = std::asin(s_theta);
+  e.theta = std::asin(s_theta) + 0.0;  // + 0.0 turns -0 into 0
   const double c_theta = std::hypot(R(0, 0), R(1, 0));
   if (c_theta > 1e-12) {
     e.phi = std::atan2(R(2, 1), R(2, 2));

@@ -43,6 +43,27 @@ RotorVector Model::clamp_speeds(const RotorVector& Omega) const {
   return Omega.cwiseMax(airframe_.min_speed).cwiseMin(airframe_.max_speed);
 }
 
+Eigen::Vector3d Model::body_force(const Eigen::Matrix3d& R, const Eigen::Vector3d& v, double T,
+                                  const Input& in) const {
+  const auto Rt = R.transpose();
+  Eigen::Vector3d F(0.0, 0.0, T);  // F_thrust along body +z
+  if (has_drag_) {
+    // Drag against the air: v_air = v - R^T wind (body frame), linear and
+    // quadratic per body axis, F_drag = -d v_air - e |v_air| v_air
+    // (seed 002 "-d/m u" terms, extended by the quadratic part).
+    const Eigen::Vector3d v_air = v - Rt * in.wind;
+    F -= airframe_.drag_linear.cwiseProduct(v_air) +
+         airframe_.drag_quadratic.cwiseProduct(v_air.cwiseAbs().cwiseProduct(v_air));
+  }
+  if (!in.external_force.isZero(0.0)) F += Rt * in.external_force;
+  return F;
+}
+
+Eigen::Vector3d Model::specific_force(const State& x, const Input& u) const {
+  const Eigen::Matrix3d R = x.attitude.normalized().toRotationMatrix();
+  return body_force(R, x.velocity, rotor_wrench(x.rotor_speeds).thrust, u) / airframe_.mass;
+}
+
 State Model::derivative(const State& x, const Input& in) const {
   const double m = airframe_.mass;
   const double g = airframe_.gravity;
@@ -84,16 +105,7 @@ State Model::derivative(const State& x, const Input& in) const {
   } else {
     // Gravity in the body frame, R^T (0, 0, -g) = -g (third row of R).
     const Eigen::Vector3d g_body = -g * R.row(2).transpose();
-    // Drag against the air: v_air = v - R^T wind (body frame), linear and
-    // quadratic per body axis, F_drag = -d v_air - e |v_air| v_air
-    // (seed 002 "-d/m u" terms, extended by the quadratic part).
-    Eigen::Vector3d F = Eigen::Vector3d(0.0, 0.0, T);  // F_thrust
-    if (has_drag_) {
-      const Eigen::Vector3d v_air = v - Rt * in.wind;
-      F -= airframe_.drag_linear.cwiseProduct(v_air) +
-           airframe_.drag_quadratic.cwiseProduct(v_air.cwiseAbs().cwiseProduct(v_air));
-    }
-    if (!in.external_force.isZero(0.0)) F += Rt * in.external_force;
+    const Eigen::Vector3d F = body_force(R, v, T, in);
     // m (v_dot + omega x v) = F_thrust + F_drag + R^T F_ext + m R^T g
     // (seed 002 "Body Frame" m v_dot + omega x m v = F; seed 003 eq. with
     // m R^T g, here with z up so g_world = (0, 0, -g)).
@@ -173,6 +185,14 @@ void Simulator::apply_ground_contact(State& x) {
   x.body_rates.setZero();
   x.attitude = quaternion_from_euler({0.0, 0.0, psi});
   x.euler = Eigen::Vector3d(0.0, 0.0, psi);
+}
+
+Eigen::Vector3d Simulator::specific_force(const Input& input) const {
+  if (on_ground_) {
+    // At rest the ground carries the weight: f = -R^T g_world.
+    return state_.attitude.conjugate() * Eigen::Vector3d(0.0, 0.0, model_.airframe().gravity);
+  }
+  return model_.specific_force(state_, input);
 }
 
 StepStatus Simulator::step(const Input& input, double h) {

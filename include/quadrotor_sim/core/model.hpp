@@ -58,6 +58,11 @@ class Model {
   /// Thrust and body torques of the rotors at speeds Omega (A Omega^2).
   Wrench rotor_wrench(const RotorVector& Omega) const;
 
+  /// Specific force in the body frame, what an ideal accelerometer reads in
+  /// free flight: the non-gravitational force over the mass,
+  /// f = (F_thrust + F_drag + R^T F_ext) / m = v_dot + omega x v - R^T g.
+  Eigen::Vector3d specific_force(const State& x, const Input& u) const;
+
   /// Commands limited to [min_speed, max_speed].
   RotorVector clamp_speeds(const RotorVector& Omega) const;
 
@@ -66,6 +71,10 @@ class Model {
   const ModelOptions& options() const { return options_; }
 
  private:
+  /// F_thrust + F_drag + R^T F_ext in the body frame.
+  Eigen::Vector3d body_force(const Eigen::Matrix3d& R, const Eigen::Vector3d& v, double T,
+                             const Input& in) const;
+
   Airframe airframe_;
   ModelOptions options_;
   Allocation allocation_;
@@ -104,6 +113,9 @@ class Simulator {
   double time() const { return t_; }
   /// True while the body rests on the ground plane.
   bool on_ground() const { return on_ground_; }
+  /// Specific force (body frame) at the current state under `input`. On the
+  /// ground the body does not accelerate, so it reads -R^T g: +g up when level.
+  Eigen::Vector3d specific_force(const Input& input) const;
   /// Why the last step failed, with the last good state.
   const std::string& last_error() const { return last_error_; }
   const Model& model() const { return model_; }

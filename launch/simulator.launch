@@ -1,0 +1,33 @@
+<!-- The simulator alone: rotor-speed commands in, odometry, TF, IMU (and
+     /clock with sim time) out. Topics are relative: `ns` gives a second drone. -->
+<launch>
+  <arg name="airframe" default="$(find quadrotor_sim)/config/airframes/hummingbird_x.yaml"/>
+  <arg name="ns" default=""/>
+  <arg name="x" default="0.0"/>
+  <arg name="y" default="0.0"/>
+  <arg name="z" default="0.0"/>
+  <arg name="yaw" default="0.0"/>
+  <arg name="use_sim_time" default="true"/>
+  <!-- 1: real time; 0: as fast as possible (with use_sim_time) -->
+  <arg name="real_time_factor" default="1.0"/>
+  <arg name="lockstep" default="false"/>
+  <arg name="odom_rate" default="100.0"/>
+  <arg name="imu_rate" default="200.0"/>
+  <arg name="dt" default="0.001"/>
+  <arg name="command_timeout" default="0.5"/>
+  <!-- true: wait for the `unpause` service before sim time starts -->
+  <arg name="paused" default="false"/>
+  <arg name="output" default="screen"/>
+
+  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
+
+  <!-- A <group> cannot have an empty ns: two ways in, one node definition. -->
+  <group if="$(eval ns != '')">
+    <group ns="$(arg ns)">
+      <include file="$(find quadrotor_sim)/launch/include/simulator_node.launch.xml" pass_all_args="true"/>
+    </group>
+  </group>
+  <group unless="$(eval ns != '')">
+    <include file="$(find quadrotor_sim)/launch/include/simulator_node.launch.xml" pass_all_args="true"/>
+  </group>
+</launch>

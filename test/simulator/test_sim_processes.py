@@ -1,0 +1,110 @@
+#!/usr/bin/env python3
+"""Simulators started as processes by the test: unpaced sim time runs far
+faster than real time, lockstep makes two runs with the same inputs give
+identical odometry, namespaces give each drone its own topics and frame, and
+an airframe that does not load stops the node with the loader's message."""
+import os
+import signal
+import subprocess
+import tempfile
+import time
+import unittest
+
+import rospy
+import rostest
+
+from sim_test_util import LockstepController, Recorder, wait_until
+
+
+def start_simulator(ns, *params, **popen):
+    args = ["rosrun", "quadrotor_sim", "simulator_node", "__name:=simulator", "__ns:=" + ns]
+    args += ["_%s:=%s" % p for p in params]
+    popen.setdefault("stdout", subprocess.DEVNULL)
+    popen.setdefault("stderr", subprocess.DEVNULL)
+    return subprocess.Popen(args, preexec_fn=os.setsid, **popen)
+
+
+def stop(proc):
+    os.killpg(proc.pid, signal.SIGINT)
+    try:
+        proc.wait(10)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+    return proc.returncode
+
+
+def law(odom):
+    """A deterministic, stateless command: altitude hold around 1.5 m with a
+    roll and a yaw perturbation, so every axis moves."""
+    z, w = odom.pose.pose.position.z, odom.twist.twist.linear.z
+    t = odom.header.stamp.to_sec()
+    base = 441.7 + 60.0 * (1.5 - z) - 30.0 * w
+    roll = 8.0 if int(t * 2) % 2 == 0 else -8.0
+    return [base - roll + 3.0, base + roll - 3.0, base + roll + 3.0, base - roll - 3.0]
+
+
+class SimProcesses(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_sim_processes")
+
+    def test_1_unpaced_runs_at_least_ten_times_real_time(self):
+        proc = start_simulator("fast", ("real_time_factor", "0.0"), ("initial_position", "[0,0,1]"))
+        try:
+            rec = Recorder("fast")
+            wait_until(lambda: rec.status, 30.0, "a status from the simulator")
+            wall0, sim0 = time.monotonic(), rec.status[-1].sim_time
+            time.sleep(3.0)
+            wall1, sim1 = time.monotonic(), rec.status[-1].sim_time
+            factor = (sim1 - sim0) / (wall1 - wall0)
+            print("measured real-time factor, unpaced: %.1f" % factor)
+            self.assertGreater(factor, 10.0)
+            self.assertGreater(rec.status[-1].real_time_factor, 10.0)
+            rec.unregister()
+        finally:
+            self.assertEqual(stop(proc), 0)
+
+    def run_lockstep(self, ns):
+        proc = start_simulator(ns, ("lockstep", "true"), ("real_time_factor", "0.0"),
+                               ("initial_position", "[0,0,1]"), ("start_at_hover", "true"))
+        try:
+            rec = Recorder(ns)
+            rec.wait_connected()  # before the controller lets time run
+            ctrl = LockstepController(law, ns)
+            rec.until(rec.odom, 3.0)
+            ctrl.stop()
+            self.assertEqual(rec.odom[-1].child_frame_id, ns + "/base_link")
+            self.assertEqual(rec.odom[-1].header.frame_id, "world")
+            return [(m.header.stamp.to_nsec(), m.pose.pose.position.x, m.pose.pose.position.y,
+                     m.pose.pose.position.z, m.pose.pose.orientation.x, m.pose.pose.orientation.w,
+                     m.twist.twist.angular.x, m.twist.twist.angular.z)
+                    for m in rec.between(rec.odom, 0.0, 3.0)]
+        finally:
+            stop(proc)
+
+    def test_2_lockstep_twice_gives_identical_odometry(self):
+        first = self.run_lockstep("run_a")
+        second = self.run_lockstep("run_b")
+        # Deduplicate the first odometry, which may have been sent again.
+        self.assertEqual(sorted(set(first)), sorted(set(second)))
+        self.assertEqual(len(set(first)), 300)
+        # And the flight was not trivial: it rolled and climbed.
+        self.assertGreater(max(abs(s[6]) for s in first), 0.1)
+        self.assertGreater(max(s[3] for s in first), 1.2)
+
+    def test_3_an_airframe_that_does_not_load_stops_the_node(self):
+        with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:
+            f.write("mass: -1\ninertia: [1, 1, 1]\n")
+            bad = f.name
+        proc = start_simulator("bad", ("airframe", bad), stdout=subprocess.PIPE,
+                               stderr=subprocess.STDOUT, universal_newlines=True)
+        out, _ = proc.communicate(timeout=30)
+        self.assertNotEqual(proc.returncode, 0)
+        self.assertIn("key 'gravity': missing", out)
+        self.assertIn(bad, out)
+        os.unlink(bad)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("quadrotor_sim", "sim_processes", SimProcesses)
