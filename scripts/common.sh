@@ -47,8 +47,17 @@ qs_build() {
   fi
   printf '%s\n' "${QS_REPO}" >"${QS_WS}/.quadrotor_sim_source"
   ln -sfn "${QS_REPO}" "${QS_WS}/src/quadrotor_sim"
+  local fresh=0
+  [ -f "${QS_WS}/build/CMakeCache.txt" ] || fresh=1
   (cd "${QS_WS}" && catkin_make -j"${QS_JOBS}" \
       -DPYTHON_EXECUTABLE=/usr/bin/python3 "$@")
+  if [ "${fresh}" = 1 ]; then
+    # catkin caches the environment tests run in when it first configures,
+    # before devel/ has its Python messages: configure once more so that the
+    # rostests find them.
+    (cd "${QS_WS}" && catkin_make --force-cmake -j"${QS_JOBS}" \
+        -DPYTHON_EXECUTABLE=/usr/bin/python3 "$@") >/dev/null
+  fi
 }
 
 qs_env() {

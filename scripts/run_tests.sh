@@ -12,11 +12,13 @@ qs_env
 results="${QS_WS}/build/test_results"
 rm -rf "${results}"
 qs_log "running the tests"
-# run_tests goes on past a failing test (the summary counts it); it stops
-# only when a test does not build, and then the whole run has failed.
+# Build the tests in parallel, run them one at a time (the rostests measure
+# rates and time). run_tests goes on past a failing test (the summary counts
+# it); it stops only when a test does not build, and then the run has failed.
 build_rc=0
-(cd "${QS_WS}" && catkin_make -j"${QS_JOBS}" run_tests \
-    -DPYTHON_EXECUTABLE=/usr/bin/python3) >"${QS_WS}/run_tests.log" 2>&1 || build_rc=$?
+(cd "${QS_WS}" && catkin_make -j"${QS_JOBS}" tests -DPYTHON_EXECUTABLE=/usr/bin/python3 &&
+   catkin_make -j1 run_tests -DPYTHON_EXECUTABLE=/usr/bin/python3) \
+  >"${QS_WS}/run_tests.log" 2>&1 || build_rc=$?
 if [ "${build_rc}" != 0 ]; then
   tail -n 40 "${QS_WS}/run_tests.log"
   qs_log "building or running the tests failed (log: ${QS_WS}/run_tests.log)"
