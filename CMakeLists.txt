@@ -38,7 +38,7 @@ generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES quadrotor_sim_core
+  LIBRARIES quadrotor_sim_core quadrotor_sim_control
   CATKIN_DEPENDS geometry_msgs message_runtime nav_msgs roscpp sensor_msgs std_msgs std_srvs tf2_ros
   DEPENDS EIGEN3
 )
@@ -60,6 +60,14 @@ target_include_directories(quadrotor_sim_core PUBLIC
 )
 target_link_libraries(quadrotor_sim_core PUBLIC yaml-cpp)
 target_compile_options(quadrotor_sim_core PRIVATE -Wall -Wextra)
+
+# Control law, beside the core and as free of ROS.
+add_library(quadrotor_sim_control
+  src/control/controller_params.cpp
+  src/control/position_controller.cpp
+)
+target_link_libraries(quadrotor_sim_control PUBLIC quadrotor_sim_core)
+target_compile_options(quadrotor_sim_control PRIVATE -Wall -Wextra)
 
 # Offline runner: no ROS master needed.
 add_executable(quadrotor_sim_offline src/tools/offline_runner_main.cpp)
@@ -85,7 +93,7 @@ target_link_libraries(quadrotor_sim_bench quadrotor_sim_core)
 
 # ---------------------------------------------------------------------------
 # Install: everything runs from the install space as from devel.
-install(TARGETS quadrotor_sim_core quadrotor_sim_nodes
+install(TARGETS quadrotor_sim_core quadrotor_sim_control quadrotor_sim_nodes
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
@@ -110,12 +118,16 @@ catkin_install_python(PROGRAMS
 if(CATKIN_ENABLE_TESTING)
   set(QS_TEST_DEFS
     QS_AIRFRAME_DIR="${PROJECT_SOURCE_DIR}/config/airframes"
+    QS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
   )
   foreach(t attitude airframe allocation model integrator imu)
     catkin_add_gtest(test_core_${t} test/core/test_${t}.cpp)
     target_link_libraries(test_core_${t} quadrotor_sim_core gtest_main)
     target_compile_definitions(test_core_${t} PRIVATE ${QS_TEST_DEFS})
   endforeach()
+  catkin_add_gtest(test_control test/control/test_controller.cpp)
+  target_link_libraries(test_control quadrotor_sim_control gtest_main)
+  target_compile_definitions(test_control PRIVATE ${QS_TEST_DEFS})
   catkin_add_gtest(test_offline_runner test/core/test_offline_runner.cpp)
   target_link_libraries(test_offline_runner quadrotor_sim_core gtest_main)
   target_compile_definitions(test_offline_runner PRIVATE ${QS_TEST_DEFS}

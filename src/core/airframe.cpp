@@ -9,89 +9,13 @@
 #include <sstream>
 
 #include "quadrotor_sim/core/allocation.hpp"
+#include "quadrotor_sim/core/yaml_reader.hpp"
 
 namespace quadrotor_sim {
-namespace {
-
-// Reads typed values out of one YAML document and turns every problem into
-// an AirframeError that names the file and the dotted key.
-class Reader {
- public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
-
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw AirframeError(source_ + ": key '" + key + "': " + what);
-  }
-
-  YAML::Node child(const YAML::Node& map, const std::string& name,
-                   const std::string& key, bool required) const {
-    if (!map.IsMap()) fail(key, "expected a mapping");
-    const YAML::Node node = map[name];
-    if (!node && required) fail(key, "missing");
-    return node;
-  }
-
-  double number(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) fail(key, "expected a number");
-    double value = 0.0;
-    try {
-      value = node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(key, "expected a number, got '" + node.Scalar() + "'");
-    }
-    if (!std::isfinite(value)) fail(key, "must be finite, got " + node.Scalar());
-    return value;
-  }
-
-  double number(const YAML::Node& map, const std::string& name,
-                const std::string& key) const {
-    return number(child(map, name, key, true), key);
-  }
-
-  std::vector<double> numbers(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsSequence()) fail(key, "expected a list of numbers");
-    std::vector<double> out;
-    for (std::size_t i = 0; i < node.size(); ++i) {
-      out.push_back(number(node[i], key + "[" + std::to_string(i) + "]"));
-    }
-    return out;
-  }
-
-  Eigen::Vector3d vector3(const YAML::Node& node, const std::string& key) const {
-    const std::vector<double> v = numbers(node, key);
-    if (v.size() != 3) fail(key, "expected 3 numbers, got " + std::to_string(v.size()));
-    return {v[0], v[1], v[2]};
-  }
-
-  bool boolean(const YAML::Node& node, const std::string& key) const {
-    try {
-      return node.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(key, "expected true or false");
-    }
-  }
-
- private:
-  std::string source_;
-};
-
-std::string str(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
-
-}  // namespace
 
 Airframe parse_airframe(const std::string& yaml_text, const std::string& source) {
-  const Reader in(source);
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw AirframeError(source + ": not valid YAML: " + e.what());
-  }
-  if (!root.IsMap()) throw AirframeError(source + ": expected a YAML mapping of airframe keys");
+  const YamlReader<AirframeError> in(source);
+  const YAML::Node root = load_yaml_mapping<AirframeError>(yaml_text, source, "airframe keys");
 
   Airframe a;
   a.source = source;
@@ -155,12 +79,12 @@ Airframe parse_airframe(const std::string& yaml_text, const std::string& source)
 }
 
 void validate_airframe(const Airframe& a) {
-  const Reader in(a.source);
+  const YamlReader<AirframeError> in(a.source);
   auto positive = [&](double x, const std::string& key) {
-    if (!(std::isfinite(x) && x > 0.0)) in.fail(key, "must be > 0, got " + str(x));
+    if (!(std::isfinite(x) && x > 0.0)) in.fail(key, "must be > 0, got " + format_number(x));
   };
   auto non_negative = [&](double x, const std::string& key) {
-    if (!(std::isfinite(x) && x >= 0.0)) in.fail(key, "must be >= 0, got " + str(x));
+    if (!(std::isfinite(x) && x >= 0.0)) in.fail(key, "must be >= 0, got " + format_number(x));
   };
   positive(a.mass, "mass");
   if (!a.inertia.allFinite()) in.fail("inertia", "must be finite");
@@ -181,7 +105,7 @@ void validate_airframe(const Airframe& a) {
   non_negative(a.min_speed, "rotors.min_speed");
   positive(a.max_speed, "rotors.max_speed");
   if (a.min_speed >= a.max_speed) {
-    in.fail("rotors.max_speed", "must be greater than rotors.min_speed (" + str(a.min_speed) + ")");
+    in.fail("rotors.max_speed", "must be greater than rotors.min_speed (" + format_number(a.min_speed) + ")");
   }
   non_negative(a.rotor_inertia, "rotors.inertia");
   const int n = a.rotor_count();
@@ -209,11 +133,7 @@ void validate_airframe(const Airframe& a) {
 }
 
 Airframe load_airframe(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw AirframeError(path + ": cannot open the airframe file");
-  std::stringstream text;
-  text << file.rdbuf();
-  return parse_airframe(text.str(), path);
+  return parse_airframe(read_text_file<AirframeError>(path, "airframe file"), path);
 }
 
 }  // namespace quadrotor_sim

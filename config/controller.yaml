@@ -1,0 +1,26 @@
+# Gains and limits of the cascade controller (controller_node, and the control
+# library's tests). x, y, z are the world axes for position and velocity, the
+# body axes (roll, pitch, yaw) for attitude and rates. Every key is required.
+# The node can retune them at run time through dynamic_reconfigure.
+
+position:
+  p: [1.2, 1.2, 1.5]          # 1/s: position error -> velocity command
+velocity:
+  p: [3.0, 3.0, 4.0]          # 1/s: velocity error -> acceleration
+  i: [2.0, 2.0, 2.0]          # 1/s^2
+  d: [0.0, 0.0, 0.0]          # s: on the measured acceleration (unused at 0)
+  i_limit: [5.0, 5.0, 5.0]    # m/s^2: most the integral may add
+attitude:
+  p: [8.0, 8.0, 3.0]          # 1/s: rotation error (rad) -> body rate
+rate:
+  p: [20.0, 20.0, 8.0]        # 1/s: body-rate error -> angular acceleration
+  i: [5.0, 5.0, 2.0]          # 1/s^2
+  d: [0.0, 0.0, 0.0]          # s
+  i_limit: [10.0, 10.0, 5.0]  # rad/s^2
+limits:
+  max_tilt_deg: 35.0
+  max_speed_xy: 3.0           # m/s
+  max_speed_z: 1.5            # m/s
+  max_acceleration: 6.0       # m/s^2
+  max_rate_deg: [220.0, 220.0, 120.0]   # deg/s, roll pitch yaw
+gravity_feedforward: true

@@ -1,0 +1,266 @@
+// The control law in closed loop with the physics core (no ROS): take-off,
+// steps, disturbance rejection, the seed 002 P-only offset and its removal,
+// yaw wrap-around, recovery from any attitude, desaturation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "quadrotor_sim/control/controller_params.hpp"
+#include "quadrotor_sim/control/position_controller.hpp"
+#include "quadrotor_sim/core/airframe.hpp"
+#include "quadrotor_sim/core/attitude.hpp"
+#include "quadrotor_sim/core/model.hpp"
+
+namespace qs = quadrotor_sim;
+using Eigen::Vector3d;
+
+namespace {
+
+qs::Airframe airframe(const std::string& name) {
+  return qs::load_airframe(std::string(QS_AIRFRAME_DIR) + "/" + name + ".yaml");
+}
+
+qs::ControllerParams shipped_params() {
+  return qs::load_controller_params(std::string(QS_CONFIG_DIR) + "/controller.yaml");
+}
+
+constexpr double kDt = 0.001;          // physics step
+constexpr int kStepsPerControl = 4;    // 250 Hz control
+
+/// Physics and controller in one loop (the controller sees the true state).
+struct ClosedLoop {
+  ClosedLoop(const qs::Airframe& a, const qs::ControllerParams& p) : sim(a), ctrl(a, p) {
+    input.rotor_speed_commands = qs::RotorVector::Zero(a.rotor_count());
+  }
+
+  void start_hovering(const Vector3d& position, double yaw = 0.0) {
+    qs::State x = sim.rest_state(position, yaw);
+    x.rotor_speeds = sim.model().allocation().hover_speeds(sim.model().airframe());
+    sim.reset(x);
+  }
+
+  /// Flies for `seconds`; calls watch(t, state) after each control period.
+  template <typename Watch>
+  void fly(const qs::Setpoint& sp, double seconds, Watch&& watch) {
+    const long periods = std::lround(seconds / (kDt * kStepsPerControl));
+    for (long k = 0; k < periods; ++k) {
+      const qs::ControlOutput& out = ctrl.update(sim.state(), sp, kDt * kStepsPerControl);
+      ASSERT_TRUE(out.rotor_speeds.allFinite());
+      input.rotor_speed_commands = out.rotor_speeds;
+      for (int s = 0; s < kStepsPerControl; ++s) {
+        ASSERT_EQ(sim.step(input, kDt), qs::StepStatus::kOk) << sim.last_error();
+      }
+      watch(sim.time(), sim.state());
+    }
+  }
+  void fly(const qs::Setpoint& sp, double seconds) {
+    fly(sp, seconds, [](double, const qs::State&) {});
+  }
+
+  qs::Simulator sim;
+  qs::PositionController ctrl;
+  qs::Input input;
+};
+
+qs::Setpoint hold(const Vector3d& p, double yaw = 0.0) {
+  qs::Setpoint sp;
+  sp.position = p;
+  sp.yaw = yaw;
+  return sp;
+}
+
+double yaw_of(const qs::State& x) { return qs::euler_from_quaternion(x.attitude).psi; }
+
+}  // namespace
+
+TEST(Controller, TakesOffToOneMetreForEveryShippedAirframe) {
+  for (const char* name : {"hummingbird_x", "seed001", "seed003"}) {
+    ClosedLoop loop(airframe(name), shipped_params());
+    double z_max = 0.0;
+    loop.fly(hold(Vector3d(0, 0, 1)), 5.0, [&](double, const qs::State& x) {
+      z_max = std::max(z_max, x.position.z());
+    });
+    EXPECT_NEAR(loop.sim.state().position.z(), 1.0, 0.02) << name;
+    EXPECT_LT(z_max, 1.1) << name << ": overshoot";
+    EXPECT_LT(loop.sim.state().position.head<2>().norm(), 0.01) << name;
+  }
+}
+
+TEST(Controller, StepToAPoseWithYawSettlesWithoutOffset) {
+  ClosedLoop loop(airframe("hummingbird_x"), shipped_params());
+  loop.start_hovering(Vector3d(0, 0, 1));
+  const Vector3d target(2, 1, 3);
+  const double step = (target - Vector3d(0, 0, 1)).norm();
+  loop.fly(hold(target, M_PI / 2), 5.0);
+  EXPECT_LT((loop.sim.state().position - target).norm(), 0.02 * step);
+  EXPECT_NEAR(qs::wrap_angle(yaw_of(loop.sim.state()) - M_PI / 2), 0.0, 0.02 * M_PI / 2);
+  loop.fly(hold(target, M_PI / 2), 5.0);
+  EXPECT_LT((loop.sim.state().position - target).norm(), 0.01);
+}
+
+TEST(Controller, Seed002POnlyOffsetAndItsRemoval) {
+  // Seed 002 "feedback (closed loop)": with P only, z'' = K (z_d - z) - g
+  // settles at z_d - g / K. Our cascade with P-only position and velocity
+  // loops and no gravity feed-forward asks T/m = K_v (K_p (z_d - z) - w),
+  // which settles where K_v K_p (z_d - z) = g: the same offset, K = K_p K_v.
+  qs::ControllerParams p_only = shipped_params();
+  p_only.gravity_feedforward = false;
+  p_only.velocity.ki.setZero();
+  // Lift the limits so that only the loop gains act, as in the seed: without
+  // feed-forward the loops must ask for all of g.
+  p_only.max_acceleration = 30.0;
+  p_only.max_speed_z = 10.0;
+  const double K = p_only.position_p.z() * p_only.velocity.kp.z();
+  const double z_d = 3.0;
+  ClosedLoop loop(airframe("hummingbird_x"), p_only);
+  loop.start_hovering(Vector3d(0, 0, z_d));
+  loop.fly(hold(Vector3d(0, 0, z_d)), 15.0);
+  const double g = loop.sim.model().airframe().gravity;
+  EXPECT_NEAR(loop.sim.state().position.z(), z_d - g / K, 1e-3);
+
+  // Gravity feed-forward removes it...
+  qs::ControllerParams feedforward = p_only;
+  feedforward.gravity_feedforward = true;
+  ClosedLoop ff(airframe("hummingbird_x"), feedforward);
+  ff.start_hovering(Vector3d(0, 0, z_d - g / K));
+  ff.fly(hold(Vector3d(0, 0, z_d)), 15.0);
+  EXPECT_NEAR(ff.sim.state().position.z(), z_d, 1e-3);
+
+  // ...and so does the shipped controller, whose integral also takes out
+  // what the feed-forward does not know (here a payload 10 % heavier).
+  qs::Airframe heavier = airframe("hummingbird_x");
+  ClosedLoop full(heavier, shipped_params());
+  qs::Airframe plant = heavier;
+  plant.mass *= 1.1;
+  full.sim = qs::Simulator(plant);
+  full.start_hovering(Vector3d(0, 0, z_d));
+  full.fly(hold(Vector3d(0, 0, z_d)), 15.0);
+  EXPECT_NEAR(full.sim.state().position.z(), z_d, 1e-3);
+}
+
+TEST(Controller, RejectsAConstantSideForce) {
+  ClosedLoop loop(airframe("hummingbird_x"), shipped_params());
+  loop.start_hovering(Vector3d(0, 0, 2));
+  loop.input.external_force = Vector3d(2.0, 0.0, 0.0);
+  // The force is in the loop's input, which fly() keeps apart from the rotors.
+  double worst = 0.0;
+  loop.fly(hold(Vector3d(0, 0, 2)), 15.0, [&](double t, const qs::State& x) {
+    if (t > 8.0) worst = std::max(worst, (x.position - Vector3d(0, 0, 2)).norm());
+  });
+  EXPECT_LT(worst, 0.05);
+  EXPECT_LT((loop.sim.state().position - Vector3d(0, 0, 2)).norm(), 0.01);
+}
+
+TEST(Controller, YawTakesTheShortWayRound) {
+  const double from = 170.0 * M_PI / 180.0, to = -170.0 * M_PI / 180.0;
+  ClosedLoop loop(airframe("hummingbird_x"), shipped_params());
+  loop.start_hovering(Vector3d(0, 0, 2), from);
+  double farthest_from_180 = 0.0;
+  loop.fly(hold(Vector3d(0, 0, 2), to), 5.0, [&](double, const qs::State& x) {
+    farthest_from_180 = std::max(farthest_from_180, std::abs(qs::wrap_angle(yaw_of(x) - M_PI)));
+  });
+  // Turning the long way would pass yaw 0, 180 deg from 180.
+  EXPECT_LT(farthest_from_180, 10.5 * M_PI / 180.0);
+  EXPECT_NEAR(qs::wrap_angle(yaw_of(loop.sim.state()) - to), 0.0, 0.5 * M_PI / 180.0);
+}
+
+TEST(Controller, RecoversFromAnyAttitude) {
+  // Upside down, on its side, nose down: the quaternion error has no
+  // singularity, so each recovers to level hover.
+  for (const qs::Euler& start : {qs::Euler{M_PI, 0.0, 0.0}, qs::Euler{M_PI / 2, 0.0, 1.0},
+                                 qs::Euler{0.0, M_PI / 2 - 1e-9, 0.0}, qs::Euler{2.5, -1.2, -2.0}}) {
+    ClosedLoop loop(airframe("hummingbird_x"), shipped_params());
+    qs::State x = loop.sim.rest_state(Vector3d(0, 0, 20));
+    x.attitude = qs::quaternion_from_euler(start);
+    x.rotor_speeds = loop.sim.model().allocation().hover_speeds(loop.sim.model().airframe());
+    loop.sim.reset(x);
+    double lowest = 20.0;
+    loop.fly(hold(Vector3d(0, 0, 20)), 3.0, [&](double, const qs::State& s) {
+      lowest = std::min(lowest, s.position.z());
+    });
+    // Back inside the tilt limit (35 deg) within 3 s, flying home...
+    const Vector3d up = loop.sim.state().attitude * Vector3d::UnitZ();
+    EXPECT_GT(up.z(), std::cos(40.0 * M_PI / 180.0)) << start.phi << " " << start.theta;
+    EXPECT_GT(lowest, 10.0) << start.phi << " " << start.theta;  // in the air, not by the ground
+    std::printf("recovery from (%.2f, %.2f, %.2f): lowest %.2f m\n", start.phi, start.theta, start.psi, lowest);
+    // ...and level at the setpoint 10 s later.
+    loop.fly(hold(Vector3d(0, 0, 20)), 10.0);
+    EXPECT_LT((loop.sim.state().position - Vector3d(0, 0, 20)).norm(), 0.02);
+    EXPECT_GT((loop.sim.state().attitude * Vector3d::UnitZ()).z(), std::cos(1.0 * M_PI / 180.0));
+  }
+}
+
+TEST(Controller, DesaturationKeepsThrustRollPitchAndGivesUpYaw) {
+  const qs::Airframe a = airframe("hummingbird_x");
+  const qs::Allocation alloc(a);
+  const double lo = 0.0, hi = a.max_speed * a.max_speed;
+  qs::Wrench w;
+  w.thrust = a.mass * a.gravity;
+  w.torque = Vector3d(0.05, -0.03, 5.0);  // far more yaw than the rotors have
+  double rp = 0.0, yaw = 0.0;
+  const qs::RotorVector sq = qs::desaturate(alloc, w, lo, hi, &rp, &yaw);
+  EXPECT_GE(sq.minCoeff(), lo);
+  EXPECT_LE(sq.maxCoeff(), hi);
+  const qs::Wrench got = alloc.wrench(sq);
+  EXPECT_NEAR(got.thrust, w.thrust, 1e-9);
+  EXPECT_NEAR(got.torque.x(), 0.05, 1e-12);
+  EXPECT_NEAR(got.torque.y(), -0.03, 1e-12);
+  EXPECT_GT(got.torque.z(), 0.0);  // as much yaw as fits, the right way
+  EXPECT_LT(got.torque.z(), 5.0);
+  EXPECT_DOUBLE_EQ(rp, 1.0);
+  EXPECT_LT(yaw, 1.0);
+  // Within range, nothing is given up.
+  w.torque = Vector3d(0.01, 0.01, 0.001);
+  const qs::Wrench same = alloc.wrench(qs::desaturate(alloc, w, lo, hi, &rp, &yaw));
+  EXPECT_NEAR(same.torque.z(), 0.001, 1e-12);
+  EXPECT_DOUBLE_EQ(yaw, 1.0);
+}
+
+TEST(Controller, NeverOutputsNaN) {
+  qs::PositionController ctrl(airframe("hummingbird_x"), shipped_params());
+  qs::State x;
+  x.position = Vector3d(std::nan(""), 0, 1);
+  const qs::ControlOutput& out = ctrl.update(x, hold(Vector3d(0, 0, 1)), 0.004);
+  EXPECT_TRUE(out.rotor_speeds.allFinite());
+  x.position = Vector3d(0, 0, 1);
+  qs::Setpoint far = hold(Vector3d(1e300, -1e300, 1e300), 1e10);
+  EXPECT_TRUE(ctrl.update(x, far, 0.004).rotor_speeds.allFinite());
+  EXPECT_TRUE(ctrl.update(x, hold(Vector3d(0, 0, 1)), 0.0).rotor_speeds.allFinite());
+}
+
+TEST(ControllerParams, ShippedFileLoadsAndBadValuesNameTheKey) {
+  const qs::ControllerParams p = shipped_params();
+  EXPECT_NEAR(p.max_tilt, 35.0 * M_PI / 180.0, 1e-12);
+  EXPECT_TRUE(p.gravity_feedforward);
+  const std::string good = R"(
+position: {p: [1, 1, 1]}
+velocity: {p: [1, 1, 1], i: [0, 0, 0], d: [0, 0, 0], i_limit: [1, 1, 1]}
+attitude: {p: [1, 1, 1]}
+rate: {p: [1, 1, 1], i: [0, 0, 0], d: [0, 0, 0], i_limit: [1, 1, 1]}
+limits: {max_tilt_deg: 30, max_speed_xy: 1, max_speed_z: 1, max_acceleration: 1, max_rate_deg: [90, 90, 90]}
+gravity_feedforward: true
+)";
+  EXPECT_NO_THROW(qs::parse_controller_params(good, "c.yaml"));
+  auto error = [&](const std::string& from, const std::string& to) {
+    std::string s = good;
+    s.replace(s.find(from), from.size(), to);
+    try {
+      qs::parse_controller_params(s, "c.yaml");
+    } catch (const qs::ControllerParamsError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("position: {p: [1, 1, 1]}", "").find("c.yaml: key 'position': missing"), std::string::npos);
+  EXPECT_NE(error("velocity: {p: [1, 1, 1]", "velocity: {p: [1, -1, 1]").find("'velocity.p': must be >= 0"),
+            std::string::npos);
+  EXPECT_NE(error("max_tilt_deg: 30", "max_tilt_deg: 95").find("'limits.max_tilt_deg': must be below 90"),
+            std::string::npos);
+  EXPECT_NE(error("max_speed_z: 1", "max_speed_z: .nan").find("'limits.max_speed_z': must be finite"),
+            std::string::npos);
+  EXPECT_NE(error("gravity_feedforward: true", "gravity_feedforward: maybe").find("'gravity_feedforward'"),
+            std::string::npos);
+}
