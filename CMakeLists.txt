@@ -12,6 +12,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
 find_package(catkin REQUIRED COMPONENTS
+  dynamic_reconfigure
   geometry_msgs
   message_generation
   nav_msgs
@@ -35,11 +36,12 @@ add_service_files(FILES
   SetPose.srv
 )
 generate_messages(DEPENDENCIES geometry_msgs std_msgs)
+generate_dynamic_reconfigure_options(cfg/Controller.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES quadrotor_sim_core quadrotor_sim_control
-  CATKIN_DEPENDS geometry_msgs message_runtime nav_msgs roscpp sensor_msgs std_msgs std_srvs tf2_ros
+  CATKIN_DEPENDS dynamic_reconfigure geometry_msgs message_runtime nav_msgs roscpp sensor_msgs std_msgs std_srvs tf2_ros
   DEPENDS EIGEN3
 )
 
@@ -87,18 +89,27 @@ target_compile_options(quadrotor_sim_nodes PRIVATE -Wall -Wextra)
 add_executable(simulator_node src/nodes/simulator_main.cpp)
 target_link_libraries(simulator_node quadrotor_sim_nodes)
 
+add_library(quadrotor_sim_controller_node src/nodes/controller_node.cpp)
+target_include_directories(quadrotor_sim_controller_node PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(quadrotor_sim_controller_node quadrotor_sim_control ${catkin_LIBRARIES})
+add_dependencies(quadrotor_sim_controller_node ${PROJECT_NAME}_gencfg
+  ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+target_compile_options(quadrotor_sim_controller_node PRIVATE -Wall -Wextra)
+add_executable(controller_node src/nodes/controller_main.cpp)
+target_link_libraries(controller_node quadrotor_sim_controller_node)
+
 # Core benchmark (prints figures; not a test).
 add_executable(quadrotor_sim_bench bench/core_bench.cpp)
 target_link_libraries(quadrotor_sim_bench quadrotor_sim_core)
 
 # ---------------------------------------------------------------------------
 # Install: everything runs from the install space as from devel.
-install(TARGETS quadrotor_sim_core quadrotor_sim_control quadrotor_sim_nodes
+install(TARGETS quadrotor_sim_core quadrotor_sim_control quadrotor_sim_nodes quadrotor_sim_controller_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS quadrotor_sim_offline quadrotor_sim_bench simulator_node
+install(TARGETS quadrotor_sim_offline quadrotor_sim_bench simulator_node controller_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/quadrotor_sim/
@@ -137,5 +148,8 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   foreach(t basics lockstep timeout processes)
     add_rostest(test/simulator/sim_${t}.test DEPENDENCIES simulator_node)
+  endforeach()
+  foreach(t flight takeoff_airframes)
+    add_rostest(test/controller/${t}.test DEPENDENCIES simulator_node controller_node)
   endforeach()
 endif()

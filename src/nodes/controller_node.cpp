@@ -1,0 +1,378 @@
+#include "quadrotor_sim/nodes/controller_node.hpp"
+
+#include <ros/package.h>
+
+#include <cmath>
+
+#include "quadrotor_sim/RotorSpeeds.h"
+#include "quadrotor_sim/core/attitude.hpp"
+#include "quadrotor_sim/nodes/conversions.hpp"
+
+namespace quadrotor_sim {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+Eigen::Vector3d xy_z(double xy, double z) { return {xy, xy, z}; }
+
+const char* mode_name(ControllerNode::Mode m) {
+  switch (m) {
+    case ControllerNode::Mode::kWaitingForOdometry: return "waiting for odometry";
+    case ControllerNode::Mode::kIdle: return "idle on the ground";
+    case ControllerNode::Mode::kFlying: return "flying";
+    case ControllerNode::Mode::kLanding: return "landing";
+  }
+  return "?";
+}
+
+}  // namespace
+
+ControllerParams params_from_config(const ControllerConfig& c, const ControllerParams& base) {
+  ControllerParams p = base;
+  p.position_p = xy_z(c.position_p_xy, c.position_p_z);
+  p.velocity.kp = xy_z(c.velocity_p_xy, c.velocity_p_z);
+  p.velocity.ki = xy_z(c.velocity_i_xy, c.velocity_i_z);
+  p.velocity.kd = xy_z(c.velocity_d_xy, c.velocity_d_z);
+  p.velocity.integral_limit = xy_z(c.velocity_i_limit_xy, c.velocity_i_limit_z);
+  p.attitude_p = xy_z(c.attitude_p_rp, c.attitude_p_yaw);
+  p.rate.kp = xy_z(c.rate_p_rp, c.rate_p_yaw);
+  p.rate.ki = xy_z(c.rate_i_rp, c.rate_i_yaw);
+  p.rate.kd = xy_z(c.rate_d_rp, c.rate_d_yaw);
+  p.rate.integral_limit = xy_z(c.rate_i_limit_rp, c.rate_i_limit_yaw);
+  p.max_tilt = c.max_tilt_deg * kDeg;
+  p.max_speed_xy = c.max_speed_xy;
+  p.max_speed_z = c.max_speed_z;
+  p.max_acceleration = c.max_acceleration;
+  p.max_rate = xy_z(c.max_rate_rp_deg, c.max_rate_yaw_deg) * kDeg;
+  p.gravity_feedforward = c.gravity_feedforward;
+  return p;
+}
+
+ControllerConfig config_from_params(const ControllerParams& p) {
+  ControllerConfig c;
+  c.position_p_xy = p.position_p.x();
+  c.position_p_z = p.position_p.z();
+  c.velocity_p_xy = p.velocity.kp.x();
+  c.velocity_p_z = p.velocity.kp.z();
+  c.velocity_i_xy = p.velocity.ki.x();
+  c.velocity_i_z = p.velocity.ki.z();
+  c.velocity_d_xy = p.velocity.kd.x();
+  c.velocity_d_z = p.velocity.kd.z();
+  c.velocity_i_limit_xy = p.velocity.integral_limit.x();
+  c.velocity_i_limit_z = p.velocity.integral_limit.z();
+  c.attitude_p_rp = p.attitude_p.x();
+  c.attitude_p_yaw = p.attitude_p.z();
+  c.rate_p_rp = p.rate.kp.x();
+  c.rate_p_yaw = p.rate.kp.z();
+  c.rate_i_rp = p.rate.ki.x();
+  c.rate_i_yaw = p.rate.ki.z();
+  c.rate_d_rp = p.rate.kd.x();
+  c.rate_d_yaw = p.rate.kd.z();
+  c.rate_i_limit_rp = p.rate.integral_limit.x();
+  c.rate_i_limit_yaw = p.rate.integral_limit.z();
+  c.max_tilt_deg = p.max_tilt / kDeg;
+  c.max_speed_xy = p.max_speed_xy;
+  c.max_speed_z = p.max_speed_z;
+  c.max_acceleration = p.max_acceleration;
+  c.max_rate_rp_deg = p.max_rate.x() / kDeg;
+  c.max_rate_yaw_deg = p.max_rate.z() / kDeg;
+  c.gravity_feedforward = p.gravity_feedforward;
+  return c;
+}
+
+ControllerNode::ControllerNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
+  const std::string share = ros::package::getPath("quadrotor_sim");
+  std::string airframe_path, config_path;
+  pnh.param("airframe", airframe_path, share + "/config/airframes/hummingbird_x.yaml");
+  pnh.param("config", config_path, share + "/config/controller.yaml");
+  pnh.param("world_frame", world_frame_, std::string("world"));
+  pnh.param("rate", rate_, 250.0);
+  pnh.param("auto_takeoff", auto_takeoff_, true);
+  pnh.param("takeoff_height", takeoff_height_, 1.0);
+  pnh.param("odom_timeout", odom_timeout_, 0.5);
+  pnh.param("velocity_timeout", velocity_timeout_, 0.5);
+  pnh.param("land_speed", land_speed_, 0.5);
+  pnh.param("lockstep", lockstep_, false);
+  for (const auto& [value, name] : {std::pair<double, const char*>{rate_, "rate"},
+                                    {takeoff_height_, "takeoff_height"},
+                                    {odom_timeout_, "odom_timeout"},
+                                    {velocity_timeout_, "velocity_timeout"},
+                                    {land_speed_, "land_speed"}}) {
+    if (!(std::isfinite(value) && value > 0.0)) {
+      throw std::runtime_error(std::string("parameter ~") + name + " must be > 0");
+    }
+  }
+  const Airframe airframe = load_airframe(airframe_path);             // throws AirframeError
+  file_params_ = load_controller_params(config_path);                 // throws ControllerParamsError
+  controller_ = std::make_unique<PositionController>(airframe, file_params_);
+
+  reconfigure_ = std::make_unique<dynamic_reconfigure::Server<ControllerConfig>>(mutex_, pnh);
+  reconfigure_->updateConfig(config_from_params(file_params_));
+  reconfigure_->setCallback([this](ControllerConfig& c, uint32_t level) { on_reconfigure(c, level); });
+
+  command_pub_ = nh.advertise<RotorSpeeds>("command/rotor_speeds", 10);
+  reference_pub_ = nh.advertise<geometry_msgs::PoseStamped>("reference", 10);
+  odom_sub_ = nh.subscribe("odom", 10, &ControllerNode::on_odometry, this, ros::TransportHints().tcpNoDelay());
+  pose_sub_ = nh.subscribe("command/pose", 10, &ControllerNode::on_pose, this);
+  velocity_sub_ = nh.subscribe("command/velocity", 10, &ControllerNode::on_velocity, this);
+  goal_sub_ = nh.subscribe("goal", 10, &ControllerNode::on_goal, this);
+  takeoff_srv_ = nh.advertiseService("takeoff", &ControllerNode::on_takeoff, this);
+  land_srv_ = nh.advertiseService("land", &ControllerNode::on_land, this);
+  if (!lockstep_) timer_ = nh.createTimer(ros::Duration(1.0 / rate_), &ControllerNode::on_timer, this);
+  watchdog_ = nh.createWallTimer(ros::WallDuration(0.05), &ControllerNode::on_watchdog, this);
+  ROS_INFO("controller for %s (%s) with %s: %s, waiting for odometry on %s", airframe_path.c_str(),
+           auto_takeoff_ ? "auto take-off" : "take-off on request", config_path.c_str(),
+           lockstep_ ? "one command per odometry (lockstep)" : (std::to_string(rate_) + " Hz").c_str(),
+           odom_sub_.getTopic().c_str());
+}
+
+void ControllerNode::on_reconfigure(ControllerConfig& config, uint32_t) {
+  const ControllerParams p = params_from_config(config, controller_->params());
+  try {
+    validate_controller_params(p, "dynamic_reconfigure");
+  } catch (const ControllerParamsError& e) {
+    ROS_WARN("rejected new gains: %s", e.what());
+    config = config_from_params(controller_->params());
+    return;
+  }
+  controller_->set_params(p);
+}
+
+bool ControllerNode::on_ground() const {
+  const Airframe& a = controller_->airframe();
+  return a.ground_enabled && state_.position.z() < a.ground_height + 0.02 &&
+         std::abs(state_.world_velocity().z()) < 0.05;
+}
+
+void ControllerNode::on_odometry(const nav_msgs::Odometry::ConstPtr& msg) {
+  boost::recursive_mutex::scoped_lock lock(mutex_);
+  State x;
+  x.position = from_msg(msg->pose.pose.position);
+  const Eigen::Quaterniond q = from_msg(msg->pose.pose.orientation);
+  x.velocity = from_msg(msg->twist.twist.linear);
+  x.body_rates = from_msg(msg->twist.twist.angular);
+  if (!x.position.allFinite() || !q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > 1e-3 ||
+      !x.velocity.allFinite() || !x.body_rates.allFinite()) {
+    if (reject_log_.ready()) ROS_WARN("%s: ignored odometry that is not finite or not unit", odom_sub_.getTopic().c_str());
+    return;
+  }
+  if (have_odometry_ && msg->header.stamp < odom_stamp_) {
+    // Time went backwards: the simulator was restarted.
+    ROS_WARN("%s: odometry time went back (%.3f s -> %.3f s): starting over", odom_sub_.getTopic().c_str(),
+             odom_stamp_.toSec(), msg->header.stamp.toSec());
+    last_control_stamp_ = ros::Time();
+    controller_->reset();
+  }
+  x.attitude = q.normalized();
+  state_ = x;
+  odom_stamp_ = msg->header.stamp;
+  odom_wall_ = ros::WallTime::now();
+  have_odometry_ = true;
+
+  if (mode_ == Mode::kWaitingForOdometry) {
+    controller_->reset();  // nothing wound up while waiting
+    Mode next = mode_before_loss_;
+    if (next == Mode::kIdle && auto_takeoff_ && !ever_took_off_) next = Mode::kFlying;
+    if (next == Mode::kFlying && !ever_took_off_) {
+      take_off();
+    } else {
+      mode_ = next;
+      ROS_INFO("odometry on %s: %s", odom_sub_.getTopic().c_str(), mode_name(mode_));
+    }
+  }
+  if (lockstep_) control(msg->header.stamp);
+}
+
+void ControllerNode::take_off() {
+  setpoint_.mode = Setpoint::Mode::kPosition;
+  setpoint_.position = state_.position + Eigen::Vector3d(0.0, 0.0, takeoff_height_);
+  setpoint_.yaw = euler_from_quaternion(state_.attitude).psi;
+  controller_->reset();
+  mode_ = Mode::kFlying;
+  ever_took_off_ = true;
+  ROS_INFO("taking off to %.2f m", setpoint_.position.z());
+}
+
+void ControllerNode::on_watchdog(const ros::WallTimerEvent&) {
+  boost::recursive_mutex::scoped_lock lock(mutex_);
+  if (mode_ == Mode::kWaitingForOdometry || !have_odometry_) return;
+  if ((ros::WallTime::now() - odom_wall_).toSec() > odom_timeout_) {
+    ROS_WARN("no odometry on %s for %.2f s: stopped commanding until it comes back",
+             odom_sub_.getTopic().c_str(), odom_timeout_);
+    mode_before_loss_ = mode_;
+    mode_ = Mode::kWaitingForOdometry;
+    have_odometry_ = false;
+    controller_->reset();
+  }
+}
+
+bool ControllerNode::valid_pose(const geometry_msgs::PoseStamped& msg, Eigen::Vector3d& p, double& yaw) {
+  p = from_msg(msg.pose.position);
+  const Eigen::Quaterniond q = from_msg(msg.pose.orientation);
+  std::string why;
+  if (!p.allFinite() || !q.coeffs().allFinite()) {
+    why = "it is not finite";
+  } else if (std::abs(q.norm() - 1.0) > 1e-3) {
+    why = "its orientation is not a unit quaternion (norm " + std::to_string(q.norm()) + ")";
+  } else if (!msg.header.frame_id.empty() && msg.header.frame_id != world_frame_) {
+    why = "it is in frame '" + msg.header.frame_id + "', not '" + world_frame_ + "'";
+  }
+  if (!why.empty()) {
+    if (reject_log_.ready()) ROS_WARN("rejected a pose command: %s; the last good setpoint stays", why.c_str());
+    return false;
+  }
+  yaw = euler_from_quaternion(q.normalized()).psi;
+  return true;
+}
+
+void ControllerNode::on_pose(const geometry_msgs::PoseStamped::ConstPtr& msg) {
+  boost::recursive_mutex::scoped_lock lock(mutex_);
+  Eigen::Vector3d p;
+  double yaw = 0.0;
+  if (!valid_pose(*msg, p, yaw)) return;
+  setpoint_.mode = Setpoint::Mode::kPosition;
+  setpoint_.position = p;
+  setpoint_.yaw = yaw;
+  if (mode_ != Mode::kWaitingForOdometry) mode_ = Mode::kFlying;
+  ever_took_off_ = true;
+}
+
+void ControllerNode::on_goal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
+  // rviz's 2D Nav Goal: x, y and heading; the altitude stays.
+  boost::recursive_mutex::scoped_lock lock(mutex_);
+  Eigen::Vector3d p;
+  double yaw = 0.0;
+  if (!valid_pose(*msg, p, yaw)) return;
+  double z = setpoint_.position.z();
+  if (mode_ != Mode::kFlying || setpoint_.mode != Setpoint::Mode::kPosition) {
+    z = std::max(state_.position.z(), controller_->airframe().ground_height + takeoff_height_);
+  }
+  setpoint_.mode = Setpoint::Mode::kPosition;
+  setpoint_.position = Eigen::Vector3d(p.x(), p.y(), z);
+  setpoint_.yaw = yaw;
+  if (mode_ != Mode::kWaitingForOdometry) mode_ = Mode::kFlying;
+  ever_took_off_ = true;
+  ROS_INFO("goal: (%.2f, %.2f) at %.2f m, heading %.0f deg", p.x(), p.y(), z, yaw / kDeg);
+}
+
+void ControllerNode::on_velocity(const geometry_msgs::TwistStamped::ConstPtr& msg) {
+  boost::recursive_mutex::scoped_lock lock(mutex_);
+  Eigen::Vector3d v = from_msg(msg->twist.linear);
+  const double yaw_rate = msg->twist.angular.z;
+  if (!v.allFinite() || !std::isfinite(yaw_rate)) {
+    if (reject_log_.ready()) ROS_WARN("rejected a velocity command that is not finite");
+    return;
+  }
+  const std::string& frame = msg->header.frame_id;
+  if (!frame.empty() && frame != world_frame_) {
+    // Any other frame is taken as the body's heading frame: rotate by yaw.
+    const double psi = euler_from_quaternion(state_.attitude).psi;
+    v = Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()) * v;
+  }
+  if (setpoint_.mode != Setpoint::Mode::kVelocity) setpoint_.yaw = euler_from_quaternion(state_.attitude).psi;
+  setpoint_.mode = Setpoint::Mode::kVelocity;
+  setpoint_.velocity = v;
+  yaw_rate_ = yaw_rate;
+  velocity_stamp_ = ros::Time::now();
+  if (mode_ != Mode::kWaitingForOdometry) mode_ = Mode::kFlying;
+  ever_took_off_ = true;
+}
+
+bool ControllerNode::on_takeoff(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  boost::recursive_mutex::scoped_lock lock(mutex_);
+  if (!have_odometry_) {
+    res.success = false;
+    res.message = "no odometry yet";
+  } else if (mode_ == Mode::kFlying && !on_ground()) {
+    res.success = false;
+    res.message = "already flying";
+  } else {
+    take_off();
+    res.success = true;
+    res.message = "taking off to " + std::to_string(setpoint_.position.z()) + " m";
+  }
+  return true;
+}
+
+bool ControllerNode::on_land(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  boost::recursive_mutex::scoped_lock lock(mutex_);
+  if (mode_ != Mode::kFlying) {
+    res.success = false;
+    res.message = std::string("not flying (") + mode_name(mode_) + ")";
+    return true;
+  }
+  setpoint_.mode = Setpoint::Mode::kPosition;
+  setpoint_.position = state_.position;
+  mode_ = Mode::kLanding;
+  landed_since_ = ros::Time();
+  res.success = true;
+  res.message = "landing";
+  ROS_INFO("landing at (%.2f, %.2f)", state_.position.x(), state_.position.y());
+  return true;
+}
+
+void ControllerNode::on_timer(const ros::TimerEvent& e) {
+  boost::recursive_mutex::scoped_lock lock(mutex_);
+  control(e.current_real);
+}
+
+void ControllerNode::control(const ros::Time& stamp) {
+  if (mode_ == Mode::kWaitingForOdometry) return;  // stop commanding: the simulator spins down
+  double dt = last_control_stamp_.isZero() ? 0.0 : (stamp - last_control_stamp_).toSec();
+  if (dt < 0.0) dt = 0.0;
+  last_control_stamp_ = stamp;
+
+  if (setpoint_.mode == Setpoint::Mode::kVelocity) {
+    if ((stamp - velocity_stamp_).toSec() > velocity_timeout_) {
+      // Velocity commands stopped: hold where we are.
+      setpoint_.mode = Setpoint::Mode::kPosition;
+      setpoint_.position = state_.position;
+      ROS_INFO("no velocity command for %.2f s: holding position", velocity_timeout_);
+    } else {
+      setpoint_.yaw = wrap_angle(setpoint_.yaw + yaw_rate_ * dt);
+    }
+  }
+  if (mode_ == Mode::kLanding) {
+    // Descend at land_speed; once down and still for 0.5 s, stop the rotors.
+    const double floor = controller_->airframe().ground_height - 0.5;
+    setpoint_.position.z() = std::max(floor, std::min(setpoint_.position.z(), state_.position.z()) - land_speed_ * dt);
+    if (on_ground()) {
+      if (landed_since_.isZero()) landed_since_ = stamp;
+      if ((stamp - landed_since_).toSec() > 0.5) {
+        mode_ = Mode::kIdle;
+        controller_->reset();
+        ROS_INFO("landed: rotors stopped");
+      }
+    } else {
+      landed_since_ = ros::Time();
+    }
+  }
+  if (mode_ == Mode::kIdle) {
+    publish_speeds(stamp, RotorVector::Constant(controller_->airframe().rotor_count(),
+                                                controller_->airframe().min_speed));
+    return;
+  }
+  // On the ground the integrators would only wind up against it.
+  const ControlOutput& out = controller_->update(state_, setpoint_, dt, !on_ground());
+  publish_speeds(stamp, out.rotor_speeds);
+  if (++ticks_ % std::max(1L, std::lround(rate_ / 50.0)) == 0) publish_reference(stamp);
+}
+
+void ControllerNode::publish_speeds(const ros::Time& stamp, const RotorVector& speeds) {
+  RotorSpeeds msg;
+  msg.header.stamp = lockstep_ ? odom_stamp_ : stamp;
+  msg.angular_velocities = to_std_vector(speeds);
+  command_pub_.publish(msg);
+}
+
+void ControllerNode::publish_reference(const ros::Time& stamp) {
+  geometry_msgs::PoseStamped ref;
+  ref.header.stamp = stamp;
+  ref.header.frame_id = world_frame_;
+  const Eigen::Vector3d p = setpoint_.mode == Setpoint::Mode::kPosition ? setpoint_.position : state_.position;
+  ref.pose.position = to_point_msg(p);
+  ref.pose.orientation = to_quaternion_msg(quaternion_from_euler({0.0, 0.0, setpoint_.yaw}));
+  reference_pub_.publish(ref);
+}
+
+}  // namespace quadrotor_sim
