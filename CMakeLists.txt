@@ -23,9 +23,12 @@ find_package(catkin REQUIRED COMPONENTS
   std_msgs
   std_srvs
   tf2_ros
+  visualization_msgs
 )
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+
+catkin_python_setup()
 
 add_message_files(FILES
   RotorSpeeds.msg
@@ -41,7 +44,7 @@ generate_dynamic_reconfigure_options(cfg/Controller.cfg)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES quadrotor_sim_core quadrotor_sim_control
-  CATKIN_DEPENDS dynamic_reconfigure geometry_msgs message_runtime nav_msgs roscpp sensor_msgs std_msgs std_srvs tf2_ros
+  CATKIN_DEPENDS dynamic_reconfigure geometry_msgs message_runtime nav_msgs roscpp sensor_msgs std_msgs std_srvs tf2_ros visualization_msgs
   DEPENDS EIGEN3
 )
 
@@ -98,6 +101,11 @@ target_compile_options(quadrotor_sim_controller_node PRIVATE -Wall -Wextra)
 add_executable(controller_node src/nodes/controller_main.cpp)
 target_link_libraries(controller_node quadrotor_sim_controller_node)
 
+add_executable(visualizer_node src/nodes/visualizer_node.cpp)
+target_include_directories(visualizer_node PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(visualizer_node quadrotor_sim_core ${catkin_LIBRARIES})
+add_dependencies(visualizer_node ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+
 # Core benchmark (prints figures; not a test).
 add_executable(quadrotor_sim_bench bench/core_bench.cpp)
 target_link_libraries(quadrotor_sim_bench quadrotor_sim_core)
@@ -109,16 +117,17 @@ install(TARGETS quadrotor_sim_core quadrotor_sim_control quadrotor_sim_nodes qua
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS quadrotor_sim_offline quadrotor_sim_bench simulator_node controller_node
+install(TARGETS quadrotor_sim_offline quadrotor_sim_bench simulator_node controller_node visualizer_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/quadrotor_sim/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
 )
-install(DIRECTORY config launch
+install(DIRECTORY config launch rviz
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
 )
 catkin_install_python(PROGRAMS
+  scripts/demo_mission.py
   scripts/plot_flight.py
   scripts/reproduce_seed001.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -149,7 +158,8 @@ if(CATKIN_ENABLE_TESTING)
   foreach(t basics lockstep timeout processes)
     add_rostest(test/simulator/sim_${t}.test DEPENDENCIES simulator_node)
   endforeach()
-  foreach(t flight takeoff_airframes)
+  foreach(t flight takeoff_airframes demo)
     add_rostest(test/controller/${t}.test DEPENDENCIES simulator_node controller_node)
   endforeach()
+  add_rostest(test/rviz/rviz.test DEPENDENCIES simulator_node controller_node visualizer_node)
 endif()

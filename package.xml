@@ -23,6 +23,7 @@
   <depend>std_msgs</depend>
   <depend>std_srvs</depend>
   <depend>tf2_ros</depend>
+  <depend>visualization_msgs</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <exec_depend>message_runtime</exec_depend>
@@ -31,6 +32,8 @@
 
   <exec_depend>rospy</exec_depend>
   <exec_depend>tf2_py</exec_depend>
+  <exec_depend>rviz</exec_depend>
+  <exec_depend>rosbag</exec_depend>
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
 </package>

@@ -17,6 +17,8 @@
   <arg name="command_timeout" default="0.5"/>
   <!-- true: wait for the `unpause` service before sim time starts -->
   <arg name="paused" default="false"/>
+  <!-- own sim time and publish /clock (default: with sim time) -->
+  <arg name="publish_clock" default="$(arg use_sim_time)"/>
   <arg name="output" default="screen"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>

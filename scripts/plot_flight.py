@@ -1,16 +1,16 @@
 #!/usr/bin/env python3
-"""Plots a flight from a CSV file as PNGs.
+"""Plots a flight from a CSV file or a rosbag as PNGs.
 
 The CSV is what quadrotor_sim_offline writes (t,x,y,z,qw,qx,qy,qz,roll,pitch,
-yaw,u,v,w,p,q,r,rotor1..N). Optional setpoint columns x_ref, y_ref, z_ref and
-yaw_ref are drawn dashed beside the position and yaw.
+yaw,u,v,w,p,q,r,rotor1..N), or what demo_mission records, with the setpoint
+columns x_ref, y_ref, z_ref and yaw_ref drawn dashed. A .bag file is read for
+its odom, rotor_speeds and reference topics (in namespace --ns).
 
-    plot_flight.py flight.csv --out-dir plots [--prefix NAME] [--title TEXT]
+    plot_flight.py flight.csv|flight.bag --out-dir plots [--prefix NAME] [--title TEXT] [--ns NS]
 
 writes NAME_position.png, NAME_attitude.png, NAME_rates.png, NAME_rotors.png.
 """
 import argparse
-import csv
 import math
 import os
 import sys
@@ -20,16 +20,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-
-def read_csv(path):
-    with open(path, newline="") as f:
-        reader = csv.reader(f)
-        header = next(reader)
-        columns = {name: [] for name in header}
-        for row in reader:
-            for name, value in zip(header, row):
-                columns[name].append(float(value))
-    return header, columns
+from quadrotor_sim.flight_log import read_bag, read_csv  # noqa: E402
 
 
 def figure(title, rows):
@@ -46,8 +37,8 @@ def save(fig, out_dir, prefix, name):
     return path
 
 
-def plot(path, out_dir, prefix, title):
-    header, c = read_csv(path)
+def plot(path, out_dir, prefix, title, ns=""):
+    header, c = read_bag(path, ns) if path.endswith(".bag") else read_csv(path)
     for needed in ("t", "x", "y", "z", "roll", "pitch", "yaw", "p", "q", "r"):
         if needed not in c:
             raise SystemExit("%s: no column '%s' (header: %s)" % (path, needed, ",".join(header)))
@@ -99,17 +90,18 @@ def plot(path, out_dir, prefix, title):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("csv")
+    parser.add_argument("csv", help="a .csv or a .bag file")
     parser.add_argument("--out-dir", default=".")
     parser.add_argument("--prefix", default=None)
     parser.add_argument("--title", default=None)
+    parser.add_argument("--ns", default="", help="namespace of the topics in a bag")
     args = parser.parse_args()
     if not os.path.isfile(args.csv):
         print("plot_flight.py: no such file: %s" % args.csv, file=sys.stderr)
         return 2
     os.makedirs(args.out_dir, exist_ok=True)
     prefix = args.prefix or os.path.splitext(os.path.basename(args.csv))[0]
-    for path in plot(args.csv, args.out_dir, prefix, args.title or prefix):
+    for path in plot(args.csv, args.out_dir, prefix, args.title or prefix, args.ns):
         print(path)
     return 0
 

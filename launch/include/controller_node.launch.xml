@@ -1,5 +1,5 @@
-<!-- The controller node itself, for sim.launch (which puts it in a namespace
-     or not). Required: sim.launch passes them all. -->
+<!-- The controller and the drone's drawing, for sim.launch (which puts them
+     in a namespace or not). Required: sim.launch passes them all. -->
 <launch>
   <arg name="airframe"/>
   <arg name="controller_config"/>
@@ -8,6 +8,8 @@
   <arg name="takeoff_height"/>
   <arg name="control_rate"/>
   <arg name="output"/>
+  <arg name="goal_topic" default="/move_base_simple/goal"/>
+  <arg name="trail_marker" default="false"/>
   <node pkg="quadrotor_sim" type="controller_node" name="controller" output="$(arg output)" required="true">
     <param name="airframe" value="$(arg airframe)"/>
     <param name="config" value="$(arg controller_config)"/>
@@ -16,6 +18,10 @@
     <param name="takeoff_height" value="$(arg takeoff_height)"/>
     <param name="rate" value="$(arg control_rate)"/>
     <!-- rviz's 2D Nav Goal -->
-    <remap from="goal" to="/move_base_simple/goal"/>
+    <remap from="goal" to="$(arg goal_topic)"/>
+  </node>
+  <node pkg="quadrotor_sim" type="visualizer_node" name="visualizer" output="$(arg output)">
+    <param name="airframe" value="$(arg airframe)"/>
+    <param name="trail_marker" value="$(arg trail_marker)"/>
   </node>
 </launch>

@@ -16,6 +16,7 @@
   <arg name="dt"/>
   <arg name="command_timeout"/>
   <arg name="paused"/>
+  <arg name="publish_clock"/>
   <arg name="output"/>
 
   <node pkg="quadrotor_sim" type="simulator_node" name="simulator" output="$(arg output)" required="true">
@@ -29,5 +30,6 @@
     <param name="dt" value="$(arg dt)"/>
     <param name="command_timeout" value="$(arg command_timeout)"/>
     <param name="start_paused" value="$(arg paused)"/>
+    <param name="publish_clock" value="$(arg publish_clock)"/>
   </node>
 </launch>

@@ -1,0 +1,163 @@
+#!/usr/bin/env python3
+"""demo_mission: flies the drone through a short mission with the
+controller's topics and services, then exits with a one-line summary.
+
+Missions (~mission):
+  square  take off, a 2 m square at 1.5 m facing the way it flies (yaw
+          0, 90, 180, -90 deg), back, land.
+  step    take off, hold, a step to (2, 1, 3) with yaw 90 deg, hold, land.
+
+It waits for each waypoint to be reached (5 cm, nearly still), so it works
+at any real-time factor. The summary: sim time from take-off to touch-down,
+and the largest tracking error, the distance of the drone from the straight
+leg it was flying. ~csv writes the flight (the offline runner's columns plus
+x_ref, y_ref, z_ref, yaw_ref) for plot_flight.py.
+"""
+import math
+import sys
+import threading
+import time
+
+import rospy
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Odometry
+from std_srvs.srv import Trigger
+
+from quadrotor_sim import flight_log
+from quadrotor_sim.msg import RotorSpeeds
+
+MISSIONS = {
+    "square": [(0.0, 0.0, 1.5, 0.0), (2.0, 0.0, 1.5, 0.0), (2.0, 2.0, 1.5, 90.0),
+               (0.0, 2.0, 1.5, 180.0), (0.0, 0.0, 1.5, -90.0), (0.0, 0.0, 1.5, 0.0)],
+    "step": [(0.0, 0.0, 1.0, 0.0), (2.0, 1.0, 3.0, 90.0)],
+}
+HOLD = {"square": 0.0, "step": 8.0}  # s of sim time at each waypoint
+
+
+def as_pose(odom):
+    """The odometry's pose as a setpoint, for rows before the first one."""
+    p = PoseStamped()
+    p.header, p.pose = odom.header, odom.pose.pose
+    return p
+
+
+def segment_distance(p, a, b):
+    ab = [b[i] - a[i] for i in range(3)]
+    ap = [p[i] - a[i] for i in range(3)]
+    n2 = sum(c * c for c in ab)
+    s = 0.0 if n2 == 0 else max(0.0, min(1.0, sum(ap[i] * ab[i] for i in range(3)) / n2))
+    return math.sqrt(sum((ap[i] - s * ab[i]) ** 2 for i in range(3)))
+
+
+class Mission(object):
+    def __init__(self):
+        self.mission = rospy.get_param("~mission", "square")
+        if self.mission not in MISSIONS:
+            raise SystemExit("demo_mission: ~mission must be one of %s" % ", ".join(sorted(MISSIONS)))
+        self.wall_timeout = rospy.get_param("~wall_timeout", 600.0)
+        self.lock = threading.Lock()
+        self.odom = None
+        self.rotors = None
+        self.reference = None
+        self.rows = []
+        self.leg = None
+        self.worst = 0.0
+        self.csv_path = rospy.get_param("~csv", "")
+        self.pose_pub = rospy.Publisher("command/pose", PoseStamped, queue_size=10, latch=True)
+        rospy.Subscriber("odom", Odometry, self.on_odom, queue_size=100)
+        rospy.Subscriber("rotor_speeds", RotorSpeeds, self.on_rotors, queue_size=100)
+        rospy.Subscriber("reference", PoseStamped, self.on_reference, queue_size=100)
+        self.started = time.monotonic()
+
+    def on_rotors(self, msg):
+        self.rotors = list(msg.angular_velocities)
+
+    def on_reference(self, msg):
+        self.reference = msg
+
+    def on_odom(self, msg):
+        with self.lock:
+            self.odom = msg
+            p = msg.pose.pose.position
+            if self.leg is not None:
+                self.worst = max(self.worst, segment_distance((p.x, p.y, p.z), *self.leg))
+            if self.csv_path and self.rotors is not None:
+                self.rows.append(flight_log.row(msg, self.rotors, self.reference or as_pose(msg)))
+
+    def wait(self, predicate, what):
+        while not predicate():
+            if rospy.is_shutdown():
+                raise SystemExit(1)
+            if time.monotonic() - self.started > self.wall_timeout:
+                raise SystemExit("demo_mission: gave up waiting for %s after %.0f s (wall)" % (what, self.wall_timeout))
+            time.sleep(0.002)
+
+    def now(self):
+        return self.odom.header.stamp.to_sec()
+
+    def position(self):
+        p = self.odom.pose.pose.position
+        return (p.x, p.y, p.z)
+
+    def settled_at(self, target, tolerance=0.05):
+        o = self.odom
+        p, v = o.pose.pose.position, o.twist.twist.linear
+        d = math.sqrt((p.x - target[0]) ** 2 + (p.y - target[1]) ** 2 + (p.z - target[2]) ** 2)
+        return d < tolerance and math.sqrt(v.x ** 2 + v.y ** 2 + v.z ** 2) < 0.1
+
+    def fly_to(self, x, y, z, yaw_deg):
+        msg = PoseStamped()
+        msg.header.frame_id = "world"
+        msg.pose.position.x, msg.pose.position.y, msg.pose.position.z = x, y, z
+        yaw = math.radians(yaw_deg)
+        msg.pose.orientation.z, msg.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
+        with self.lock:
+            self.leg = (self.position(), (x, y, z))
+        self.pose_pub.publish(msg)
+        self.wait(lambda: self.settled_at((x, y, z)), "waypoint (%.1f, %.1f, %.1f)" % (x, y, z))
+
+    def hold(self, seconds):
+        t0 = self.now()
+        self.wait(lambda: self.now() >= t0 + seconds, "the hold")
+
+    def run(self):
+        self.wait(lambda: self.odom is not None, "odometry")
+        self.wait(lambda: self.pose_pub.get_num_connections() > 0, "the controller")
+        t_start = self.now()
+        rospy.loginfo("demo_mission: %s: waiting for the take-off", self.mission)
+        self.wait(lambda: self.now() > t_start + 0.5 and self.settled_at((self.position()[0], self.position()[1], 1.0), 0.05),
+                  "the take-off")
+        for wp in MISSIONS[self.mission]:
+            self.fly_to(*wp)
+            self.hold(HOLD[self.mission])
+        with self.lock:
+            self.leg = None
+        rospy.wait_for_service("land", 30.0)
+        res = rospy.ServiceProxy("land", Trigger)()
+        if not res.success:
+            raise SystemExit("demo_mission: land refused: " + res.message)
+        self.wait(lambda: self.rotors is not None and max(self.rotors) < 1.0 and
+                  abs(self.odom.twist.twist.linear.z) < 1e-6, "the landing")
+        flight_time = self.now() - t_start
+        if self.csv_path:
+            self.write_csv()
+        line = "demo finished: %s, flight time %.1f s (sim), largest tracking error %.3f m, wall time %.1f s" % (
+            self.mission, flight_time, self.worst, time.monotonic() - self.started)
+        print(line)
+        sys.stdout.flush()
+        rospy.loginfo(line)
+
+    def write_csv(self):
+        columns = flight_log.header(len(self.rotors), True)
+        with self.lock:
+            flight_log.write_csv(self.csv_path, columns, [r for r in self.rows if len(r) == len(columns)])
+        rospy.loginfo("demo_mission: flight written to %s", self.csv_path)
+
+
+def main():
+    rospy.init_node("demo_mission")
+    Mission().run()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,5 @@
+# Installs the Python package src/quadrotor_sim (catkin_python_setup).
+from catkin_pkg.python_setup import generate_distutils_setup
+from setuptools import setup
+
+setup(**generate_distutils_setup(packages=["quadrotor_sim"], package_dir={"": "src"}))

@@ -1,0 +1,1 @@
+"""Python helpers of quadrotor_sim (flight logs); the messages are in .msg and .srv."""

@@ -1,0 +1,78 @@
+#!/usr/bin/env python3
+"""quadrotor.rviz in rviz under Xvfb (software OpenGL), with the simulator
+and controller flying: rviz starts, stays up, logs no error, and its
+screenshot is not blank (the 3D view shows grid, drone and trail)."""
+import os
+import random
+import re
+import signal
+import subprocess
+import tempfile
+import time
+import unittest
+
+import rospkg
+import rospy
+import rostest
+from nav_msgs.msg import Odometry
+
+
+def magick(*args):
+    return subprocess.run(list(args), check=True, capture_output=True, text=True).stdout.strip()
+
+
+class Rviz(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_rviz")
+        rospy.wait_for_message("odom", Odometry, 30.0)
+        cls.dir = tempfile.mkdtemp()
+        cls.display = ":%d" % random.randint(100, 499)
+        cls.xvfb = subprocess.Popen(["Xvfb", cls.display, "-screen", "0", "1200x800x24", "-nolisten", "tcp"],
+                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        time.sleep(1.0)
+        env = dict(os.environ, DISPLAY=cls.display, LIBGL_ALWAYS_SOFTWARE="1")
+        config = os.path.join(rospkg.RosPack().get_path("quadrotor_sim"), "rviz", "quadrotor.rviz")
+        cls.log_path = os.path.join(cls.dir, "rviz.log")
+        cls.log = open(cls.log_path, "w")
+        cls.rviz = subprocess.Popen(["rosrun", "rviz", "rviz", "-d", config, "__name:=rviz_under_test"],
+                                    env=env, stdout=cls.log, stderr=subprocess.STDOUT, preexec_fn=os.setsid)
+        time.sleep(12.0)  # start-up with software rendering, and a few seconds of flight
+        cls.alive = cls.rviz.poll() is None
+        cls.shot = os.path.join(cls.dir, "rviz.png")
+        subprocess.run(["import", "-display", cls.display, "-window", "root", cls.shot], check=True)
+
+    @classmethod
+    def tearDownClass(cls):
+        if cls.rviz.poll() is None:
+            os.killpg(cls.rviz.pid, signal.SIGINT)
+            try:
+                cls.rviz.wait(10)
+            except subprocess.TimeoutExpired:
+                os.killpg(cls.rviz.pid, signal.SIGKILL)
+        cls.log.close()
+        cls.xvfb.terminate()
+        cls.xvfb.wait()
+
+    def test_rviz_starts_and_stays_up(self):
+        self.assertTrue(self.alive, open(self.log_path).read()[-2000:])
+
+    def test_rviz_logs_no_error(self):
+        self.log.flush()
+        errors = [l for l in open(self.log_path) if re.search(r"\[ERROR\]|\[FATAL\]", l)]
+        self.assertEqual(errors, [])
+
+    def test_screenshot_is_not_blank(self):
+        colours = int(magick("identify", "-format", "%k", self.shot))
+        self.assertGreater(colours, 200)
+        # The 3D view, left of centre below the tool bar: grid on a dark
+        # background, and the drone's colours.
+        view = self.shot + "[500x500+350+100]"
+        spread = float(magick("convert", view, "-colorspace", "gray", "-format", "%[fx:standard_deviation]", "info:"))
+        self.assertGreater(spread, 0.02)
+        view_colours = int(magick("convert", view, "-format", "%k", "info:"))
+        self.assertGreater(view_colours, 50)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("quadrotor_sim", "rviz", Rviz)
