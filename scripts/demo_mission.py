@@ -60,6 +60,8 @@ class Mission(object):
         self.rotors = None
         self.reference = None
         self.rows = []
+        self.pending_odom, self.pending_rotors = {}, {}
+        self.last_pair = None
         self.leg = None
         self.worst = 0.0
         self.csv_path = rospy.get_param("~csv", "")
@@ -70,7 +72,23 @@ class Mission(object):
         self.started = time.monotonic()
 
     def on_rotors(self, msg):
-        self.rotors = list(msg.angular_velocities)
+        with self.lock:
+            self.rotors = list(msg.angular_velocities)
+            self.pending_rotors[msg.header.stamp] = self.rotors
+            self.pair()
+
+    def pair(self):
+        """The simulator sends odometry and rotor speeds with the same stamp,
+        on two topics that may arrive in either order: a row pairs them."""
+        for stamp in sorted(set(self.pending_odom) & set(self.pending_rotors)):
+            odom = self.pending_odom.pop(stamp)
+            rotors = self.pending_rotors.pop(stamp)
+            self.last_pair = (odom, rotors)
+            if self.csv_path:
+                self.rows.append(flight_log.row(odom, rotors, self.reference or as_pose(odom)))
+        for pending in (self.pending_odom, self.pending_rotors):
+            while len(pending) > 200:
+                del pending[min(pending)]
 
     def on_reference(self, msg):
         self.reference = msg
@@ -78,11 +96,11 @@ class Mission(object):
     def on_odom(self, msg):
         with self.lock:
             self.odom = msg
+            self.pending_odom[msg.header.stamp] = msg
+            self.pair()
             p = msg.pose.pose.position
             if self.leg is not None:
                 self.worst = max(self.worst, segment_distance((p.x, p.y, p.z), *self.leg))
-            if self.csv_path and self.rotors is not None:
-                self.rows.append(flight_log.row(msg, self.rotors, self.reference or as_pose(msg)))
 
     def wait(self, predicate, what):
         while not predicate():
@@ -136,8 +154,8 @@ class Mission(object):
         res = rospy.ServiceProxy("land", Trigger)()
         if not res.success:
             raise SystemExit("demo_mission: land refused: " + res.message)
-        self.wait(lambda: self.rotors is not None and max(self.rotors) < 1.0 and
-                  abs(self.odom.twist.twist.linear.z) < 1e-6, "the landing")
+        self.wait(lambda: self.last_pair is not None and max(self.last_pair[1]) < 1.0 and
+                  self.last_pair[0].twist.twist.linear.z == 0.0, "the landing")
         flight_time = self.now() - t_start
         if self.csv_path:
             self.write_csv()
@@ -150,7 +168,8 @@ class Mission(object):
     def write_csv(self):
         columns = flight_log.header(len(self.rotors), True)
         with self.lock:
-            flight_log.write_csv(self.csv_path, columns, [r for r in self.rows if len(r) == len(columns)])
+            rows = sorted((r for r in self.rows if len(r) == len(columns)), key=lambda r: r[0])
+            flight_log.write_csv(self.csv_path, columns, rows)
         rospy.loginfo("demo_mission: flight written to %s", self.csv_path)
 
 
