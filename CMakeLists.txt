@@ -16,6 +16,8 @@ find_package(catkin REQUIRED COMPONENTS
   geometry_msgs
   message_generation
   nav_msgs
+  nodelet
+  pluginlib
   rosgraph_msgs
   roscpp
   roslib
@@ -44,7 +46,7 @@ generate_dynamic_reconfigure_options(cfg/Controller.cfg)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES quadrotor_sim_core quadrotor_sim_control
-  CATKIN_DEPENDS dynamic_reconfigure geometry_msgs message_runtime nav_msgs roscpp sensor_msgs std_msgs std_srvs tf2_ros visualization_msgs
+  CATKIN_DEPENDS dynamic_reconfigure geometry_msgs message_runtime nav_msgs nodelet roscpp sensor_msgs std_msgs std_srvs tf2_ros visualization_msgs
   DEPENDS EIGEN3
 )
 
@@ -101,6 +103,9 @@ target_compile_options(quadrotor_sim_controller_node PRIVATE -Wall -Wextra)
 add_executable(controller_node src/nodes/controller_main.cpp)
 target_link_libraries(controller_node quadrotor_sim_controller_node)
 
+add_library(quadrotor_sim_nodelets src/nodes/nodelets.cpp)
+target_link_libraries(quadrotor_sim_nodelets quadrotor_sim_nodes quadrotor_sim_controller_node ${catkin_LIBRARIES})
+
 add_executable(visualizer_node src/nodes/visualizer_node.cpp)
 target_include_directories(visualizer_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(visualizer_node quadrotor_sim_core ${catkin_LIBRARIES})
@@ -110,16 +115,27 @@ add_dependencies(visualizer_node ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EX
 add_executable(quadrotor_sim_bench bench/core_bench.cpp)
 target_link_libraries(quadrotor_sim_bench quadrotor_sim_core)
 
+# ROS-level benchmark probes (bench/run_benchmarks.sh drives them).
+foreach(probe closed_loop_probe transport_pingpong)
+  add_executable(${probe} bench/${probe}.cpp)
+  target_include_directories(${probe} PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${probe} ${catkin_LIBRARIES})
+  add_dependencies(${probe} ${${PROJECT_NAME}_EXPORTED_TARGETS})
+endforeach()
+
 # ---------------------------------------------------------------------------
 # Install: everything runs from the install space as from devel.
 install(TARGETS quadrotor_sim_core quadrotor_sim_control quadrotor_sim_nodes quadrotor_sim_controller_node
+  quadrotor_sim_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
 install(TARGETS quadrotor_sim_offline quadrotor_sim_bench simulator_node controller_node visualizer_node
+  closed_loop_probe transport_pingpong
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/quadrotor_sim/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
 )
@@ -155,7 +171,7 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_offline_runner quadrotor_sim_offline)
 
   find_package(rostest REQUIRED)
-  foreach(t basics lockstep timeout processes)
+  foreach(t basics lockstep timeout processes swarm)
     add_rostest(test/simulator/sim_${t}.test DEPENDENCIES simulator_node)
   endforeach()
   foreach(t flight takeoff_airframes demo)

@@ -16,6 +16,8 @@
   <depend>dynamic_reconfigure</depend>
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
   <depend>rosgraph_msgs</depend>
   <depend>roscpp</depend>
   <depend>roslib</depend>
@@ -36,4 +38,8 @@
   <exec_depend>rosbag</exec_depend>
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

@@ -17,6 +17,8 @@
   <arg name="control_rate" default="250.0"/>
   <arg name="paused" default="false"/>
   <arg name="rviz" default="true"/>
+  <!-- draw the drone (visualizer_node); false for benchmarks -->
+  <arg name="visualizer" default="true"/>
   <!-- for several drones: which drone owns /clock, where its goals come from -->
   <arg name="publish_clock" default="$(arg use_sim_time)"/>
   <arg name="goal_topic" default="/move_base_simple/goal"/>

@@ -10,6 +10,7 @@
   <arg name="output"/>
   <arg name="goal_topic" default="/move_base_simple/goal"/>
   <arg name="trail_marker" default="false"/>
+  <arg name="visualizer" default="true"/>
   <node pkg="quadrotor_sim" type="controller_node" name="controller" output="$(arg output)" required="true">
     <param name="airframe" value="$(arg airframe)"/>
     <param name="config" value="$(arg controller_config)"/>
@@ -20,7 +21,7 @@
     <!-- rviz's 2D Nav Goal -->
     <remap from="goal" to="$(arg goal_topic)"/>
   </node>
-  <node pkg="quadrotor_sim" type="visualizer_node" name="visualizer" output="$(arg output)">
+  <node if="$(arg visualizer)" pkg="quadrotor_sim" type="visualizer_node" name="visualizer" output="$(arg output)">
     <param name="airframe" value="$(arg airframe)"/>
     <param name="trail_marker" value="$(arg trail_marker)"/>
   </node>

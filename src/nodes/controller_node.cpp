@@ -359,9 +359,10 @@ void ControllerNode::control(const ros::Time& stamp) {
 }
 
 void ControllerNode::publish_speeds(const ros::Time& stamp, const RotorVector& speeds) {
-  RotorSpeeds msg;
-  msg.header.stamp = lockstep_ ? odom_stamp_ : stamp;
-  msg.angular_velocities = to_std_vector(speeds);
+  // By pointer: a simulator nodelet in the same manager takes it without a copy.
+  const RotorSpeeds::Ptr msg = boost::make_shared<RotorSpeeds>();
+  msg->header.stamp = lockstep_ ? odom_stamp_ : stamp;
+  msg->angular_velocities = to_std_vector(speeds);
   command_pub_.publish(msg);
 }
 

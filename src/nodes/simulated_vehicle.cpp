@@ -196,31 +196,32 @@ void SimulatedVehicle::step(double t, double dt) {
   }
 }
 
-void SimulatedVehicle::publish_odometry(const ros::Time& stamp) {
+geometry_msgs::TransformStamped SimulatedVehicle::publish_odometry(const ros::Time& stamp) {
   const State& x = sim_.state();
-  nav_msgs::Odometry odom;
-  odom.header.stamp = stamp;
-  odom.header.frame_id = config_.world_frame;
-  odom.child_frame_id = config_.body_frame;
-  odom.pose.pose.position = to_point_msg(x.position);
-  odom.pose.pose.orientation = to_quaternion_msg(x.attitude);
+  // Published by pointer: a nodelet in the same process gets it without a copy.
+  const nav_msgs::Odometry::Ptr odom = boost::make_shared<nav_msgs::Odometry>();
+  odom->header.stamp = stamp;
+  odom->header.frame_id = config_.world_frame;
+  odom->child_frame_id = config_.body_frame;
+  odom->pose.pose.position = to_point_msg(x.position);
+  odom->pose.pose.orientation = to_quaternion_msg(x.attitude);
   // nav_msgs/Odometry: the twist is in the child (body) frame.
-  odom.twist.twist.linear = to_vector3_msg(x.velocity);
-  odom.twist.twist.angular = to_vector3_msg(x.body_rates);
+  odom->twist.twist.linear = to_vector3_msg(x.velocity);
+  odom->twist.twist.angular = to_vector3_msg(x.body_rates);
   odom_pub_.publish(odom);
 
+  const RotorSpeeds::Ptr speeds = boost::make_shared<RotorSpeeds>();
+  speeds->header.stamp = stamp;
+  speeds->header.frame_id = config_.body_frame;
+  speeds->angular_velocities = to_std_vector(x.rotor_speeds);
+  rotor_pub_.publish(speeds);
+
   geometry_msgs::TransformStamped tf;
-  tf.header = odom.header;
+  tf.header = odom->header;
   tf.child_frame_id = config_.body_frame;
   tf.transform.translation = to_vector3_msg(x.position);
-  tf.transform.rotation = odom.pose.pose.orientation;
-  tf_.sendTransform(tf);
-
-  RotorSpeeds speeds;
-  speeds.header.stamp = stamp;
-  speeds.header.frame_id = config_.body_frame;
-  speeds.angular_velocities = to_std_vector(x.rotor_speeds);
-  rotor_pub_.publish(speeds);
+  tf.transform.rotation = odom->pose.pose.orientation;
+  return tf;
 }
 
 void SimulatedVehicle::publish_imu(const ros::Time& stamp) {

@@ -5,6 +5,7 @@
 #include <rosgraph_msgs/Clock.h>
 
 #include <cmath>
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -37,18 +38,33 @@ std::string default_airframe() {
 
 }  // namespace
 
+ros::CallbackQueue* shared_callback_queue() {
+  static ros::CallbackQueue queue;
+  return &queue;
+}
+
 SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
+  bool shared = false;
+  pnh.param("shared_queue", shared, false);
+  if (shared) queue_ = shared_callback_queue();
+  nh.setCallbackQueue(queue_);
+  pnh.setCallbackQueue(queue_);
   loop_.dt = positive_param(pnh, "dt", 0.001);
   loop_.odom_rate = positive_param(pnh, "odom_rate", 100.0);
-  loop_.imu_rate = positive_param(pnh, "imu_rate", 200.0);
+  pnh.param("imu_rate", loop_.imu_rate, 200.0);
+  if (!(std::isfinite(loop_.imu_rate) && loop_.imu_rate >= 0.0)) {
+    throw std::runtime_error("parameter ~imu_rate must be >= 0 (0: no IMU)");
+  }
   loop_.status_rate = positive_param(pnh, "status_rate", 10.0);
-  loop_.clock_rate = positive_param(pnh, "clock_rate", 1000.0);
+  pnh.param("lockstep", loop_.lockstep, false);
+  // In lockstep the controller acts on odometry stamps: /clock at the
+  // odometry rate is enough, and every /clock message is one more to send.
+  loop_.clock_rate = positive_param(pnh, "clock_rate", loop_.lockstep ? loop_.odom_rate : 1000.0);
   loop_.command_timeout = positive_param(pnh, "command_timeout", 0.5);
   pnh.param("real_time_factor", loop_.real_time_factor, 1.0);
   if (!(std::isfinite(loop_.real_time_factor) && loop_.real_time_factor >= 0.0)) {
     throw std::runtime_error("parameter ~real_time_factor must be >= 0 (0: as fast as possible)");
   }
-  pnh.param("lockstep", loop_.lockstep, false);
   bool use_sim_time = false;
   ros::param::param("/use_sim_time", use_sim_time, false);
   bool publish_clock = use_sim_time;
@@ -62,32 +78,92 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
     loop_.lockstep = false;
   }
 
+  // What every vehicle shares unless its entry in ~vehicles says otherwise.
   std::string airframe_path;
   pnh.param("airframe", airframe_path, default_airframe());
-  const Airframe airframe = load_airframe(airframe_path);  // throws AirframeError
-
-  VehicleConfig vc;
-  pnh.param("world_frame", vc.world_frame, std::string("world"));
-  std::string ns = nh.getNamespace();
-  while (!ns.empty() && ns.front() == '/') ns.erase(0, 1);
-  vc.name = ns;
-  pnh.param("body_frame", vc.body_frame, ns.empty() ? std::string("base_link") : ns + "/base_link");
-  vc.initial_position =
-      vector3_param(pnh, "initial_position", Eigen::Vector3d(0.0, 0.0, airframe.ground_height));
-  pnh.param("initial_yaw", vc.initial_yaw, 0.0);
-  vc.command_timeout = loop_.command_timeout;
-  pnh.param("start_at_hover", vc.start_at_hover, false);
-  pnh.param("imu/accel_noise", vc.imu_noise.accel_noise, 0.0);
-  pnh.param("imu/gyro_noise", vc.imu_noise.gyro_noise, 0.0);
-  vc.imu_noise.accel_bias = vector3_param(pnh, "imu/accel_bias", Eigen::Vector3d::Zero());
-  vc.imu_noise.gyro_bias = vector3_param(pnh, "imu/gyro_bias", Eigen::Vector3d::Zero());
+  VehicleConfig common;
+  pnh.param("world_frame", common.world_frame, std::string("world"));
+  common.command_timeout = loop_.command_timeout;
+  pnh.param("start_at_hover", common.start_at_hover, false);
+  pnh.param("imu/accel_noise", common.imu_noise.accel_noise, 0.0);
+  pnh.param("imu/gyro_noise", common.imu_noise.gyro_noise, 0.0);
+  common.imu_noise.accel_bias = vector3_param(pnh, "imu/accel_bias", Eigen::Vector3d::Zero());
+  common.imu_noise.gyro_bias = vector3_param(pnh, "imu/gyro_bias", Eigen::Vector3d::Zero());
   int seed = 0;
   pnh.param("imu/seed", seed, 0);
-  vc.imu_noise.seed = static_cast<std::uint32_t>(seed);
-  if (vc.imu_noise.accel_noise < 0.0 || vc.imu_noise.gyro_noise < 0.0) {
+  common.imu_noise.seed = static_cast<std::uint32_t>(seed);
+  if (common.imu_noise.accel_noise < 0.0 || common.imu_noise.gyro_noise < 0.0) {
     throw std::runtime_error("parameters ~imu/accel_noise and ~imu/gyro_noise must be >= 0");
   }
-  vehicles_.push_back(std::make_unique<SimulatedVehicle>(nh, vc, airframe));
+
+  std::string ns = nh.getNamespace();
+  while (!ns.empty() && ns.front() == '/') ns.erase(0, 1);
+  XmlRpc::XmlRpcValue list;
+  int swarm_count = 0;
+  pnh.param("swarm_count", swarm_count, 0);
+  if (swarm_count > 0 && !pnh.hasParam("vehicles")) {
+    // ~swarm_count N: vehicles uav1 ... uavN on a square grid ~swarm_spacing apart.
+    double spacing = 1.5;
+    pnh.param("swarm_spacing", spacing, 1.5);
+    const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(swarm_count))));
+    list.setSize(swarm_count);
+    for (int i = 0; i < swarm_count; ++i) {
+      list[i]["ns"] = "uav" + std::to_string(i + 1);
+      list[i]["initial_position"].setSize(3);
+      list[i]["initial_position"][0] = spacing * (i % side);
+      list[i]["initial_position"][1] = spacing * (i / side);
+      list[i]["initial_position"][2] = 0.0;
+    }
+  }
+  if (list.valid() || pnh.getParam("vehicles", list)) {
+    // Several vehicles in this one process: ~vehicles is a list of
+    // {ns, airframe, initial_position, initial_yaw}; each gets the topics,
+    // services and frame (NS/base_link) a lone simulator would have in NS.
+    if (list.getType() != XmlRpc::XmlRpcValue::TypeArray || list.size() == 0) {
+      throw std::runtime_error("parameter ~vehicles must be a non-empty list of {ns: ..., ...}");
+    }
+    std::map<std::string, Airframe> airframes;
+    for (int i = 0; i < list.size(); ++i) {
+      const std::string where = "~vehicles[" + std::to_string(i) + "]";
+      XmlRpc::XmlRpcValue& v = list[i];
+      if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct || !v.hasMember("ns") ||
+          v["ns"].getType() != XmlRpc::XmlRpcValue::TypeString) {
+        throw std::runtime_error(where + " must be a mapping with a string 'ns'");
+      }
+      VehicleConfig vc = common;
+      vc.name = static_cast<std::string>(v["ns"]);
+      const std::string path = v.hasMember("airframe") ? static_cast<std::string>(v["airframe"]) : airframe_path;
+      if (!airframes.count(path)) airframes.emplace(path, load_airframe(path));
+      const Airframe& airframe = airframes.at(path);
+      vc.body_frame = vc.name + "/base_link";
+      vc.initial_position = Eigen::Vector3d(0.0, 0.0, airframe.ground_height);
+      if (v.hasMember("initial_position")) {
+        XmlRpc::XmlRpcValue& p = v["initial_position"];
+        if (p.getType() != XmlRpc::XmlRpcValue::TypeArray || p.size() != 3) {
+          throw std::runtime_error(where + ".initial_position must be [x, y, z]");
+        }
+        for (int k = 0; k < 3; ++k) {
+          vc.initial_position(k) = p[k].getType() == XmlRpc::XmlRpcValue::TypeInt
+                                       ? static_cast<double>(static_cast<int>(p[k]))
+                                       : static_cast<double>(p[k]);
+        }
+      }
+      if (v.hasMember("initial_yaw")) vc.initial_yaw = static_cast<double>(v["initial_yaw"]);
+      vc.imu_noise.seed = common.imu_noise.seed + static_cast<std::uint32_t>(i);
+      ros::NodeHandle vehicle_nh(nh, vc.name);
+      vehicles_.push_back(std::make_unique<SimulatedVehicle>(vehicle_nh, vc, airframe));
+    }
+  } else {
+    const Airframe airframe = load_airframe(airframe_path);  // throws AirframeError
+    VehicleConfig vc = common;
+    vc.name = ns;
+    pnh.param("body_frame", vc.body_frame, ns.empty() ? std::string("base_link") : ns + "/base_link");
+    vc.initial_position =
+        vector3_param(pnh, "initial_position", Eigen::Vector3d(0.0, 0.0, airframe.ground_height));
+    pnh.param("initial_yaw", vc.initial_yaw, 0.0);
+    vehicles_.push_back(std::make_unique<SimulatedVehicle>(nh, vc, airframe));
+  }
+  transforms_.reserve(vehicles_.size());
 
   if (loop_.time_source == TimeSource::kOwnClock) {
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
@@ -104,9 +180,17 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
                  ? "own /clock at " + std::to_string(loop_.real_time_factor) + " x real time"
                  : "own /clock, as fast as possible";
   }
-  ROS_INFO("simulating %s (%d rotors) from %s: dt %g s, odom %g Hz, imu %g Hz, %s",
-           vc.body_frame.c_str(), airframe.rotor_count(), airframe_path.c_str(), loop_.dt,
-           loop_.odom_rate, loop_.imu_rate, timing.c_str());
+  const std::string what = vehicles_.size() == 1 ? vehicles_[0]->config().body_frame
+                                                 : std::to_string(vehicles_.size()) + " vehicles";
+  ROS_INFO("simulating %s: dt %g s, odom %g Hz, imu %g Hz, %s", what.c_str(), loop_.dt, loop_.odom_rate,
+           loop_.imu_rate, timing.c_str());
+}
+
+void SimulatorNode::publish_odometry(const ros::Time& stamp) {
+  // One TF message for every vehicle: hundreds of drones, one publication.
+  transforms_.clear();
+  for (auto& v : vehicles_) transforms_.push_back(v->publish_odometry(stamp));
+  tf_.sendTransform(transforms_);
 }
 
 long SimulatorNode::steps_per(double rate, const char* name) const {
@@ -132,7 +216,7 @@ void SimulatorNode::pace(long steps) {
   const ros::WallTime due = wall_origin_ + ros::WallDuration(sim_elapsed / factor);
   const ros::WallDuration ahead = due - ros::WallTime::now();
   if (ahead.toSec() > 0.0005) {
-    ros::getGlobalCallbackQueue()->callAvailable(ahead);
+    queue_->callAvailable(ahead);
   } else if (ahead.toSec() < -1.0) {
     // Far behind (a busy machine, a debugger): do not try to catch up.
     wall_origin_ = ros::WallTime::now();
@@ -141,9 +225,10 @@ void SimulatorNode::pace(long steps) {
 }
 
 void SimulatorNode::wait_for_commands(const ros::Time& stamp) {
-  ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
-  ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(loop_.command_timeout);
-  while (ros::ok()) {
+  ros::CallbackQueue* queue = queue_;
+  const ros::WallTime polled_since = ros::WallTime::now();
+  ros::WallTime deadline = polled_since + ros::WallDuration(loop_.command_timeout);
+  while (running()) {
     bool all = true;
     for (const auto& v : vehicles_) all = all && v->has_command_for(stamp);
     if (all) return;
@@ -156,7 +241,7 @@ void SimulatorNode::wait_for_commands(const ros::Time& stamp) {
           // controller answers: the first one may have been missed while it
           // was connecting.
           any_never = true;
-          v->publish_odometry(stamp);
+          tf_.sendTransform(v->publish_odometry(stamp));
         }
       }
       if (!any_never) {
@@ -171,7 +256,13 @@ void SimulatorNode::wait_for_commands(const ros::Time& stamp) {
       }
       deadline = now + ros::WallDuration(0.1);
     }
-    queue->callAvailable(ros::WallDuration(0.0005));
+    // Poll for a moment before sleeping on the queue: the answer usually
+    // comes within tens of microseconds, and waking a thread costs as much.
+    if ((ros::WallTime::now() - polled_since).toSec() < 0.0002) {
+      queue->callAvailable();
+    } else {
+      queue->callAvailable(ros::WallDuration(0.0005));
+    }
   }
 }
 
@@ -189,16 +280,16 @@ bool SimulatorNode::on_unpause(std_srvs::Empty::Request&, std_srvs::Empty::Respo
 
 void SimulatorNode::run() {
   const long odom_every = steps_per(loop_.odom_rate, "odom_rate");
-  const long imu_every = steps_per(loop_.imu_rate, "imu_rate");
+  const long imu_every = loop_.imu_rate > 0.0 ? steps_per(loop_.imu_rate, "imu_rate") : 0;
   const long status_every = steps_per(loop_.status_rate, "status_rate");
   const long clock_every = steps_per(std::min(loop_.clock_rate, 1.0 / loop_.dt), "clock_rate");
-  ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
+  ros::CallbackQueue* queue = queue_;
 
   if (loop_.time_source == TimeSource::kWallClock) {
     origin_ = ros::Time::now();
   } else if (loop_.time_source == TimeSource::kFollowClock) {
     ROS_INFO("waiting for /clock");
-    while (ros::ok() && ros::Time::now().isZero()) queue->callAvailable(ros::WallDuration(0.01));
+    while (running() && ros::Time::now().isZero()) queue->callAvailable(ros::WallDuration(0.01));
     origin_ = ros::Time::now();
   } else {
     origin_ = ros::Time(0, 0);
@@ -209,7 +300,7 @@ void SimulatorNode::run() {
   double measured_rtf = 0.0;
 
   long k = 0;
-  while (ros::ok()) {
+  while (running()) {
     queue->callAvailable();
     if (paused_) {
       // Hold sim time; pacing starts again from here.
@@ -232,11 +323,11 @@ void SimulatorNode::run() {
       clock.clock = stamp;
       clock_pub_.publish(clock);
     }
-    if (k % imu_every == 0) {
+    if (imu_every > 0 && k % imu_every == 0) {
       for (auto& v : vehicles_) v->publish_imu(stamp);
     }
     if (k % odom_every == 0) {
-      for (auto& v : vehicles_) v->publish_odometry(stamp);
+      publish_odometry(stamp);
       if (loop_.lockstep) wait_for_commands(stamp);
     }
     if (k % status_every == 0) {

@@ -5,7 +5,7 @@
 #include <geometry_msgs/Vector3Stamped.h>
 #include <ros/ros.h>
 #include <std_srvs/Empty.h>
-#include <tf2_ros/transform_broadcaster.h>
+#include <geometry_msgs/TransformStamped.h>
 
 #include <Eigen/Core>
 #include <memory>
@@ -59,7 +59,9 @@ class SimulatedVehicle {
   /// One physics step of dt at sim time t (seconds since the start).
   void step(double t, double dt);
 
-  void publish_odometry(const ros::Time& stamp);
+  /// Publishes odometry and rotor speeds; returns the world -> body
+  /// transform for the caller to broadcast (with the other vehicles').
+  geometry_msgs::TransformStamped publish_odometry(const ros::Time& stamp);
   void publish_imu(const ros::Time& stamp);
   void publish_status(const ros::Time& stamp, double sim_time, double real_time_factor);
 
@@ -100,7 +102,6 @@ class SimulatedVehicle {
   ros::Subscriber command_sub_, wind_sub_;
   ros::Publisher odom_pub_, imu_pub_, rotor_pub_, status_pub_;
   ros::ServiceServer reset_srv_, set_pose_srv_, wrench_srv_;
-  tf2_ros::TransformBroadcaster tf_;
 };
 
 }  // namespace quadrotor_sim

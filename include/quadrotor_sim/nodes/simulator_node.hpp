@@ -1,16 +1,26 @@
-// The simulator node: reads its parameters, builds the vehicles and runs
-// the fixed-step loop that owns (or follows) time.
+// The simulator node: reads its parameters, builds the vehicles (one, or a
+// list in ~vehicles) and runs the fixed-step loop that owns (or follows)
+// time. The same class runs as a node and as a nodelet: it serves its
+// callbacks from its own queue, in the loop's thread.
 #pragma once
 
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <std_srvs/Empty.h>
+#include <tf2_ros/transform_broadcaster.h>
 
+#include <atomic>
 #include <memory>
 #include <vector>
 
 #include "quadrotor_sim/nodes/simulated_vehicle.hpp"
 
 namespace quadrotor_sim {
+
+/// One callback queue for the whole process, served by a simulator's loop:
+/// nodelets given `~shared_queue: true` run their callbacks in the
+/// simulator's thread, so a lockstep period needs no thread switch.
+ros::CallbackQueue* shared_callback_queue();
 
 /// Where simulated time comes from.
 enum class TimeSource {
@@ -37,19 +47,28 @@ class SimulatorNode {
   /// message when one is invalid or the airframe cannot be loaded.
   SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh);
 
-  /// Runs until shutdown (Ctrl-C).
+  /// Runs until shutdown (Ctrl-C) or stop().
   void run();
+  /// Makes run() return (from another thread).
+  void stop() { stop_ = true; }
 
  private:
   /// Physics steps between two events of the given rate (>= 1).
   long steps_per(double rate, const char* name) const;
+  bool running() const { return ros::ok() && !stop_; }
+  void publish_odometry(const ros::Time& stamp);
   void wait_for_commands(const ros::Time& stamp);
   void pace(long steps);
   ros::Time stamp_at(long steps) const;
   bool on_pause(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   bool on_unpause(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
 
+  ros::CallbackQueue own_queue_;
+  ros::CallbackQueue* queue_ = &own_queue_;
+  std::atomic<bool> stop_{false};
   LoopConfig loop_;
+  tf2_ros::TransformBroadcaster tf_;
+  std::vector<geometry_msgs::TransformStamped> transforms_;
   std::vector<std::unique_ptr<SimulatedVehicle>> vehicles_;
   ros::Publisher clock_pub_;
   ros::ServiceServer pause_srv_, unpause_srv_;

@@ -1,0 +1,126 @@
+// closed_loop_probe: measures a running simulation from outside.
+//
+//   closed_loop_probe rtf SECONDS     with a simulator and a controller running
+//       (lockstep, unpaced): from the first status it sees (at t0 >= 1 s),
+//       commands a step to (2, 1, 3) at t0 + 4 s and prints
+//       `sim_seconds_per_wall_second X` over the next SECONDS of sim time.
+//   closed_loop_probe latency PERIODS with a simulator alone in lockstep: acts
+//       as its controller (hover speeds, each answer stamped like the odometry)
+//       and prints the wall time from publishing a command to receiving the
+//       odometry that reflects it: `latency_us_p50 X`, `latency_us_p99 Y`.
+#include <geometry_msgs/PoseStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "quadrotor_sim/RotorSpeeds.h"
+#include "quadrotor_sim/SimulatorStatus.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+int measure_rtf(ros::NodeHandle& nh, double seconds) {
+  ros::Publisher pose = nh.advertise<geometry_msgs::PoseStamped>("command/pose", 1, true);
+  bool stepped = false;
+  double t_start = 1.0, t_end = 0.0;
+  Clock::time_point wall_start, wall_end;
+  bool started = false, done = false;
+  ros::Subscriber status = nh.subscribe<quadrotor_sim::SimulatorStatus>(
+      "status", 100, [&](const quadrotor_sim::SimulatorStatus::ConstPtr& s) {
+        if (!started && s->sim_time >= t_start) {
+          started = true;
+          wall_start = Clock::now();
+          t_start = s->sim_time;
+          t_end = t_start + seconds;
+        }
+        if (started && !stepped && s->sim_time >= t_start + 4.0) {
+          geometry_msgs::PoseStamped p;
+          p.header.frame_id = "world";
+          p.pose.position.x = 2.0;
+          p.pose.position.y = 1.0;
+          p.pose.position.z = 3.0;
+          p.pose.orientation.w = 1.0;
+          pose.publish(p);
+          stepped = true;
+        }
+        if (started && !done && s->sim_time >= t_end) {
+          wall_end = Clock::now();
+          t_end = s->sim_time;
+          done = true;
+        }
+      },
+      ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+  const Clock::time_point give_up = Clock::now() + std::chrono::seconds(600);
+  while (ros::ok() && !done && Clock::now() < give_up) ros::spinOnce(), ros::WallDuration(0.0005).sleep();
+  if (!done) {
+    std::fprintf(stderr, "closed_loop_probe: the simulation did not reach t = %.1f s\n", t_end);
+    return 1;
+  }
+  const double wall = std::chrono::duration<double>(wall_end - wall_start).count();
+  std::printf("sim_seconds_per_wall_second %.1f\n", (t_end - t_start) / wall);
+  return 0;
+}
+
+int measure_latency(ros::NodeHandle& nh, int periods) {
+  ros::Publisher command = nh.advertise<quadrotor_sim::RotorSpeeds>("command/rotor_speeds", 10);
+  std::vector<double> speeds;
+  std::vector<double> latencies;
+  Clock::time_point sent;
+  bool waiting = false;
+  ros::Subscriber rotors = nh.subscribe<quadrotor_sim::RotorSpeeds>(
+      "rotor_speeds", 10, [&](const quadrotor_sim::RotorSpeeds::ConstPtr& m) {
+        if (speeds.empty()) speeds = m->angular_velocities;  // start_at_hover: the hover speeds
+      });
+  ros::Subscriber odom = nh.subscribe<nav_msgs::Odometry>(
+      "odom", 10,
+      [&](const nav_msgs::Odometry::ConstPtr& o) {
+        const Clock::time_point now = Clock::now();
+        if (waiting) {
+          latencies.push_back(std::chrono::duration<double, std::micro>(now - sent).count());
+          waiting = false;
+        }
+        if (speeds.empty()) return;
+        quadrotor_sim::RotorSpeeds c;
+        c.header.stamp = o->header.stamp;
+        c.angular_velocities = speeds;
+        sent = Clock::now();
+        waiting = true;
+        command.publish(c);
+      },
+      ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+  const Clock::time_point give_up = Clock::now() + std::chrono::seconds(300);
+  while (ros::ok() && static_cast<int>(latencies.size()) < periods && Clock::now() < give_up) {
+    ros::spinOnce();
+  }
+  if (latencies.size() < 100) {
+    std::fprintf(stderr, "closed_loop_probe: too few answers (%zu)\n", latencies.size());
+    return 1;
+  }
+  latencies.erase(latencies.begin(), latencies.begin() + 50);  // connection warm-up
+  std::sort(latencies.begin(), latencies.end());
+  std::printf("latency_us_p50 %.0f\n", latencies[latencies.size() / 2]);
+  std::printf("latency_us_p99 %.0f\n", latencies[latencies.size() * 99 / 100]);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "closed_loop_probe", ros::init_options::AnonymousName);
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: closed_loop_probe rtf SECONDS | latency PERIODS\n");
+    return 2;
+  }
+  ros::NodeHandle nh;
+  const std::string mode = argv[1];
+  if (mode == "rtf") return measure_rtf(nh, std::stod(argv[2]));
+  if (mode == "latency") return measure_latency(nh, std::stoi(argv[2]));
+  std::fprintf(stderr, "closed_loop_probe: unknown mode '%s'\n", mode.c_str());
+  return 2;
+}

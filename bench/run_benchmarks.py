@@ -1,0 +1,250 @@
+#!/usr/bin/env python3
+"""Runs the benchmarks and prints each figure on its own line, `name value`.
+
+    bench/run_benchmarks.py [--quick] [--csv DRONES.csv] [--plot DRONES.png]
+
+Needs the workspace built and sourced (bench/run_benchmarks.sh does both).
+Starts its own roscore on a free port and stops everything it started.
+
+  core_rk4_steps_per_second       quadrotor_sim_bench, default airframe, dt 1 ms
+  transport_round_trip_us         a bare RotorSpeeds -> Odometry ping-pong between two processes
+  closed_loop_transport_limit     the lockstep loop's ceiling that round trip sets: one
+                                  round trip per 4 ms control period
+  closed_loop_rtf_nodes           simulator and controller processes, lockstep, unpaced,
+                                  1 kHz physics, 250 Hz control, 60 s of hover and a step
+  closed_loop_rtf_nodelets        the same as nodelets in one manager
+  command_to_odom_latency_us_p50  wall time from a command to the odometry that reflects
+  command_to_odom_latency_us_p99  it (lockstep, so the next odometry does)
+  drones_realtime                 drones one simulator process steps at 1 kHz in real time,
+                                  publishing odometry and TF for each at 50 Hz
+"""
+import argparse
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+
+import rospy
+
+from quadrotor_sim.msg import SimulatorStatus
+
+PROCS = []
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def start(args, **kw):
+    p = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, preexec_fn=os.setsid, **kw)
+    PROCS.append(p)
+    return p
+
+
+def stop(p):
+    if p.poll() is None:
+        os.killpg(p.pid, signal.SIGINT)
+        try:
+            p.wait(15)
+        except subprocess.TimeoutExpired:
+            os.killpg(p.pid, signal.SIGKILL)
+            p.wait()
+    if p in PROCS:
+        PROCS.remove(p)
+
+
+def figure(name, value, fmt="%.0f"):
+    print(("%s " + fmt) % (name, value))
+    sys.stdout.flush()
+
+
+def output_of(args, timeout=600):
+    return subprocess.run(args, check=True, capture_output=True, text=True, timeout=timeout).stdout
+
+
+def value(text, key):
+    for line in text.splitlines():
+        if line.startswith(key + " "):
+            return float(line.split()[1])
+    raise RuntimeError("no '%s' in: %s" % (key, text))
+
+
+def clean_params():
+    """Forget the parameters of the previous run's nodes."""
+    for ns in ("/simulator", "/controller", "/visualizer", "/manager", "/swarm"):
+        subprocess.run(["rosparam", "delete", ns], capture_output=True)
+    subprocess.run(["rosparam", "set", "/use_sim_time", "true"], check=True)
+
+
+def closed_loop(launch, seconds):
+    clean_params()
+    p = start(["roslaunch", "quadrotor_sim", launch, "lockstep:=true", "real_time_factor:=0",
+               "output:=log"] + (["rviz:=false", "visualizer:=false"] if launch == "sim.launch" else []))
+    try:
+        # The probe reads only the status messages' sim time, against the
+        # wall clock: started without sim time it does not subscribe to
+        # /clock, which would be one more receiver of thousands of messages a
+        # second. The nodes read /use_sim_time when they started.
+        wait_for_topic("/status")
+        subprocess.run(["rosparam", "set", "/use_sim_time", "false"], check=True)
+        return value(output_of(["rosrun", "quadrotor_sim", "closed_loop_probe", "rtf", str(seconds)]),
+                     "sim_seconds_per_wall_second")
+    finally:
+        stop(p)
+
+
+def wait_for_topic(topic, timeout=60.0):
+    deadline = time.monotonic() + timeout
+    while topic not in subprocess.run(["rostopic", "list"], capture_output=True, text=True).stdout.split():
+        if time.monotonic() > deadline:
+            raise RuntimeError("no %s after %.0f s" % (topic, timeout))
+        time.sleep(0.2)
+    time.sleep(1.0)
+
+
+def latency(periods):
+    clean_params()
+    p = start(["rosrun", "quadrotor_sim", "simulator_node", "__name:=simulator", "_lockstep:=true",
+               "_real_time_factor:=0", "_odom_rate:=250", "_start_at_hover:=true", "_initial_position:=[0,0,1]"])
+    try:
+        wait_for_topic("/status")
+        subprocess.run(["rosparam", "set", "/use_sim_time", "false"], check=True)
+        out = output_of(["rosrun", "quadrotor_sim", "closed_loop_probe", "latency", str(periods)])
+        return value(out, "latency_us_p50"), value(out, "latency_us_p99")
+    finally:
+        stop(p)
+
+
+def swarm_rtf(n, paced, settle):
+    """Measured real-time factor of one simulator stepping n drones."""
+    clean_params()
+    p = start(["rosrun", "quadrotor_sim", "simulator_node", "__name:=swarm", "_swarm_count:=%d" % n,
+               "_real_time_factor:=%s" % ("1.0" if paced else "0"), "_odom_rate:=50", "_imu_rate:=0",
+               "_status_rate:=1", "_start_at_hover:=true"])
+    try:
+        samples = []
+        deadline = time.monotonic() + 120.0
+        while len(samples) < settle and time.monotonic() < deadline:
+            try:
+                s = rospy.wait_for_message("/uav1/status", SimulatorStatus, timeout=60.0)
+            except rospy.ROSException:
+                break
+            if s.real_time_factor > 0.0:
+                samples.append(s.real_time_factor)
+        if not samples:
+            raise RuntimeError("no status from a swarm of %d" % n)
+        # The first seconds include advertising every topic: use the last
+        # samples (paced: the worst of them; unpaced: their median).
+        last = sorted(samples[-3:])
+        return last[0] if paced else last[len(last) // 2]
+    finally:
+        stop(p)
+
+
+def drones(args):
+    counts = [100, 200, 400, 800] if args.quick else [100, 200, 400, 800, 1200, 1600, 2400]
+    points = []
+    for n in counts:
+        rtf = swarm_rtf(n, paced=False, settle=6)
+        points.append((n, rtf))
+        print("# %d drones unpaced: real-time factor %.2f" % (n, rtf), file=sys.stderr)
+        if rtf < 0.8:
+            break
+    # Cost grows with the count: N drones at factor f ~ N f drones at 1.
+    above = [(n, f) for n, f in points if f >= 1.0]
+    estimate = max(n * f for n, f in above) if above else points[0][0] * points[0][1]
+    # Check it paced at real time, stepping down 10 % until it holds.
+    n = int(estimate // 10 * 10)
+    while n > 10:
+        held = swarm_rtf(n, paced=True, settle=5)
+        print("# %d drones paced: real-time factor %.3f" % (n, held), file=sys.stderr)
+        if held >= 0.98:
+            break
+        n = int(n * 0.9 // 10 * 10)
+    if args.csv:
+        with open(args.csv, "w") as f:
+            f.write("drones,real_time_factor\n")
+            for count, rtf in points:
+                f.write("%d,%.3f\n" % (count, rtf))
+    if args.plot:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(7, 4))
+        ax.loglog([c for c, _ in points], [r for _, r in points], "o-", label="one simulator process, unpaced")
+        ax.axhline(1.0, color="grey", linestyle="--", label="real time")
+        ax.axvline(n, color="green", linestyle=":", label="drones_realtime = %d" % n)
+        ax.set_xlabel("drones (1 kHz physics, odometry and TF at 50 Hz each)")
+        ax.set_ylabel("real-time factor")
+        ax.grid(True, which="both")
+        ax.legend()
+        fig.tight_layout()
+        fig.savefig(args.plot, dpi=100)
+    return n
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--quick", action="store_true", help="shorter runs")
+    parser.add_argument("--csv", help="write the drones / real-time factor points here")
+    parser.add_argument("--plot", help="plot real-time factor against drone count here")
+    parser.add_argument("--only", help="comma-separated: core,transport,closed_loop,latency,drones")
+    args = parser.parse_args()
+    only = set(args.only.split(",")) if args.only else {"core", "transport", "closed_loop", "latency", "drones"}
+
+    port = free_port()
+    os.environ["ROS_MASTER_URI"] = "http://localhost:%d" % port
+    core = start(["roscore", "-p", str(port)])
+    try:
+        deadline = time.monotonic() + 30
+        while subprocess.run(["rosparam", "list"], capture_output=True).returncode != 0:
+            if time.monotonic() > deadline:
+                raise RuntimeError("roscore did not start")
+            time.sleep(0.2)
+        rospy.init_node("run_benchmarks", anonymous=True, disable_signals=True)
+
+        if "core" in only:
+            share = output_of(["rospack", "find", "quadrotor_sim"]).strip()
+            out = output_of(["rosrun", "quadrotor_sim", "quadrotor_sim_bench",
+                             os.path.join(share, "config", "airframes", "hummingbird_x.yaml"),
+                             "2000000" if args.quick else "5000000"])
+            figure("core_rk4_steps_per_second", value(out, "rk4_steps_per_second"))
+
+        limit = None
+        if "transport" in only or "closed_loop" in only:
+            pong = start(["rosrun", "quadrotor_sim", "transport_pingpong", "pong"])
+            try:
+                rtt = value(output_of(["rosrun", "quadrotor_sim", "transport_pingpong", "ping", "5000"]),
+                            "round_trip_us_p50")
+            finally:
+                stop(pong)
+            figure("transport_round_trip_us", rtt)
+            limit = 4000.0 / rtt
+            figure("closed_loop_transport_limit", limit, "%.1f")
+
+        if "closed_loop" in only:
+            seconds = 20 if args.quick else 60
+            nodes = closed_loop("sim.launch", seconds)
+            figure("closed_loop_rtf_nodes", nodes, "%.1f")
+            figure("closed_loop_rtf_nodes_share_of_limit", nodes / limit, "%.2f")
+            figure("closed_loop_rtf_nodelets", closed_loop("sim_nodelets.launch", seconds), "%.1f")
+
+        if "latency" in only:
+            p50, p99 = latency(2000 if args.quick else 5000)
+            figure("command_to_odom_latency_us_p50", p50)
+            figure("command_to_odom_latency_us_p99", p99)
+
+        if "drones" in only:
+            figure("drones_realtime", drones(args))
+    finally:
+        for p in list(PROCS):
+            stop(p)
+        stop(core) if core in PROCS else None
+
+
+if __name__ == "__main__":
+    main()

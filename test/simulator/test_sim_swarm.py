@@ -1,0 +1,67 @@
+#!/usr/bin/env python3
+"""Several vehicles in one simulator process (~vehicles): each has the topics
+and frame of a lone simulator in its namespace, its own airframe and start,
+one TF message carries them all, and a command to one moves only that one."""
+import math
+import unittest
+
+import rospy
+import rostest
+from std_srvs.srv import Empty
+from tf2_msgs.msg import TFMessage
+
+from quadrotor_sim.msg import RotorSpeeds
+from sim_test_util import G, Recorder, wait_until
+
+
+class SimSwarm(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_sim_swarm")
+        cls.rec = {ns: Recorder(ns) for ns in ("uav1", "uav2", "uav3")}
+        cls.tf = []
+        rospy.Subscriber("/tf", TFMessage, cls.tf.append, queue_size=1000)
+        for r in cls.rec.values():
+            r.wait_connected()
+        cls.cmd = rospy.Publisher("/uav2/command/rotor_speeds", RotorSpeeds, queue_size=10)
+        wait_until(lambda: cls.cmd.get_num_connections() > 0, 30.0, "uav2's simulator")
+        rospy.wait_for_service("unpause", 30.0)
+        rospy.ServiceProxy("unpause", Empty)()
+
+    def test_1_each_vehicle_has_its_frame_start_and_airframe(self):
+        for ns, start in (("uav1", (0, 0, 0)), ("uav2", (2, 0, 0)), ("uav3", (0, 3, 5))):
+            rec = self.rec[ns]
+            wait_until(lambda: rec.odom, 30.0, ns + " odometry")
+            first = rec.odom[0]
+            self.assertEqual(first.child_frame_id, ns + "/base_link")
+            self.assertEqual(first.header.frame_id, "world")
+            self.assertAlmostEqual(first.pose.pose.position.x, start[0], delta=1e-9)
+            self.assertAlmostEqual(first.pose.pose.position.y, start[1], delta=1e-9)
+        q = self.rec["uav3"].odom[0].pose.pose.orientation
+        self.assertAlmostEqual(math.atan2(2 * q.w * q.z, 1 - 2 * q.z * q.z), 1.0, delta=1e-9)
+        # uav3 started at 5 m with its rotors stopped: it falls.
+        t = self.rec["uav3"].odom[0].header.stamp.to_sec()
+        self.assertAlmostEqual(self.rec["uav3"].odom[0].pose.pose.position.z, 5 - G * t * t / 2, delta=1e-3)
+
+    def test_2_one_tf_message_carries_every_vehicle(self):
+        wait_until(lambda: len(self.tf) > 5, 30.0, "/tf")
+        frames = sorted(t.child_frame_id for t in self.tf[-1].transforms)
+        self.assertEqual(frames, ["uav1/base_link", "uav2/base_link", "uav3/base_link"])
+
+    def test_3_a_command_moves_only_its_vehicle(self):
+        # Twice seed001's hover thrust on uav2 (hover 620.6 rad/s).
+        for _ in range(100):
+            msg = RotorSpeeds()
+            msg.header.stamp = rospy.Time.now()
+            msg.angular_velocities = [620.6 * math.sqrt(2.0)] * 4
+            self.cmd.publish(msg)
+            rospy.sleep(0.02)
+        self.assertGreater(self.rec["uav2"].odom[-1].pose.pose.position.z, 0.5)
+        self.assertEqual(self.rec["uav1"].odom[-1].pose.pose.position.z, 0.0)
+        self.assertEqual(max(self.rec["uav1"].rotors[-1].angular_velocities), 0.0)
+        self.assertGreater(self.rec["uav2"].status[-1].commands_received, 50)
+        self.assertEqual(self.rec["uav1"].status[-1].commands_received, 0)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("quadrotor_sim", "sim_swarm", SimSwarm)
