@@ -59,6 +59,7 @@ add_library(quadrotor_sim_core
   src/core/allocation.cpp
   src/core/model.cpp
   src/core/imu.cpp
+  src/core/collisions.cpp
 )
 target_include_directories(quadrotor_sim_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -156,7 +157,7 @@ if(CATKIN_ENABLE_TESTING)
     QS_AIRFRAME_DIR="${PROJECT_SOURCE_DIR}/config/airframes"
     QS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
   )
-  foreach(t attitude airframe allocation model integrator imu)
+  foreach(t attitude airframe allocation model integrator imu collisions)
     catkin_add_gtest(test_core_${t} test/core/test_${t}.cpp)
     target_link_libraries(test_core_${t} quadrotor_sim_core gtest_main)
     target_compile_definitions(test_core_${t} PRIVATE ${QS_TEST_DEFS})

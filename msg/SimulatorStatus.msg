@@ -10,5 +10,6 @@ uint64 commands_clamped     # accepted with speeds limited to [min_speed, max_sp
 uint64 command_timeouts     # times the rotors were spun down for want of commands
 uint64 inputs_rejected      # wind messages, set_pose and apply_wrench requests refused
 uint64 non_finite_resets    # times a non-finite state forced a reset
+uint64 collisions           # contacts with other vehicles (~collisions/enabled)
 bool rotors_timed_out       # true while spun down for want of commands
 bool on_ground

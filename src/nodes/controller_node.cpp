@@ -273,7 +273,8 @@ void ControllerNode::on_velocity(const geometry_msgs::TwistStamped::ConstPtr& ms
   setpoint_.mode = Setpoint::Mode::kVelocity;
   setpoint_.velocity = v;
   yaw_rate_ = yaw_rate;
-  velocity_stamp_ = ros::Time::now();
+  // On the odometry's clock: in lockstep /clock is coarse.
+  velocity_stamp_ = lockstep_ ? odom_stamp_ : ros::Time::now();
   if (mode_ != Mode::kWaitingForOdometry) mode_ = Mode::kFlying;
   ever_took_off_ = true;
 }

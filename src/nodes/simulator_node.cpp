@@ -57,9 +57,10 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
   }
   loop_.status_rate = positive_param(pnh, "status_rate", 10.0);
   pnh.param("lockstep", loop_.lockstep, false);
-  // In lockstep the controller acts on odometry stamps: /clock at the
-  // odometry rate is enough, and every /clock message is one more to send.
-  loop_.clock_rate = positive_param(pnh, "clock_rate", loop_.lockstep ? loop_.odom_rate : 1000.0);
+  pnh.param("lockstep_poll", loop_.lockstep_poll, 0.002);
+  // In lockstep a controller acts on the odometry's stamps, not on /clock,
+  // and every /clock message wakes every node: 50 Hz of sim time is enough.
+  loop_.clock_rate = positive_param(pnh, "clock_rate", loop_.lockstep ? 50.0 : 1000.0);
   loop_.command_timeout = positive_param(pnh, "command_timeout", 0.5);
   pnh.param("real_time_factor", loop_.real_time_factor, 1.0);
   if (!(std::isfinite(loop_.real_time_factor) && loop_.real_time_factor >= 0.0)) {
@@ -164,6 +165,13 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
     vehicles_.push_back(std::make_unique<SimulatedVehicle>(nh, vc, airframe));
   }
   transforms_.reserve(vehicles_.size());
+  pnh.param("collisions/enabled", collisions_, false);
+  pnh.param("collisions/radius", spheres_.radius, 0.25);
+  pnh.param("collisions/restitution", spheres_.restitution, 0.5);
+  if (!(spheres_.radius > 0.0) || !(spheres_.restitution >= 0.0 && spheres_.restitution <= 1.0)) {
+    throw std::runtime_error("~collisions/radius must be > 0 and ~collisions/restitution in [0, 1]");
+  }
+  for (auto& v : vehicles_) simulators_.push_back(&v->simulator());
 
   if (loop_.time_source == TimeSource::kOwnClock) {
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
@@ -258,7 +266,7 @@ void SimulatorNode::wait_for_commands(const ros::Time& stamp) {
     }
     // Poll for a moment before sleeping on the queue: the answer usually
     // comes within tens of microseconds, and waking a thread costs as much.
-    if ((ros::WallTime::now() - polled_since).toSec() < 0.0002) {
+    if ((ros::WallTime::now() - polled_since).toSec() < loop_.lockstep_poll) {
       queue->callAvailable();
     } else {
       queue->callAvailable(ros::WallDuration(0.0005));
@@ -315,6 +323,16 @@ void SimulatorNode::run() {
     }
     const double t = static_cast<double>(k) * loop_.dt;
     for (auto& v : vehicles_) v->step(t, loop_.dt);
+    if (collisions_ && vehicles_.size() > 1) {
+      for (const auto& [a, b] : resolve_collisions(simulators_, spheres_)) {
+        vehicles_[a]->count_collision();
+        vehicles_[b]->count_collision();
+        if (collision_log_.ready()) {
+          ROS_WARN("collision: %s and %s at t = %.3f s", vehicles_[a]->config().name.c_str(),
+                   vehicles_[b]->config().name.c_str(), t + loop_.dt);
+        }
+      }
+    }
     ++k;
     const ros::Time stamp = stamp_at(k);
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Several vehicles in one simulator process (~vehicles): each has the topics
 and frame of a lone simulator in its namespace, its own airframe and start,
-one TF message carries them all, and a command to one moves only that one."""
+one TF message carries them all, a command to one moves only that one, and
+with ~collisions two that overlap are pushed apart and the contact counted."""
 import math
 import unittest
 
@@ -18,7 +19,7 @@ class SimSwarm(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_sim_swarm")
-        cls.rec = {ns: Recorder(ns) for ns in ("uav1", "uav2", "uav3")}
+        cls.rec = {ns: Recorder(ns) for ns in ("uav1", "uav2", "uav3", "uav4", "uav5")}
         cls.tf = []
         rospy.Subscriber("/tf", TFMessage, cls.tf.append, queue_size=1000)
         for r in cls.rec.values():
@@ -46,7 +47,7 @@ class SimSwarm(unittest.TestCase):
     def test_2_one_tf_message_carries_every_vehicle(self):
         wait_until(lambda: len(self.tf) > 5, 30.0, "/tf")
         frames = sorted(t.child_frame_id for t in self.tf[-1].transforms)
-        self.assertEqual(frames, ["uav1/base_link", "uav2/base_link", "uav3/base_link"])
+        self.assertEqual(frames, ["uav%d/base_link" % i for i in range(1, 6)])
 
     def test_3_a_command_moves_only_its_vehicle(self):
         # Twice seed001's hover thrust on uav2 (hover 620.6 rad/s).
@@ -61,6 +62,18 @@ class SimSwarm(unittest.TestCase):
         self.assertEqual(max(self.rec["uav1"].rotors[-1].angular_velocities), 0.0)
         self.assertGreater(self.rec["uav2"].status[-1].commands_received, 50)
         self.assertEqual(self.rec["uav1"].status[-1].commands_received, 0)
+
+    def test_4_overlapping_vehicles_are_pushed_apart_and_counted(self):
+        # uav4 and uav5 start 0.2 m apart with spheres of 0.25 m: each is pushed
+        # 0.15 m away (equal masses) to touching, 0.5 m apart, and stays there.
+        wait_until(lambda: self.rec["uav4"].status and self.rec["uav5"].status, 30.0, "their status")
+        a, b = self.rec["uav4"].odom[-1].pose.pose.position, self.rec["uav5"].odom[-1].pose.pose.position
+        self.assertAlmostEqual(b.y - a.y, 0.5, delta=1e-9)
+        self.assertAlmostEqual(a.y, -0.15, delta=1e-9)
+        self.assertAlmostEqual(a.x, 10.0, delta=1e-9)
+        self.assertGreaterEqual(self.rec["uav4"].status[-1].collisions, 1)
+        self.assertGreaterEqual(self.rec["uav5"].status[-1].collisions, 1)
+        self.assertEqual(self.rec["uav1"].status[-1].collisions, 0)
 
 
 if __name__ == "__main__":

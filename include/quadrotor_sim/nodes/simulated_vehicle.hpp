@@ -71,6 +71,9 @@ class SimulatedVehicle {
   bool ever_commanded() const { return !last_command_stamp_.isZero(); }
   const VehicleConfig& config() const { return config_; }
   const Simulator& simulator() const { return sim_; }
+  /// For what acts between vehicles (collisions).
+  Simulator& simulator() { return sim_; }
+  void count_collision() { ++status_.collisions; }
 
  private:
   void on_command(const RotorSpeeds::ConstPtr& msg);

@@ -13,6 +13,7 @@
 #include <memory>
 #include <vector>
 
+#include "quadrotor_sim/core/collisions.hpp"
 #include "quadrotor_sim/nodes/simulated_vehicle.hpp"
 
 namespace quadrotor_sim {
@@ -37,6 +38,9 @@ struct LoopConfig {
   double clock_rate = 1000.0;
   double real_time_factor = 1.0;
   bool lockstep = false;
+  /// s of wall time a lockstep wait polls for the command before it sleeps:
+  /// an answer within it is taken without a thread wake-up.
+  double lockstep_poll = 0.002;
   double command_timeout = 0.5;  ///< also the wall-clock wait of a lockstep period
   TimeSource time_source = TimeSource::kWallClock;
 };
@@ -70,6 +74,10 @@ class SimulatorNode {
   tf2_ros::TransformBroadcaster tf_;
   std::vector<geometry_msgs::TransformStamped> transforms_;
   std::vector<std::unique_ptr<SimulatedVehicle>> vehicles_;
+  bool collisions_ = false;
+  SphereCollisions spheres_;
+  std::vector<Simulator*> simulators_;  ///< the vehicles' simulators, for collisions
+  WallThrottle collision_log_;
   ros::Publisher clock_pub_;
   ros::ServiceServer pause_srv_, unpause_srv_;
   bool paused_ = false;
