@@ -66,25 +66,20 @@ def plot(path, out_dir, prefix, title, ns=""):
     axes[-1].set_xlabel("t [s]")
     written.append(save(fig, out_dir, prefix, "attitude"))
 
-    fig, axes = figure(title + ": body rates (FLU)", 1)
-    for k in ("p", "q", "r"):
-        axes[0].plot(t, c[k], label=k)
-    axes[0].set_ylabel("rate [rad/s]")
-    axes[0].set_xlabel("t [s]")
-    axes[0].grid(True)
-    axes[0].legend(loc="best")
-    written.append(save(fig, out_dir, prefix, "rates"))
-
-    rotors = [h for h in header if h.startswith("rotor")]
-    if rotors:
-        fig, axes = figure(title + ": rotor speeds", 1)
-        for k in rotors:
+    def one_panel(what, keys, ylabel, name):
+        fig, axes = figure(title + ": " + what, 1)
+        for k in keys:
             axes[0].plot(t, c[k], label=k)
-        axes[0].set_ylabel("speed [rad/s]")
+        axes[0].set_ylabel(ylabel)
         axes[0].set_xlabel("t [s]")
         axes[0].grid(True)
         axes[0].legend(loc="best")
-        written.append(save(fig, out_dir, prefix, "rotors"))
+        written.append(save(fig, out_dir, prefix, name))
+
+    one_panel("body rates (FLU)", ("p", "q", "r"), "rate [rad/s]", "rates")
+    rotors = [h for h in header if h.startswith("rotor")]
+    if rotors:
+        one_panel("rotor speeds", rotors, "speed [rad/s]", "rotors")
     return written
 
 
