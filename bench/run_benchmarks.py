@@ -97,6 +97,20 @@ def closed_loop(launch, seconds):
         stop(p)
 
 
+def round_trip_us():
+    pong = start(["rosrun", "quadrotor_sim", "transport_pingpong", "pong"])
+    try:
+        return value(output_of(["rosrun", "quadrotor_sim", "transport_pingpong", "ping", "5000"]),
+                     "round_trip_us_p50")
+    finally:
+        stop(pong)
+
+
+def median(values):
+    v = sorted(values)
+    return v[len(v) // 2]
+
+
 def wait_for_topic(topic, timeout=60.0):
     deadline = time.monotonic() + timeout
     while topic not in subprocess.run(["rostopic", "list"], capture_output=True, text=True).stdout.split():
@@ -214,24 +228,22 @@ def main():
                              "2000000" if args.quick else "5000000"])
             figure("core_rk4_steps_per_second", value(out, "rk4_steps_per_second"))
 
-        limit = None
         if "transport" in only or "closed_loop" in only:
-            pong = start(["rosrun", "quadrotor_sim", "transport_pingpong", "pong"])
-            try:
-                rtt = value(output_of(["rosrun", "quadrotor_sim", "transport_pingpong", "ping", "5000"]),
-                            "round_trip_us_p50")
-            finally:
-                stop(pong)
-            figure("transport_round_trip_us", rtt)
-            limit = 4000.0 / rtt
+            # The machine's speed drifts: measure the limit and the loop in
+            # pairs, one right after the other, and report the medians.
+            pairs = []
+            for _ in range(1 if args.quick or "closed_loop" not in only else 3):
+                limit = 4000.0 / round_trip_us()
+                nodes = closed_loop("sim.launch", 20 if args.quick else 60) if "closed_loop" in only else 0.0
+                pairs.append((limit, nodes))
+                print("# limit %.1f, nodes %.1f" % (limit, nodes), file=sys.stderr)
+            limit = median([p[0] for p in pairs])
+            figure("transport_round_trip_us", 4000.0 / limit)
             figure("closed_loop_transport_limit", limit, "%.1f")
-
-        if "closed_loop" in only:
-            seconds = 20 if args.quick else 60
-            nodes = closed_loop("sim.launch", seconds)
-            figure("closed_loop_rtf_nodes", nodes, "%.1f")
-            figure("closed_loop_rtf_nodes_share_of_limit", nodes / limit, "%.2f")
-            figure("closed_loop_rtf_nodelets", closed_loop("sim_nodelets.launch", seconds), "%.1f")
+            if "closed_loop" in only:
+                figure("closed_loop_rtf_nodes", median([p[1] for p in pairs]), "%.1f")
+                figure("closed_loop_rtf_nodes_share_of_limit", median([p[1] / p[0] for p in pairs]), "%.2f")
+                figure("closed_loop_rtf_nodelets", closed_loop("sim_nodelets.launch", 20 if args.quick else 60), "%.1f")
 
         if "latency" in only:
             p50, p99 = latency(2000 if args.quick else 5000)
