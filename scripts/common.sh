@@ -22,7 +22,7 @@ QS_DEBIAN_PACKAGES=(
   libnodeletlib-dev libnodeletlib-tools pluginlib-dev libtf2-msgs-dev
   libeigen3-dev libyaml-cpp-dev libgtest-dev
   python3-rostest python3-rospy python3-tf2-ros python3-matplotlib python3-numpy
-  ros-core
+  ros-core python3-setuptools
 )
 
 qs_log() { printf '[quadrotor_sim] %s\n' "$*"; }
