@@ -112,7 +112,12 @@ ControllerNode::ControllerNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
 
   command_pub_ = nh.advertise<RotorSpeeds>("command/rotor_speeds", 10);
   reference_pub_ = nh.advertise<geometry_msgs::PoseStamped>("reference", 10);
-  odom_sub_ = nh.subscribe("odom", 10, &ControllerNode::on_odometry, this, ros::TransportHints().tcpNoDelay());
+  ros::SubscribeOptions odom_options;
+  odom_options.init<nav_msgs::Odometry>("odom", 10,
+                                        [this](const nav_msgs::Odometry::ConstPtr& m) { on_odometry(m); });
+  odom_options.transport_hints = ros::TransportHints().tcpNoDelay();
+  if (lockstep_) odom_options.callback_queue = &immediate_;
+  odom_sub_ = nh.subscribe(odom_options);
   pose_sub_ = nh.subscribe("command/pose", 10, &ControllerNode::on_pose, this);
   velocity_sub_ = nh.subscribe("command/velocity", 10, &ControllerNode::on_velocity, this);
   goal_sub_ = nh.subscribe("goal", 10, &ControllerNode::on_goal, this);

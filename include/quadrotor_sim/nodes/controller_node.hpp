@@ -10,6 +10,8 @@
 #include <std_srvs/Trigger.h>
 
 #include <memory>
+#include <ros/callback_queue_interface.h>
+
 #include <boost/thread/recursive_mutex.hpp>
 #include <string>
 
@@ -22,6 +24,18 @@ namespace quadrotor_sim {
 /// The gains of a dynamic_reconfigure config, and back (xy and rp pairs).
 ControllerParams params_from_config(const ControllerConfig& c, const ControllerParams& base);
 ControllerConfig config_from_params(const ControllerParams& p);
+
+/// A callback queue that runs each callback at once, in the thread that
+/// delivers the message. In lockstep the controller answers odometry this
+/// way, without waking a spinner thread: one thread switch less per period.
+/// Every handler of ControllerNode takes its mutex, so this is safe.
+class ImmediateCallbackQueue : public ros::CallbackQueueInterface {
+ public:
+  void addCallback(const ros::CallbackInterfacePtr& callback, uint64_t = 0) override {
+    callback->call();
+  }
+  void removeByID(uint64_t) override {}
+};
 
 class ControllerNode {
  public:
@@ -75,6 +89,7 @@ class ControllerNode {
   bool lockstep_ = false;
 
   boost::recursive_mutex mutex_;  // shared with the dynamic_reconfigure server
+  ImmediateCallbackQueue immediate_;
   ros::Subscriber odom_sub_, pose_sub_, goal_sub_, velocity_sub_;
   ros::Publisher command_pub_, reference_pub_;
   ros::ServiceServer takeoff_srv_, land_srv_;
