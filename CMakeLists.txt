@@ -39,6 +39,7 @@ add_message_files(FILES
 add_service_files(FILES
   ApplyWrench.srv
   SetPose.srv
+  SetRotorEfficiency.srv
 )
 generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 generate_dynamic_reconfigure_options(cfg/Controller.cfg)

@@ -31,12 +31,19 @@ Model::Model(Airframe airframe, ModelOptions options)
   assert(J_inv_.allFinite() && "inertia must be invertible");
   spin_.resize(airframe_.rotor_count());
   for (int i = 0; i < airframe_.rotor_count(); ++i) spin_(i) = spin_sign(airframe_.rotors[i].spin);
+  efficiency_ = RotorVector::Ones(airframe_.rotor_count());
   diagonal_inertia_ = J_.isDiagonal(0.0);
   has_drag_ = !airframe_.drag_linear.isZero(0.0) || !airframe_.drag_quadratic.isZero(0.0);
 }
 
 Wrench Model::rotor_wrench(const RotorVector& Omega) const {
-  return allocation_.wrench(Omega.array().square().matrix());
+  return allocation_.wrench(Omega.array().square().cwiseProduct(efficiency_.array()).matrix());
+}
+
+void Model::set_rotor_efficiency(int rotor, double efficiency) {
+  assert(rotor >= 0 && rotor < airframe_.rotor_count() && "rotor index");
+  assert(efficiency >= 0.0 && efficiency <= 1.0 && "efficiency in [0, 1]");
+  efficiency_(rotor) = efficiency;
 }
 
 RotorVector Model::clamp_speeds(const RotorVector& Omega) const {
@@ -83,7 +90,7 @@ State Model::derivative(const State& x, const Input& in) const {
   State dx;
 
   // One pass over the rotors:
-  //   [T, tau]^T = A Omega^2                      (allocation.hpp)
+  //   [T, tau]^T = A (eta Omega^2)                (allocation.hpp; eta_i = 1 unless failing)
   //   Omega_r    = sum_i s_i Omega_i              (seed 003 M_G, s_i from each spin)
   //   Omega_dot  = (Omega_cmd - Omega) / tau_m    (motor lag)
   const AllocationMatrix& A = allocation_.matrix();
@@ -93,7 +100,7 @@ State Model::derivative(const State& x, const Input& in) const {
   dx.rotor_speeds.resize(n);
   for (int i = 0; i < n; ++i) {
     const double Omega_i = Omega(i);
-    wrench += A.col(i) * (Omega_i * Omega_i);
+    wrench += A.col(i) * (efficiency_(i) * Omega_i * Omega_i);
     Omega_r += spin_(i) * Omega_i;
     dx.rotor_speeds(i) = (in.rotor_speed_commands(i) - Omega_i) / tau_m;
   }

@@ -26,6 +26,7 @@ SimulatedVehicle::SimulatedVehicle(ros::NodeHandle nh, VehicleConfig config, con
   reset_srv_ = nh.advertiseService("reset", &SimulatedVehicle::on_reset, this);
   set_pose_srv_ = nh.advertiseService("set_pose", &SimulatedVehicle::on_set_pose, this);
   wrench_srv_ = nh.advertiseService("apply_wrench", &SimulatedVehicle::on_apply_wrench, this);
+  efficiency_srv_ = nh.advertiseService("set_rotor_efficiency", &SimulatedVehicle::on_set_rotor_efficiency, this);
 }
 
 State SimulatedVehicle::initial_state() const {
@@ -36,6 +37,8 @@ State SimulatedVehicle::initial_state() const {
 
 void SimulatedVehicle::restart(double t) {
   const State x = initial_state();
+  // The initial state has every rotor healthy.
+  for (int i = 0; i < sim_.model().airframe().rotor_count(); ++i) sim_.set_rotor_efficiency(i, 1.0);
   sim_.reset(x, t);
   input_ = Input();
   last_command_ = config_.start_at_hover ? x.rotor_speeds : RotorVector::Zero(x.rotor_speeds.size());
@@ -159,6 +162,24 @@ bool SimulatedVehicle::on_apply_wrench(ApplyWrench::Request& req, ApplyWrench::R
   wrench_end_t_ = t_ + req.duration;
   res.success = true;
   res.message = "applying the wrench until t = " + std::to_string(wrench_end_t_) + " s";
+  return true;
+}
+
+bool SimulatedVehicle::on_set_rotor_efficiency(SetRotorEfficiency::Request& req,
+                                               SetRotorEfficiency::Response& res) {
+  const int n = sim_.model().airframe().rotor_count();
+  if (req.rotor < 1 || req.rotor > n || !std::isfinite(req.efficiency) || req.efficiency < 0.0 ||
+      req.efficiency > 1.0) {
+    res.success = false;
+    res.message = "rotor must be 1 to " + std::to_string(n) + " and efficiency in [0, 1]";
+    reject_input(efficiency_srv_.getService() + ": " + res.message);
+    return true;
+  }
+  sim_.set_rotor_efficiency(req.rotor - 1, req.efficiency);
+  res.success = true;
+  res.message = "rotor " + std::to_string(req.rotor) + " at " + std::to_string(req.efficiency);
+  ROS_WARN("%s: rotor %d now gives %.0f %% of its thrust", efficiency_srv_.getService().c_str(), req.rotor,
+           100.0 * req.efficiency);
   return true;
 }
 

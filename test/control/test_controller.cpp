@@ -264,3 +264,17 @@ gravity_feedforward: true
   EXPECT_NE(error("gravity_feedforward: true", "gravity_feedforward: maybe").find("'gravity_feedforward'"),
             std::string::npos);
 }
+
+TEST(Controller, AFailingRotorGivesNoNaNAndTheDroneHolds) {
+  // Rotor 1 at 70 %: the controller does not know, its integrators take the
+  // loss up; the output stays finite and within the rotors' range.
+  ClosedLoop loop(airframe("hummingbird_x"), shipped_params());
+  loop.start_hovering(Vector3d(0, 0, 3));
+  loop.sim.set_rotor_efficiency(0, 0.7);
+  const double max = loop.sim.model().airframe().max_speed;
+  loop.fly(hold(Vector3d(0, 0, 3)), 15.0, [&](double, const qs::State&) {
+    ASSERT_LE(loop.ctrl.output().rotor_speeds.maxCoeff(), max);
+  });
+  EXPECT_LT((loop.sim.state().position - Vector3d(0, 0, 3)).norm(), 0.1);
+  EXPECT_GT((loop.sim.state().attitude * Vector3d::UnitZ()).z(), std::cos(10.0 * M_PI / 180.0));
+}

@@ -355,3 +355,29 @@ TEST(Model, ExternalForceAndTorqueAreInTheWorldFrame) {
   u.external_torque = Vector3d(0.0, 0.0, 0.1);  // about world up = body up
   EXPECT_NEAR(model.derivative(x, u).body_rates.z(), 0.1 / a.inertia(2, 2), 1e-12);
 }
+
+TEST(Model, AFailingRotorLosesItsShareAndTipsTheBodyItsWay) {
+  // Rotor 1 of the default airframe (front-right, cw) at half efficiency, the
+  // others at hover: thrust falls by 1/8 of the weight, the right side and the
+  // nose drop (positive roll and pitch in FLU), and its cw rotor's +z reaction
+  // torque is halved, so the body yaws the other way (negative).
+  const qs::Airframe a = shipped("hummingbird_x");
+  qs::Model model(a);
+  const qs::RotorVector hover = qs::Allocation(a).hover_speeds(a);
+  qs::State x;
+  x.rotor_speeds = hover;
+  qs::Input u;
+  u.rotor_speed_commands = hover;
+  EXPECT_LT(model.derivative(x, u).body_rates.norm(), 1e-9);
+  model.set_rotor_efficiency(0, 0.5);
+  EXPECT_NEAR(model.rotor_wrench(hover).thrust, a.mass * a.gravity * 7.0 / 8.0, 1e-9);
+  const Vector3d omega_dot = model.derivative(x, u).body_rates;
+  EXPECT_GT(omega_dot.x(), 0.0);
+  EXPECT_GT(omega_dot.y(), 0.0);
+  EXPECT_LT(omega_dot.z(), 0.0);
+  // A dead rotor gives nothing.
+  model.set_rotor_efficiency(0, 0.0);
+  qs::RotorVector only_first = qs::RotorVector::Zero(4);
+  only_first(0) = 500.0;
+  EXPECT_EQ(model.rotor_wrench(only_first).thrust, 0.0);
+}

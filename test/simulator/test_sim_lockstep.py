@@ -10,7 +10,7 @@ import rostest
 from geometry_msgs.msg import Pose, Twist, Vector3Stamped, Wrench
 
 from quadrotor_sim.msg import RotorSpeeds
-from quadrotor_sim.srv import ApplyWrench, SetPose
+from quadrotor_sim.srv import ApplyWrench, SetPose, SetRotorEfficiency
 from sim_test_util import LockstepController, Recorder, wait_until
 
 MASS = 0.68
@@ -147,6 +147,21 @@ class SimLockstep(unittest.TestCase):
             p = m.pose.pose.position
             self.assertLess(math.sqrt(p.x ** 2 + p.y ** 2 + (p.z - Z0) ** 2), 1e-3)
             self.assertLess(abs(m.twist.twist.angular.x), 1e-9)
+
+    def test_7_a_failing_rotor_tips_the_drone_its_way(self):
+        odom, _ = self.put_at_rest(0.0, 0.0, Z0)
+        fail = rospy.ServiceProxy("set_rotor_efficiency", SetRotorEfficiency)
+        self.assertFalse(fail(5, 0.5).success)  # four rotors
+        self.assertFalse(fail(1, 1.5).success)
+        odom, res = self.ctrl.before_next_answer(lambda o: fail(1, 0.5))
+        self.assertTrue(res.success, res.message)
+        t0 = odom.header.stamp.to_sec()
+        self.rec.until(self.rec.odom, t0 + 0.2)
+        w = self.rec.between(self.rec.odom, t0 + 0.2, t0 + 0.2)[0].twist.twist.angular
+        # Rotor 1 is front-right: the right side and the nose drop.
+        self.assertGreater(w.x, 0.0)
+        self.assertGreater(w.y, 0.0)
+        self.assertLess(self.rec.odom[-1].pose.pose.position.z, Z0)
 
 
 if __name__ == "__main__":

@@ -66,6 +66,11 @@ class Model {
   /// Commands limited to [min_speed, max_speed].
   RotorVector clamp_speeds(const RotorVector& Omega) const;
 
+  /// A damaged or failing rotor: its thrust and drag torque scaled by
+  /// `efficiency` in [0, 1] (1: healthy, 0: no thrust). Rotor index from 0.
+  void set_rotor_efficiency(int rotor, double efficiency);
+  const RotorVector& rotor_efficiency() const { return efficiency_; }
+
   const Airframe& airframe() const { return airframe_; }
   const Allocation& allocation() const { return allocation_; }
   const ModelOptions& options() const { return options_; }
@@ -81,6 +86,7 @@ class Model {
   Eigen::Matrix3d J_;
   Eigen::Matrix3d J_inv_;
   RotorVector spin_;  ///< s_i: +1 ccw, -1 cw
+  RotorVector efficiency_;  ///< eta_i in [0, 1], scales rotor i's thrust and torque
   bool diagonal_inertia_ = false;  ///< J diagonal: omega_dot without a matrix product
   bool has_drag_ = false;          ///< any drag coefficient: the air speed matters
 };
@@ -119,6 +125,8 @@ class Simulator {
   /// Why the last step failed, with the last good state.
   const std::string& last_error() const { return last_error_; }
   const Model& model() const { return model_; }
+  /// Injects a rotor failure (see Model::set_rotor_efficiency).
+  void set_rotor_efficiency(int rotor, double efficiency) { model_.set_rotor_efficiency(rotor, efficiency); }
 
   /// A state at rest at `position` with yaw `psi` and rotors at zero.
   State rest_state(const Eigen::Vector3d& position, double psi = 0.0) const;

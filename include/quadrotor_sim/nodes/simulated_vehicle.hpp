@@ -14,6 +14,7 @@
 #include "quadrotor_sim/ApplyWrench.h"
 #include "quadrotor_sim/RotorSpeeds.h"
 #include "quadrotor_sim/SetPose.h"
+#include "quadrotor_sim/SetRotorEfficiency.h"
 #include "quadrotor_sim/SimulatorStatus.h"
 #include "quadrotor_sim/core/airframe.hpp"
 #include "quadrotor_sim/core/imu.hpp"
@@ -81,6 +82,7 @@ class SimulatedVehicle {
   bool on_reset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   bool on_set_pose(SetPose::Request& req, SetPose::Response& res);
   bool on_apply_wrench(ApplyWrench::Request& req, ApplyWrench::Response& res);
+  bool on_set_rotor_efficiency(SetRotorEfficiency::Request& req, SetRotorEfficiency::Response& res);
   void reject_input(const std::string& why);
   State initial_state() const;
   /// Back to the initial state and command.
@@ -104,7 +106,7 @@ class SimulatedVehicle {
 
   ros::Subscriber command_sub_, wind_sub_;
   ros::Publisher odom_pub_, imu_pub_, rotor_pub_, status_pub_;
-  ros::ServiceServer reset_srv_, set_pose_srv_, wrench_srv_;
+  ros::ServiceServer reset_srv_, set_pose_srv_, wrench_srv_, efficiency_srv_;
 };
 
 }  // namespace quadrotor_sim
