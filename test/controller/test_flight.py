@@ -11,6 +11,7 @@ import unittest
 import rospy
 import rostest
 from geometry_msgs.msg import PoseStamped, TwistStamped, Wrench
+from rosgraph_msgs.msg import Log
 from std_srvs.srv import Empty, Trigger
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "simulator"))
@@ -42,6 +43,9 @@ class Flight(unittest.TestCase):
         rospy.Subscriber("command/rotor_speeds", RotorSpeeds, cls._on_command, queue_size=10000)
         cls.pose_pub = rospy.Publisher("command/pose", PoseStamped, queue_size=10, latch=True)
         cls.velocity_pub = rospy.Publisher("command/velocity", TwistStamped, queue_size=10)
+        cls.warnings = []
+        rospy.Subscriber("/rosout", Log, lambda m: cls.warnings.append(m.msg) if m.level >= Log.WARN else None,
+                         queue_size=1000)
         cls.rec.wait_connected()
         wait_until(lambda: cls.pose_pub.get_num_connections() > 0, 30.0, "the controller")
         rospy.wait_for_service("unpause", 30.0)
@@ -143,6 +147,31 @@ class Flight(unittest.TestCase):
         self.rec.until(self.rec.odom, t0 + 3.0)
         self.assertGreater(len(self.commands), n)
         self.assertLess(distance(self.rec.odom[-1], (0.0, 0.0, 2.0)), 0.05)
+
+    def test_75_bad_setpoints_are_rejected_and_the_last_good_one_stays(self):
+        def pose(x, y, z, qw, qx, qy, qz, frame="world"):
+            msg = PoseStamped()
+            msg.header.frame_id = frame
+            msg.pose.position.x, msg.pose.position.y, msg.pose.position.z = x, y, z
+            o = msg.pose.orientation
+            o.w, o.x, o.y, o.z = qw, qx, qy, qz
+            return msg
+        nan = float("nan")
+        bad = [pose(nan, 0, 2, 1, 0, 0, 0), pose(1, 1, 1, 0, 0, 0, 0), pose(1, 1, 1, 0.5, 0.5, 0, 0),
+               pose(1, 1, 1, nan, 0, 0, 1), pose(1, 1, 1, 1, 0, 0, 0, frame="base_link")]
+        before = len(self.warnings)
+        t0 = self.now()
+        for msg in bad:
+            self.pose_pub.publish(msg)
+            time.sleep(0.3)  # one rejection warning every 2 s at most: look for one
+        v = TwistStamped()
+        v.header.frame_id = "world"
+        v.twist.linear.x = nan
+        self.velocity_pub.publish(v)
+        self.rec.until(self.rec.odom, t0 + 3.0)
+        for m in self.rec.between(self.rec.odom, t0, t0 + 3.0):
+            self.assertLess(distance(m, (0.0, 0.0, 2.0)), 0.05)
+        wait_until(lambda: any("rejected" in w for w in self.warnings[before:]), 10.0, "a rejection warning")
 
     def test_8_lands_to_rest_with_the_rotors_stopped(self):
         res = rospy.ServiceProxy("land", Trigger)()
