@@ -119,6 +119,7 @@ ControllerNode::ControllerNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
   if (lockstep_) odom_options.callback_queue = &immediate_;
   odom_sub_ = nh.subscribe(odom_options);
   pose_sub_ = nh.subscribe("command/pose", 10, &ControllerNode::on_pose, this);
+  reset_sub_ = nh.subscribe("reset_events", 10, &ControllerNode::on_simulator_reset, this);
   velocity_sub_ = nh.subscribe("command/velocity", 10, &ControllerNode::on_velocity, this);
   goal_sub_ = nh.subscribe("goal", 10, &ControllerNode::on_goal, this);
   takeoff_srv_ = nh.advertiseService("takeoff", &ControllerNode::on_takeoff, this);
@@ -186,6 +187,20 @@ void ControllerNode::on_odometry(const nav_msgs::Odometry::ConstPtr& msg) {
     }
   }
   if (lockstep_) control(msg->header.stamp);
+}
+
+void ControllerNode::on_simulator_reset(const std_msgs::Header::ConstPtr&) {
+  // The simulator went back to its initial state: so does the controller,
+  // with nothing carried over (integrators, setpoint, take-off).
+  boost::recursive_mutex::scoped_lock lock(mutex_);
+  controller_->reset();
+  setpoint_ = Setpoint();
+  mode_ = Mode::kWaitingForOdometry;
+  mode_before_loss_ = Mode::kIdle;
+  ever_took_off_ = false;
+  have_odometry_ = false;
+  last_control_stamp_ = ros::Time();
+  ROS_INFO("the simulator was reset: controller back to its start, waiting for odometry");
 }
 
 void ControllerNode::take_off() {

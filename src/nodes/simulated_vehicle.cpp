@@ -3,6 +3,7 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <sensor_msgs/Imu.h>
+#include <std_msgs/Header.h>
 
 #include <cmath>
 
@@ -20,6 +21,8 @@ SimulatedVehicle::SimulatedVehicle(ros::NodeHandle nh, VehicleConfig config, con
   imu_pub_ = nh.advertise<sensor_msgs::Imu>("imu", 10);
   rotor_pub_ = nh.advertise<RotorSpeeds>("rotor_speeds", 10);
   status_pub_ = nh.advertise<SimulatorStatus>("status", 10);
+  // Tells controllers that the vehicle went back to its initial state.
+  reset_pub_ = nh.advertise<std_msgs::Header>("reset_events", 10);
   command_sub_ = nh.subscribe("command/rotor_speeds", 10, &SimulatedVehicle::on_command, this,
                               ros::TransportHints().tcpNoDelay());
   wind_sub_ = nh.subscribe("wind", 10, &SimulatedVehicle::on_wind, this);
@@ -118,6 +121,10 @@ void SimulatedVehicle::on_wind(const geometry_msgs::Vector3Stamped::ConstPtr& ms
 
 bool SimulatedVehicle::on_reset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
   restart(sim_.time());
+  std_msgs::Header event;
+  event.stamp = ros::Time::now();
+  event.frame_id = config_.body_frame;
+  reset_pub_.publish(event);
   ROS_INFO("%s: reset to the initial state", reset_srv_.getService().c_str());
   return true;
 }

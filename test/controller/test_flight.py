@@ -186,6 +186,26 @@ class Flight(unittest.TestCase):
         self.assertTrue(self.rec.status[-1].on_ground)
         self.assertLess(distance(last[-1], (0.0, 0.0, 0.0)), 0.1)
 
+    def test_9_reset_mid_flight_returns_both_to_their_start(self):
+        res = rospy.ServiceProxy("takeoff", Trigger)()
+        self.assertTrue(res.success, res.message)
+        t0 = self.fly_to(2.0, 1.0, 3.0, 1.0)
+        self.rec.until(self.rec.odom, t0 + 6.0)
+        rospy.ServiceProxy("reset", Empty)()
+        t1 = self.now()
+        # The simulator: back at the start, at rest. The controller: back to
+        # its start too, so it takes off again (auto take-off) to 1 m above
+        # the start, without overshoot from integrals carried over.
+        self.rec.until(self.rec.odom, t1 + 6.0)
+        window = self.rec.between(self.rec.odom, t1, t1 + 6.0)
+        back = [i for i, m in enumerate(window) if distance(m, (0.0, 0.0, 0.0)) < 0.01]
+        self.assertTrue(back, "never back at the start")
+        after = window[back[0]:]  # from the reset on (messages sent before it may still arrive)
+        self.assertLess(window[back[0]].header.stamp.to_sec() - t1, 0.2)
+        self.assertLess(max(m.pose.pose.position.z for m in after), 1.1)
+        self.assertLess(max(abs(m.pose.pose.position.x) + abs(m.pose.pose.position.y) for m in after), 0.02)
+        self.assertLess(distance(after[-1], (0.0, 0.0, 1.0)), 0.02)
+
 
 if __name__ == "__main__":
     rostest.rosrun("quadrotor_sim", "flight", Flight)

@@ -7,6 +7,7 @@
 #include <geometry_msgs/TwistStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
+#include <std_msgs/Header.h>
 #include <std_srvs/Trigger.h>
 
 #include <memory>
@@ -47,6 +48,7 @@ class ControllerNode {
 
  private:
   void on_odometry(const nav_msgs::Odometry::ConstPtr& msg);
+  void on_simulator_reset(const std_msgs::Header::ConstPtr& msg);
   void on_pose(const geometry_msgs::PoseStamped::ConstPtr& msg);
   void on_goal(const geometry_msgs::PoseStamped::ConstPtr& msg);
   void on_velocity(const geometry_msgs::TwistStamped::ConstPtr& msg);
@@ -90,7 +92,7 @@ class ControllerNode {
 
   boost::recursive_mutex mutex_;  // shared with the dynamic_reconfigure server
   ImmediateCallbackQueue immediate_;
-  ros::Subscriber odom_sub_, pose_sub_, goal_sub_, velocity_sub_;
+  ros::Subscriber odom_sub_, pose_sub_, goal_sub_, velocity_sub_, reset_sub_;
   ros::Publisher command_pub_, reference_pub_;
   ros::ServiceServer takeoff_srv_, land_srv_;
   ros::Timer timer_;
