@@ -23,8 +23,8 @@ SimulatedVehicle::SimulatedVehicle(ros::NodeHandle nh, VehicleConfig config, con
   status_pub_ = nh.advertise<SimulatorStatus>("status", 10);
   // Tells controllers that the vehicle went back to its initial state.
   reset_pub_ = nh.advertise<std_msgs::Header>("reset_events", 10);
-  command_sub_ = nh.subscribe("command/rotor_speeds", 10, &SimulatedVehicle::on_command, this,
-                              ros::TransportHints().tcpNoDelay());
+  command_sub_ = nh.subscribe("command/rotor_speeds", config_.command_queue_size, &SimulatedVehicle::on_command,
+                              this, ros::TransportHints().tcpNoDelay());
   wind_sub_ = nh.subscribe("wind", 10, &SimulatedVehicle::on_wind, this);
   reset_srv_ = nh.advertiseService("reset", &SimulatedVehicle::on_reset, this);
   set_pose_srv_ = nh.advertiseService("set_pose", &SimulatedVehicle::on_set_pose, this);

@@ -85,6 +85,8 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
   VehicleConfig common;
   pnh.param("world_frame", common.world_frame, std::string("world"));
   common.command_timeout = loop_.command_timeout;
+  pnh.param("command_queue_size", common.command_queue_size, 10);
+  if (common.command_queue_size < 1) throw std::runtime_error("parameter ~command_queue_size must be >= 1");
   pnh.param("start_at_hover", common.start_at_hover, false);
   pnh.param("imu/accel_noise", common.imu_noise.accel_noise, 0.0);
   pnh.param("imu/gyro_noise", common.imu_noise.gyro_noise, 0.0);

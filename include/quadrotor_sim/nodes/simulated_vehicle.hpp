@@ -46,6 +46,7 @@ struct VehicleConfig {
   Eigen::Vector3d initial_position = Eigen::Vector3d::Zero();
   double initial_yaw = 0.0;
   double command_timeout = 0.5;  ///< s of sim time without a command before the rotors stop
+  int command_queue_size = 10;   ///< commands waiting to be read before the oldest is dropped
   /// Start in the air with the rotors at the hover speeds (and that command
   /// held until the timeout), instead of at rest with the rotors stopped.
   bool start_at_hover = false;
