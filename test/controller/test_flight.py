@@ -161,13 +161,17 @@ class Flight(unittest.TestCase):
                pose(1, 1, 1, nan, 0, 0, 1), pose(1, 1, 1, 1, 0, 0, 0, frame="base_link")]
         before = len(self.warnings)
         t0 = self.now()
-        for msg in bad:
-            self.pose_pub.publish(msg)
-            time.sleep(0.3)  # one rejection warning every 2 s at most: look for one
+        # 5,000 of them, as fast as they go, and as many bad velocities.
+        flood = rospy.Publisher("command/pose", PoseStamped, queue_size=6000)
+        vflood = rospy.Publisher("command/velocity", TwistStamped, queue_size=6000)
+        wait_until(lambda: flood.get_num_connections() > 0 and vflood.get_num_connections() > 0, 10.0,
+                   "the controller")
         v = TwistStamped()
         v.header.frame_id = "world"
-        v.twist.linear.x = nan
-        self.velocity_pub.publish(v)
+        for k in range(5000):
+            flood.publish(bad[k % len(bad)])
+            v.twist.linear.x, v.twist.angular.z = (nan, 0.0) if k % 2 else (0.3, float("inf"))
+            vflood.publish(v)
         self.rec.until(self.rec.odom, t0 + 3.0)
         for m in self.rec.between(self.rec.odom, t0, t0 + 3.0):
             self.assertLess(distance(m, (0.0, 0.0, 2.0)), 0.05)

@@ -1,0 +1,137 @@
+#!/usr/bin/env python3
+"""A long flight, not part of the tests: the simulator and the controller in
+lockstep, unpaced, flying random waypoints for --hours of sim time. At the end
+it prints a report: NaN seen, worst quaternion norm error, odometry period,
+resident memory of both nodes at the start and the end.
+
+    long_run.py [--hours 1.0] [--seed 1] [--real-time-factor 0]
+
+Needs the workspace sourced (scripts/build.sh, devel/setup.bash). Starts its
+own roscore on a free port and stops what it started.
+"""
+import argparse
+import math
+import os
+import random
+import signal
+import socket
+import subprocess
+import sys
+import threading
+import time
+
+import rospy
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Odometry
+
+
+def rss_kib(pattern):
+    pids = subprocess.run(["pgrep", "-f", pattern], capture_output=True, text=True).stdout.split()
+    total = 0
+    for pid in pids:
+        try:
+            with open("/proc/%s/status" % pid) as f:
+                total += next(int(l.split()[1]) for l in f if l.startswith("VmRSS:"))
+        except (OSError, StopIteration):
+            pass
+    return total
+
+
+class Monitor(object):
+    def __init__(self):
+        self.lock = threading.Lock()
+        self.count = 0
+        self.nan = 0
+        self.worst_norm = 0.0
+        self.periods = {}
+        self.last = None
+        self.t = 0.0
+        rospy.Subscriber("odom", Odometry, self.on_odom, queue_size=100000, tcp_nodelay=True)
+
+    def on_odom(self, m):
+        p, q, v, w = m.pose.pose.position, m.pose.pose.orientation, m.twist.twist.linear, m.twist.twist.angular
+        values = (p.x, p.y, p.z, q.w, q.x, q.y, q.z, v.x, v.y, v.z, w.x, w.y, w.z)
+        t = m.header.stamp.to_sec()
+        with self.lock:
+            self.count += 1
+            if not all(math.isfinite(x) for x in values):
+                self.nan += 1
+            self.worst_norm = max(self.worst_norm, abs(math.sqrt(q.w ** 2 + q.x ** 2 + q.y ** 2 + q.z ** 2) - 1.0))
+            if self.last is not None and t > self.last:
+                period = round(t - self.last, 6)
+                self.periods[period] = self.periods.get(period, 0) + 1
+            self.last = max(t, self.last or t)
+            self.t = t
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--hours", type=float, default=1.0)
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--real-time-factor", type=float, default=0.0)
+    args = parser.parse_args()
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    os.environ["ROS_MASTER_URI"] = "http://localhost:%d" % port
+    procs = [subprocess.Popen(["roscore", "-p", str(port)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                              preexec_fn=os.setsid)]
+    try:
+        while subprocess.run(["rosparam", "list"], capture_output=True).returncode != 0:
+            time.sleep(0.2)
+        procs.append(subprocess.Popen(
+            ["roslaunch", "quadrotor_sim", "sim.launch", "lockstep:=true", "rviz:=false", "visualizer:=false",
+             "real_time_factor:=%g" % args.real_time_factor, "output:=log"],
+            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, preexec_fn=os.setsid))
+        rospy.init_node("long_run", disable_signals=True)
+        monitor = Monitor()
+        pose = rospy.Publisher("command/pose", PoseStamped, queue_size=10, latch=True)
+        while monitor.count == 0:
+            time.sleep(0.1)
+        time.sleep(5.0)
+        rss0 = {n: rss_kib(n + "_node") for n in ("simulator", "controller")}
+        rng = random.Random(args.seed)
+        end = args.hours * 3600.0
+        next_waypoint = 10.0
+        wall0, sim0 = time.monotonic(), monitor.t
+        while monitor.t < end:
+            if monitor.t >= next_waypoint:
+                msg = PoseStamped()
+                msg.header.frame_id = "world"
+                msg.pose.position.x, msg.pose.position.y = rng.uniform(-5, 5), rng.uniform(-5, 5)
+                msg.pose.position.z = rng.uniform(0.5, 4.0)
+                yaw = rng.uniform(-math.pi, math.pi)
+                msg.pose.orientation.z, msg.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
+                pose.publish(msg)
+                next_waypoint += 10.0
+            time.sleep(0.01)
+        wall = time.monotonic() - wall0
+        rss1 = {n: rss_kib(n + "_node") for n in ("simulator", "controller")}
+        with monitor.lock:
+            common = max(monitor.periods, key=monitor.periods.get)
+            share = monitor.periods[common] / float(sum(monitor.periods.values()))
+            print("long run: %.2f h of sim time, the last %.0f s of it in %.0f s of wall time (%.0f x real time), seed %d"
+                  % (monitor.t / 3600.0, monitor.t - sim0, wall, (monitor.t - sim0) / wall, args.seed))
+            print("odometry messages %d, non-finite %d, worst |q| - 1 %.1e" % (monitor.count, monitor.nan,
+                                                                              monitor.worst_norm))
+            print("odometry period %.3f s in %.2f %% of the gaps received" % (common, 100.0 * share))
+            for n in ("simulator", "controller"):
+                print("%s resident memory: %d KiB -> %d KiB (%+.1f %%)" % (
+                    n, rss0[n], rss1[n], 100.0 * (rss1[n] - rss0[n]) / max(1, rss0[n])))
+            ok = monitor.nan == 0 and monitor.worst_norm < 1e-9 and all(
+                rss1[n] <= 1.05 * rss0[n] for n in rss0)
+            print("long run: %s" % ("OK" if ok else "FAILED"))
+        return 0 if ok else 1
+    finally:
+        for p in reversed(procs):
+            if p.poll() is None:
+                os.killpg(p.pid, signal.SIGINT)
+                try:
+                    p.wait(15)
+                except subprocess.TimeoutExpired:
+                    os.killpg(p.pid, signal.SIGKILL)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
