@@ -20,7 +20,6 @@ Starts its own roscore on a free port and stops everything it started.
 """
 import argparse
 import os
-import signal
 import socket
 import subprocess
 import sys
@@ -28,6 +27,7 @@ import time
 
 import rospy
 
+from quadrotor_sim import processes
 from quadrotor_sim.msg import SimulatorStatus
 
 PROCS = []
@@ -40,19 +40,13 @@ def free_port():
 
 
 def start(args, **kw):
-    p = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, preexec_fn=os.setsid, **kw)
+    p = processes.start(args, **kw)
     PROCS.append(p)
     return p
 
 
 def stop(p):
-    if p.poll() is None:
-        os.killpg(p.pid, signal.SIGINT)
-        try:
-            p.wait(15)
-        except subprocess.TimeoutExpired:
-            os.killpg(p.pid, signal.SIGKILL)
-            p.wait()
+    processes.stop(p, 15.0)
     if p in PROCS:
         PROCS.remove(p)
 

@@ -13,7 +13,6 @@ import argparse
 import math
 import os
 import random
-import signal
 import socket
 import subprocess
 import sys
@@ -23,6 +22,8 @@ import time
 import rospy
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry
+
+from quadrotor_sim import processes
 
 
 def rss_kib(pattern):
@@ -75,15 +76,13 @@ def main():
         s.bind(("127.0.0.1", 0))
         port = s.getsockname()[1]
     os.environ["ROS_MASTER_URI"] = "http://localhost:%d" % port
-    procs = [subprocess.Popen(["roscore", "-p", str(port)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                              preexec_fn=os.setsid)]
+    procs = [processes.start(["roscore", "-p", str(port)])]
     try:
         while subprocess.run(["rosparam", "list"], capture_output=True).returncode != 0:
             time.sleep(0.2)
-        procs.append(subprocess.Popen(
+        procs.append(processes.start(
             ["roslaunch", "quadrotor_sim", "sim.launch", "lockstep:=true", "rviz:=false", "visualizer:=false",
-             "real_time_factor:=%g" % args.real_time_factor, "output:=log"],
-            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, preexec_fn=os.setsid))
+             "real_time_factor:=%g" % args.real_time_factor, "output:=log"]))
         rospy.init_node("long_run", disable_signals=True)
         monitor = Monitor()
         pose = rospy.Publisher("command/pose", PoseStamped, queue_size=10, latch=True)
@@ -125,12 +124,7 @@ def main():
         return 0 if ok else 1
     finally:
         for p in reversed(procs):
-            if p.poll() is None:
-                os.killpg(p.pid, signal.SIGINT)
-                try:
-                    p.wait(15)
-                except subprocess.TimeoutExpired:
-                    os.killpg(p.pid, signal.SIGKILL)
+            processes.stop(p, 15.0)
 
 
 if __name__ == "__main__":

@@ -2,8 +2,6 @@
 """Faults (part of issue 7): the controller killed mid-flight, then
 restarted; the simulator killed, then restarted. Starts the nodes itself."""
 import os
-import signal
-import subprocess
 import sys
 import time
 import unittest
@@ -12,26 +10,14 @@ import rospy
 import rostest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "simulator"))
+from quadrotor_sim import processes  # noqa: E402
+from quadrotor_sim.processes import kill, stop  # noqa: E402
 from sim_test_util import G, Recorder, wait_until  # noqa: E402
 
 
 def start(kind, *params):
-    args = ["rosrun", "quadrotor_sim", kind + "_node", "__name:=" + kind] + ["_%s:=%s" % p for p in params]
-    return subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, preexec_fn=os.setsid)
-
-
-def kill(proc):
-    os.killpg(proc.pid, signal.SIGKILL)
-    proc.wait()
-
-
-def stop(proc):
-    if proc.poll() is None:
-        os.killpg(proc.pid, signal.SIGINT)
-        try:
-            proc.wait(10)
-        except subprocess.TimeoutExpired:
-            kill(proc)
+    return processes.start(["rosrun", "quadrotor_sim", kind + "_node", "__name:=" + kind] +
+                           ["_%s:=%s" % p for p in params])
 
 
 class Faults(unittest.TestCase):

@@ -4,7 +4,6 @@ faster than real time, lockstep makes two runs with the same inputs give
 identical odometry, namespaces give each drone its own topics and frame, and
 an airframe that does not load stops the node with the loader's message."""
 import os
-import signal
 import subprocess
 import tempfile
 import time
@@ -13,25 +12,14 @@ import unittest
 import rospy
 import rostest
 
+from quadrotor_sim import processes
+from quadrotor_sim.processes import stop
 from sim_test_util import LockstepController, Recorder, wait_until
 
 
 def start_simulator(ns, *params, **popen):
     args = ["rosrun", "quadrotor_sim", "simulator_node", "__name:=simulator", "__ns:=" + ns]
-    args += ["_%s:=%s" % p for p in params]
-    popen.setdefault("stdout", subprocess.DEVNULL)
-    popen.setdefault("stderr", subprocess.DEVNULL)
-    return subprocess.Popen(args, preexec_fn=os.setsid, **popen)
-
-
-def stop(proc):
-    os.killpg(proc.pid, signal.SIGINT)
-    try:
-        proc.wait(10)
-    except subprocess.TimeoutExpired:
-        os.killpg(proc.pid, signal.SIGKILL)
-        proc.wait()
-    return proc.returncode
+    return processes.start(args + ["_%s:=%s" % p for p in params], **popen)
 
 
 def law(odom):
