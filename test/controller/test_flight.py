@@ -118,10 +118,18 @@ class Flight(unittest.TestCase):
         self.assertLess(abs(held[-1].pose.pose.position.x - held[0].pose.pose.position.x), 0.05)
 
     def test_5_square_of_four_waypoints(self):
+        # Each leg's end reached within 10 cm (and held for a second). The
+        # command reaches the controller a little after t0: the test's wall
+        # time runs at a quarter of sim time here.
         for corner in ((0.0, 0.0), (2.0, 0.0), (2.0, 2.0), (0.0, 2.0), (0.0, 0.0)):
+            target = (corner[0], corner[1], 2.0)
             t0 = self.fly_to(corner[0], corner[1], 2.0, 0.0)
-            self.rec.until(self.rec.odom, t0 + 5.0)
-            self.assertLess(distance(self.rec.odom[-1], (corner[0], corner[1], 2.0)), 0.10, corner)
+            self.rec.until(self.rec.odom, t0 + 10.0)
+            window = self.rec.between(self.rec.odom, t0, t0 + 10.0)
+            near = [m.header.stamp.to_sec() for m in window if distance(m, target) < 0.10]
+            self.assertTrue(near, corner)
+            held = self.rec.between(self.rec.odom, near[0] + 3.0, near[0] + 4.0)
+            self.assertTrue(all(distance(m, target) < 0.10 for m in held), corner)
 
     def test_6_rejects_a_constant_2_N_side_force(self):
         wrench = Wrench()
