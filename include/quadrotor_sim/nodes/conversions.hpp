@@ -13,20 +13,22 @@
 
 namespace quadrotor_sim {
 
-inline geometry_msgs::Vector3 to_vector3_msg(const Eigen::Vector3d& v) {
-  geometry_msgs::Vector3 m;
+/// Any message with x, y, z fields (Vector3, Point) from an Eigen vector.
+template <typename Msg>
+Msg to_xyz_msg(const Eigen::Vector3d& v) {
+  Msg m;
   m.x = v.x();
   m.y = v.y();
   m.z = v.z();
   return m;
 }
 
+inline geometry_msgs::Vector3 to_vector3_msg(const Eigen::Vector3d& v) {
+  return to_xyz_msg<geometry_msgs::Vector3>(v);
+}
+
 inline geometry_msgs::Point to_point_msg(const Eigen::Vector3d& v) {
-  geometry_msgs::Point m;
-  m.x = v.x();
-  m.y = v.y();
-  m.z = v.z();
-  return m;
+  return to_xyz_msg<geometry_msgs::Point>(v);
 }
 
 inline geometry_msgs::Quaternion to_quaternion_msg(const Eigen::Quaterniond& q) {
