@@ -1,12 +1,30 @@
 #!/usr/bin/env python3
 """Counts the test cases in JUnit XML result files (gtest and rostest write
 them; catkin adds MISSING-*.xml for a test binary that died) and prints one
-line `N passed, N failed`. Exits 1 if anything failed or nothing ran."""
+line `N passed, N failed`. Exits 1 if anything failed or nothing ran.
+For each failed case it first prints its name and the start of its message,
+so that a CI log says why without the result files."""
 import argparse
 import glob
 import os
 import sys
 import xml.etree.ElementTree as ET
+
+
+MESSAGE_LINES = 25
+
+
+def why(element):
+    """The first lines of a failure's message and text (gtest puts the
+    expression in both; the traceback of a rostest is in the text)."""
+    lines = []
+    for part in (element.get("message") or "", element.text or ""):
+        for line in part.strip().splitlines():
+            if line.strip() and line not in lines:
+                lines.append(line)
+    if len(lines) > MESSAGE_LINES:
+        lines = lines[:MESSAGE_LINES] + ["... (%d more lines)" % (len(lines) - MESSAGE_LINES)]
+    return lines
 
 
 def count(path):
@@ -15,12 +33,15 @@ def count(path):
     try:
         root = ET.parse(path).getroot()
     except ET.ParseError as e:
-        return 0, 1, 0, ["%s: unreadable result file (%s)" % (path, e)]
+        return 0, 1, 0, [(os.path.basename(path), ["unreadable result file (%s)" % e])]
     for case in root.iter("testcase"):
         name = "%s.%s" % (case.get("classname", "?"), case.get("name", "?"))
-        if case.find("failure") is not None or case.find("error") is not None:
+        bad = case.find("failure")
+        if bad is None:
+            bad = case.find("error")
+        if bad is not None:
             failed += 1
-            failures.append(name)
+            failures.append((name, why(bad)))
         elif case.find("skipped") is not None or case.get("status") == "notrun":
             skipped += 1
         else:
@@ -37,8 +58,10 @@ def main():
     for path in files:
         p, f, s, names = count(path)
         passed, failed, skipped = passed + p, failed + f, skipped + s
-        for name in names:
+        for name, lines in names:
             print("FAILED: %s (%s)" % (name, os.path.basename(path)))
+            for line in lines:
+                print("    " + line)
     line = "%d passed, %d failed" % (passed, failed)
     if skipped:
         line += ", %d skipped" % skipped

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """launch/demo.launch headless and unpaced: it flies its square, lands,
 exits by itself with code 0 and one summary line, in seconds of wall time."""
+import math
 import os
 import re
 import subprocess
@@ -28,21 +29,22 @@ class Demo(unittest.TestCase):
         m = re.search(r"flight time ([0-9.]+) s \(sim\), largest tracking error ([0-9.]+) m", lines[0])
         self.assertIsNotNone(m, lines[0])
         flight_time, error = float(m.group(1)), float(m.group(2))
-        print(lines[0], "(roslaunch: %.1f s wall)" % wall)
+        said = "%s (roslaunch: %.1f s wall)" % (lines[0], wall)
+        print(said)
         # Unpaced, the sim time the mission node takes to notice that a
         # waypoint is reached depends on how busy the machine is: the flight
         # time is at least the 20 s the legs take, and bounded loosely.
-        self.assertGreater(flight_time, 15.0)
-        self.assertLess(flight_time, 600.0)
-        self.assertGreater(error, 0.0)
-        self.assertLess(error, 0.3)
-        self.assertLess(wall, 60.0)
+        self.assertGreater(flight_time, 15.0, said)
+        self.assertLess(flight_time, 600.0, said)
+        self.assertGreater(error, 0.0, said)
+        self.assertLess(error, 0.3, said)
+        self.assertLess(wall, 60.0, said)
         # The recorded flight: it visited the square's far corner and ended on the ground.
         _, c = flight_log.read_csv(csv)
-        far = min((x - 2) ** 2 + (y - 2) ** 2 for x, y in zip(c["x"], c["y"]))
-        self.assertLess(far, 0.05 ** 2)
-        self.assertEqual(c["z"][-1], 0.0)
-        self.assertLess(c["rotor1"][-1], 1.0)
+        far = min(math.hypot(x - 2, y - 2) for x, y in zip(c["x"], c["y"]))
+        self.assertLess(far, 0.05, "%d rows; closest to (2, 2): %.3f m" % (len(c["x"]), far))
+        self.assertEqual(c["z"][-1], 0.0, "%d rows; last z %g" % (len(c["x"]), c["z"][-1]))
+        self.assertLess(c["rotor1"][-1], 1.0, "%d rows" % len(c["x"]))
 
 
 if __name__ == "__main__":
