@@ -175,6 +175,8 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_offline_runner quadrotor_sim_offline)
 
   find_package(rostest REQUIRED)
+  # The set-up scripts' package list brings every module and program used.
+  add_rostest(test/packaging/dependencies.test)
   foreach(t basics lockstep timeout processes swarm)
     add_rostest(test/simulator/sim_${t}.test DEPENDENCIES simulator_node)
   endforeach()

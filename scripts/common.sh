@@ -22,7 +22,10 @@ QS_DEBIAN_PACKAGES=(
   libnodeletlib-dev libnodeletlib-tools pluginlib-dev libtf2-msgs-dev
   libeigen3-dev libyaml-cpp-dev libgtest-dev
   python3-rostest python3-rospy python3-tf2-ros python3-matplotlib python3-numpy
-  ros-core python3-setuptools
+  ros-core rosbash python3-setuptools
+  # the Python side of the messages (the -dev packages bring only C++)
+  python3-std-msgs python3-std-srvs python3-geometry-msgs python3-nav-msgs
+  python3-sensor-msgs python3-rosgraph-msgs python3-tf2-msgs python3-genpy
 )
 
 qs_log() { printf '[quadrotor_sim] %s\n' "$*"; }

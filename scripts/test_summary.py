@@ -11,19 +11,21 @@ import sys
 import xml.etree.ElementTree as ET
 
 
-MESSAGE_LINES = 25
+HEAD_LINES, TAIL_LINES = 10, 15
 
 
 def why(element):
-    """The first lines of a failure's message and text (gtest puts the
-    expression in both; the traceback of a rostest is in the text)."""
+    """The lines of a failure's message and text (gtest puts the expression
+    in both; the traceback of a rostest is in the text): the first and the
+    last ones, where a traceback ends."""
     lines = []
     for part in (element.get("message") or "", element.text or ""):
         for line in part.strip().splitlines():
             if line.strip() and line not in lines:
                 lines.append(line)
-    if len(lines) > MESSAGE_LINES:
-        lines = lines[:MESSAGE_LINES] + ["... (%d more lines)" % (len(lines) - MESSAGE_LINES)]
+    if len(lines) > HEAD_LINES + TAIL_LINES:
+        left_out = len(lines) - HEAD_LINES - TAIL_LINES
+        lines = lines[:HEAD_LINES] + ["... (%d lines left out)" % left_out] + lines[-TAIL_LINES:]
     return lines
 
 

@@ -25,7 +25,10 @@ class Demo(unittest.TestCase):
         wall = time.monotonic() - start
         self.assertEqual(run.returncode, 0, run.stdout[-3000:] + run.stderr[-3000:])
         lines = [l for l in run.stdout.splitlines() if l.startswith("demo finished:")]
-        self.assertEqual(len(lines), 1, run.stdout[-3000:])
+        # roslaunch exits 0 when the required demo node dies: its traceback
+        # is on stderr.
+        self.assertEqual(len(lines), 1, "no summary line. stdout:\n" + run.stdout[-1500:] +
+                         "\nstderr:\n" + run.stderr[-3000:])
         m = re.search(r"flight time ([0-9.]+) s \(sim\), largest tracking error ([0-9.]+) m", lines[0])
         self.assertIsNotNone(m, lines[0])
         flight_time, error = float(m.group(1)), float(m.group(2))
