@@ -39,7 +39,6 @@ class Flight(unittest.TestCase):
         rospy.init_node("test_flight")
         cls.rec = Recorder()
         cls.commands = []
-        cls.command_wall = []
         rospy.Subscriber("command/rotor_speeds", RotorSpeeds, cls._on_command, queue_size=10000)
         cls.pose_pub = rospy.Publisher("command/pose", PoseStamped, queue_size=10, latch=True)
         cls.velocity_pub = rospy.Publisher("command/velocity", TwistStamped, queue_size=10)
@@ -54,7 +53,6 @@ class Flight(unittest.TestCase):
     @classmethod
     def _on_command(cls, msg):
         cls.commands.append(msg)
-        cls.command_wall.append(time.monotonic())
 
     def now(self):
         return self.rec.odom[-1].header.stamp.to_sec()
