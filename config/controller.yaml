@@ -11,7 +11,7 @@ velocity:
   d: [0.0, 0.0, 0.0]          # s: on the measured acceleration (unused at 0)
   i_limit: [5.0, 5.0, 5.0]    # m/s^2: most the integral may add
 attitude:
-  p: [8.0, 8.0, 3.0]          # 1/s: rotation error (rad) -> body rate
+  p: [8.0, 8.0, 3.0]          # 1/s: rotation error (rad) -> body rate (tilt first: README)
 rate:
   p: [20.0, 20.0, 8.0]        # 1/s: body-rate error -> angular acceleration
   i: [5.0, 5.0, 2.0]          # 1/s^2

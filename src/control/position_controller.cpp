@@ -130,11 +130,31 @@ const ControlOutput& PositionController::update(const State& x, const Setpoint& 
   // its side or upside down (F . z_body <= 0) could not turn back.
   const double T = std::max(kMinThrustShare * m * g, F.dot(R.col(2)));
 
-  // Attitude loop on the quaternion error q_e = q^-1 (x) q_d, taken the short
-  // way round (w >= 0): omega_cmd = K_att 2 vec(q_e). No Euler angles.
-  Eigen::Quaterniond q_e = q.conjugate() * q_d;
+  // Attitude loop on the quaternion error, tilt first (the tilt-prioritised
+  // law of Brescianini and D'Andrea, 2018, as PX4 also flies it): with one
+  // error for all axes and a weaker yaw gain, a large yaw error would pull
+  // the thrust axis off the direction asked for (a fast leg with a quarter
+  // turn then swerves and sinks). No Euler angles.
+  // q_red = q_tilt (x) q: the shortest rotation taking the body z axis e_z
+  // onto e_z_d, applied to the current attitude (desired tilt, current heading).
+  const Eigen::Vector3d e_z = R.col(2);
+  const Eigen::Quaterniond q_red = Eigen::Quaterniond::FromTwoVectors(e_z, z_b) * q;
+  // What is left, q_red^-1 (x) q_d, turns about the body z axis by psi_e;
+  // only the share w_yaw = K_yaw / K_roll (at most 1) of it is asked for,
+  // and the yaw axis gets the gain max(K_roll, K_yaw): small yaw errors see
+  // K_yaw as before, large ones no longer dominate the tilt.
+  const double K_roll = P.attitude_p.x(), K_yaw = P.attitude_p.z();
+  const double w_yaw = K_roll > 0.0 ? std::min(1.0, K_yaw / K_roll) : 1.0;
+  Eigen::Quaterniond q_mix = q_red.conjugate() * q_d;
+  if (q_mix.w() < 0.0) q_mix.coeffs() *= -1.0;
+  const double psi_e = 2.0 * std::atan2(q_mix.z(), q_mix.w());
+  const Eigen::Quaterniond q_d_mixed =
+      q_red * Eigen::Quaterniond(Eigen::AngleAxisd(w_yaw * psi_e, Eigen::Vector3d::UnitZ()));
+  // q_e = q^-1 (x) q_d_mixed, the short way round (w >= 0): omega_cmd = K 2 vec(q_e).
+  Eigen::Quaterniond q_e = q.conjugate() * q_d_mixed;
   if (q_e.w() < 0.0) q_e.coeffs() *= -1.0;
-  Eigen::Vector3d omega_cmd = P.attitude_p.cwiseProduct(2.0 * q_e.vec());
+  const Eigen::Vector3d K_att(K_roll, P.attitude_p.y(), std::max(K_roll, K_yaw));
+  Eigen::Vector3d omega_cmd = K_att.cwiseProduct(2.0 * q_e.vec());
   omega_cmd = omega_cmd.cwiseMax(-P.max_rate).cwiseMin(P.max_rate);
 
   // Rate loop: alpha = PID(omega_cmd - omega); tau = J alpha + omega x J omega.

@@ -154,6 +154,27 @@ TEST(Controller, RejectsAConstantSideForce) {
   EXPECT_LT((loop.sim.state().position - Vector3d(0, 0, 2)).norm(), 0.01);
 }
 
+TEST(Controller, ALegWithAQuarterTurnHoldsTheAltitude) {
+  // The demo's second leg: 2 m sideways while turning 90 deg. Tilt comes
+  // first in the attitude loop, so the large yaw error does not pull the
+  // thrust axis off the direction asked for, and the altitude holds.
+  ClosedLoop loop(airframe("hummingbird_x"), shipped_params());
+  const Vector3d start(2, 0, 1.5), target(2, 2, 1.5);
+  loop.start_hovering(start);
+  double worst_dz = 0.0, worst_off_leg = 0.0;
+  loop.fly(hold(target, M_PI / 2), 6.0, [&](double, const qs::State& x) {
+    worst_dz = std::max(worst_dz, std::abs(x.position.z() - start.z()));
+    worst_off_leg = std::max(worst_off_leg, std::abs(x.position.x() - start.x()));
+  });
+  std::printf("quarter-turn leg: altitude within %.3f m, off the leg by %.3f m\n", worst_dz, worst_off_leg);
+  // With one error for all axes: 0.097 m and 0.158 m. The same leg without
+  // the turn: 0.025 m.
+  EXPECT_LT(worst_dz, 0.05);
+  EXPECT_LT(worst_off_leg, 0.08);
+  EXPECT_LT((loop.sim.state().position - target).norm(), 0.02);
+  EXPECT_NEAR(qs::wrap_angle(yaw_of(loop.sim.state()) - M_PI / 2), 0.0, 1.0 * M_PI / 180.0);
+}
+
 TEST(Controller, YawTakesTheShortWayRound) {
   const double from = 170.0 * M_PI / 180.0, to = -170.0 * M_PI / 180.0;
   ClosedLoop loop(airframe("hummingbird_x"), shipped_params());
