@@ -20,7 +20,6 @@ Starts its own roscore on a free port and stops everything it started.
 """
 import argparse
 import os
-import socket
 import subprocess
 import sys
 import time
@@ -31,12 +30,6 @@ from quadrotor_sim import processes
 from quadrotor_sim.msg import SimulatorStatus
 
 PROCS = []
-
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 def start(args, **kw):
@@ -204,15 +197,8 @@ def main():
     args = parser.parse_args()
     only = set(args.only.split(",")) if args.only else {"core", "transport", "closed_loop", "latency", "drones"}
 
-    port = free_port()
-    os.environ["ROS_MASTER_URI"] = "http://localhost:%d" % port
-    core = start(["roscore", "-p", str(port)])
+    core = processes.start_roscore()
     try:
-        deadline = time.monotonic() + 30
-        while subprocess.run(["rosparam", "list"], capture_output=True).returncode != 0:
-            if time.monotonic() > deadline:
-                raise RuntimeError("roscore did not start")
-            time.sleep(0.2)
         rospy.init_node("run_benchmarks", anonymous=True, disable_signals=True)
 
         if "core" in only:
@@ -249,7 +235,7 @@ def main():
     finally:
         for p in list(PROCS):
             stop(p)
-        stop(core) if core in PROCS else None
+        processes.stop(core)
 
 
 if __name__ == "__main__":

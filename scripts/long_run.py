@@ -11,9 +11,7 @@ own roscore on a free port and stops what it started.
 """
 import argparse
 import math
-import os
 import random
-import socket
 import subprocess
 import sys
 import threading
@@ -72,14 +70,8 @@ def main():
     parser.add_argument("--real-time-factor", type=float, default=0.0)
     args = parser.parse_args()
 
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        port = s.getsockname()[1]
-    os.environ["ROS_MASTER_URI"] = "http://localhost:%d" % port
-    procs = [processes.start(["roscore", "-p", str(port)])]
+    procs = [processes.start_roscore()]
     try:
-        while subprocess.run(["rosparam", "list"], capture_output=True).returncode != 0:
-            time.sleep(0.2)
         procs.append(processes.start(
             ["roslaunch", "quadrotor_sim", "sim.launch", "lockstep:=true", "rviz:=false", "visualizer:=false",
              "real_time_factor:=%g" % args.real_time_factor, "output:=log"]))

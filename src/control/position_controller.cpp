@@ -107,17 +107,17 @@ const ControlOutput& PositionController::update(const State& x, const Setpoint& 
   const double a_norm = a_cmd.norm();
   if (a_norm > P.max_acceleration) a_cmd *= P.max_acceleration / a_norm;
 
-  // Thrust vector F = m (a_cmd + g e_z): gravity feed-forward, so no
+  // Thrust vector F = m (a_cmd + g e_up): gravity feed-forward, so no
   // steady-state offset is left for an integrator to remove (with P alone
-  // seed 002 finds the offset z_d - g / K).
+  // seed 002 finds the altitude settling at z_d - g / K).
   Eigen::Vector3d F = m * a_cmd;
   if (P.gravity_feedforward) F.z() += m * g;
   // Tilt limit: the horizontal part may not exceed F_z tan(max_tilt).
   const double F_xy = std::hypot(F.x(), F.y());
   const double F_xy_max = std::max(F.z(), 0.0) * std::tan(P.max_tilt);
-  if (F_xy > F_xy_max) F.head<2>() *= (F_xy > 0.0 ? F_xy_max / F_xy : 0.0);
+  if (F_xy > F_xy_max) F.head<2>() *= F_xy_max / F_xy;  // F_xy > F_xy_max >= 0
 
-  // Desired attitude: body z along F, heading from the setpoint yaw.
+  // Desired attitude: body z along F (e_z_d), heading from the setpoint yaw.
   const Eigen::Vector3d z_b = F.z() > 1e-9 * m * g ? Eigen::Vector3d(F.normalized()) : Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d x_c(std::cos(sp.yaw), std::sin(sp.yaw), 0.0);
   const Eigen::Vector3d y_b = z_b.cross(x_c).normalized();
@@ -127,8 +127,9 @@ const ControlOutput& PositionController::update(const State& x, const Setpoint& 
   const Eigen::Quaterniond q_d(R_d);
   // Collective thrust: F along the current body z, but never below a floor:
   // without collective thrust the rotors cannot make torque, and a body on
-  // its side or upside down (F . z_body <= 0) could not turn back.
-  const double T = std::max(kMinThrustShare * m * g, F.dot(R.col(2)));
+  // its side or upside down (F . e_z <= 0) could not turn back.
+  const Eigen::Vector3d e_z = R.col(2);  // the current body z axis
+  const double T = std::max(kMinThrustShare * m * g, F.dot(e_z));
 
   // Attitude loop on the quaternion error, tilt first (the tilt-prioritised
   // law of Brescianini and D'Andrea, 2018, as PX4 also flies it): with one
@@ -136,8 +137,8 @@ const ControlOutput& PositionController::update(const State& x, const Setpoint& 
   // the thrust axis off the direction asked for (a fast leg with a quarter
   // turn then swerves and sinks). No Euler angles.
   // q_red = q_tilt (x) q: the shortest rotation taking the body z axis e_z
-  // onto e_z_d, applied to the current attitude (desired tilt, current heading).
-  const Eigen::Vector3d e_z = R.col(2);
+  // onto e_z_d = z_b, applied to the current attitude (desired tilt, current
+  // heading).
   const Eigen::Quaterniond q_red = Eigen::Quaterniond::FromTwoVectors(e_z, z_b) * q;
   // What is left, q_red^-1 (x) q_d, turns about the body z axis by psi_e;
   // only the share w_yaw = K_yaw / K_roll (at most 1) of it is asked for,
@@ -150,14 +151,16 @@ const ControlOutput& PositionController::update(const State& x, const Setpoint& 
   const double psi_e = 2.0 * std::atan2(q_mix.z(), q_mix.w());
   const Eigen::Quaterniond q_d_mixed =
       q_red * Eigen::Quaterniond(Eigen::AngleAxisd(w_yaw * psi_e, Eigen::Vector3d::UnitZ()));
-  // q_e = q^-1 (x) q_d_mixed, the short way round (w >= 0): omega_cmd = K 2 vec(q_e).
+  // q_e = q^-1 (x) q_d_mixed: omega_cmd = K 2 vec(q_e). Its w is cos(.)cos(.) >= 0 by
+  // construction; the sign flip only guards against rounding.
   Eigen::Quaterniond q_e = q.conjugate() * q_d_mixed;
   if (q_e.w() < 0.0) q_e.coeffs() *= -1.0;
   const Eigen::Vector3d K_att(K_roll, P.attitude_p.y(), std::max(K_roll, K_yaw));
   Eigen::Vector3d omega_cmd = K_att.cwiseProduct(2.0 * q_e.vec());
   omega_cmd = omega_cmd.cwiseMax(-P.max_rate).cwiseMin(P.max_rate);
 
-  // Rate loop: alpha = PID(omega_cmd - omega); tau = J alpha + omega x J omega.
+  // Rate loop: alpha = PID(omega_cmd - omega); tau = J alpha + omega x J omega
+  // (seed 001 eq. 11 solved for tau, without the rotor gyroscopic term).
   const bool integrate_inner = integrate && dt > 0.0 && out_.yaw_kept >= 1.0;
   const Eigen::Vector3d alpha =
       rate_pid_.update(P.rate, omega_cmd - omega, omega_dot_measured_, dt, integrate_inner);

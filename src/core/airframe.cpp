@@ -5,8 +5,6 @@
 #include <Eigen/Cholesky>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "quadrotor_sim/core/allocation.hpp"
 #include "quadrotor_sim/core/yaml_reader.hpp"
@@ -80,34 +78,26 @@ Airframe parse_airframe(const std::string& yaml_text, const std::string& source)
 
 void validate_airframe(const Airframe& a) {
   const YamlReader<AirframeError> in(a.source);
-  auto positive = [&](double x, const std::string& key) {
-    if (!(std::isfinite(x) && x > 0.0)) in.fail(key, "must be > 0, got " + format_number(x));
-  };
-  auto non_negative = [&](double x, const std::string& key) {
-    if (!(std::isfinite(x) && x >= 0.0)) in.fail(key, "must be >= 0, got " + format_number(x));
-  };
-  positive(a.mass, "mass");
+  in.positive(a.mass, "mass");
   if (!a.inertia.allFinite()) in.fail("inertia", "must be finite");
   if (!a.inertia.isApprox(a.inertia.transpose(), 1e-12)) in.fail("inertia", "must be symmetric");
   const Eigen::LLT<Eigen::Matrix3d> llt(a.inertia);
   if (llt.info() != Eigen::Success || a.inertia.diagonal().minCoeff() <= 0.0) {
     in.fail("inertia", "must be positive definite");
   }
-  non_negative(a.gravity, "gravity");
-  for (int k = 0; k < 3; ++k) {
-    non_negative(a.drag_linear(k), "drag.linear");
-    non_negative(a.drag_quadratic(k), "drag.quadratic");
-  }
+  in.non_negative(a.gravity, "gravity");
+  in.non_negative(a.drag_linear, "drag.linear");
+  in.non_negative(a.drag_quadratic, "drag.quadratic");
   if (!std::isfinite(a.ground_height)) in.fail("ground.height", "must be finite");
-  positive(a.thrust_coefficient, "rotors.thrust_coefficient");
-  positive(a.torque_coefficient, "rotors.torque_coefficient");
-  positive(a.time_constant, "rotors.time_constant");
-  non_negative(a.min_speed, "rotors.min_speed");
-  positive(a.max_speed, "rotors.max_speed");
+  in.positive(a.thrust_coefficient, "rotors.thrust_coefficient");
+  in.positive(a.torque_coefficient, "rotors.torque_coefficient");
+  in.positive(a.time_constant, "rotors.time_constant");
+  in.non_negative(a.min_speed, "rotors.min_speed");
+  in.positive(a.max_speed, "rotors.max_speed");
   if (a.min_speed >= a.max_speed) {
     in.fail("rotors.max_speed", "must be greater than rotors.min_speed (" + format_number(a.min_speed) + ")");
   }
-  non_negative(a.rotor_inertia, "rotors.inertia");
+  in.non_negative(a.rotor_inertia, "rotors.inertia");
   const int n = a.rotor_count();
   if (n == 0) in.fail("rotors.layout", "is empty");
   if (n > kMaxRotors) {

@@ -35,7 +35,7 @@ std::vector<std::pair<int, int>> resolve_collisions(std::vector<Simulator*>& veh
       x_A.position -= nrm * overlap * m_B / (m_A + m_B);
       x_B.position += nrm * overlap * m_A / (m_A + m_B);
       // Impact along the normal, in the world frame.
-      Eigen::Vector3d v_A = x_A.attitude * x_A.velocity, v_B = x_B.attitude * x_B.velocity;
+      Eigen::Vector3d v_A = x_A.world_velocity(), v_B = x_B.world_velocity();
       const double u_A = v_A.dot(nrm), u_B = v_B.dot(nrm);
       if (u_A > u_B) {  // approaching
         const double u_cm = (m_A * u_A + m_B * u_B) / (m_A + m_B);

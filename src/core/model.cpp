@@ -89,22 +89,13 @@ State Model::derivative(const State& x, const Input& in) const {
 
   State dx;
 
-  // One pass over the rotors:
-  //   [T, tau]^T = A (eta Omega^2)                (allocation.hpp; eta_i = 1 unless failing)
-  //   Omega_r    = sum_i s_i Omega_i              (seed 003 M_G, s_i from each spin)
-  //   Omega_dot  = (Omega_cmd - Omega) / tau_m    (motor lag)
-  const AllocationMatrix& A = allocation_.matrix();
-  const int n = static_cast<int>(Omega.size());
-  Eigen::Vector4d wrench = Eigen::Vector4d::Zero();
-  double Omega_r = 0.0;
-  dx.rotor_speeds.resize(n);
-  for (int i = 0; i < n; ++i) {
-    const double Omega_i = Omega(i);
-    wrench += A.col(i) * (efficiency_(i) * Omega_i * Omega_i);
-    Omega_r += spin_(i) * Omega_i;
-    dx.rotor_speeds(i) = (in.rotor_speed_commands(i) - Omega_i) / tau_m;
-  }
-  const double T = wrench(0);
+  // [T, tau]^T = A (eta Omega^2)                (rotor_wrench; eta_i = 1 unless failing)
+  const Wrench wrench = rotor_wrench(Omega);
+  const double T = wrench.thrust;
+  // Omega_r = sum_i s_i Omega_i                   (seed 003 M_G, s_i from each spin)
+  const double Omega_r = spin_.dot(Omega);
+  // Omega_dot = (Omega_cmd - Omega) / tau_m       (motor lag)
+  dx.rotor_speeds = (in.rotor_speed_commands - Omega) / tau_m;
 
   if (options_.attitude_only) {
     dx.position.setZero();
@@ -123,7 +114,7 @@ State Model::derivative(const State& x, const Input& in) const {
 
   // Rotor angular momentum about body z: h_r = J_r Omega_r e_z (seed 003 M_G).
   const Eigen::Vector3d h_r(0.0, 0.0, J_r * Omega_r);
-  Eigen::Vector3d tau = wrench.tail<3>();
+  Eigen::Vector3d tau = wrench.torque;
   if (!in.external_torque.isZero(0.0)) tau += Rt * in.external_torque;
   // J omega_dot = -omega x J omega + tau - omega x h_r   (seed 001 eq. 11, seed 003 M_G)
   if (diagonal_inertia_) {

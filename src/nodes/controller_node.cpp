@@ -1,6 +1,5 @@
 #include "quadrotor_sim/nodes/controller_node.hpp"
 
-#include <ros/package.h>
 
 #include <cmath>
 
@@ -11,9 +10,10 @@
 namespace quadrotor_sim {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
-
 Eigen::Vector3d xy_z(double xy, double z) { return {xy, xy, z}; }
+
+/// Orientations in odometry and poses must be unit quaternions to this.
+bool is_unit(const Eigen::Quaterniond& q) { return std::abs(q.norm() - 1.0) <= 1e-3; }
 
 const char* mode_name(ControllerNode::Mode m) {
   switch (m) {
@@ -39,11 +39,11 @@ ControllerParams params_from_config(const ControllerConfig& c, const ControllerP
   p.rate.ki = xy_z(c.rate_i_rp, c.rate_i_yaw);
   p.rate.kd = xy_z(c.rate_d_rp, c.rate_d_yaw);
   p.rate.integral_limit = xy_z(c.rate_i_limit_rp, c.rate_i_limit_yaw);
-  p.max_tilt = c.max_tilt_deg * kDeg;
+  p.max_tilt = c.max_tilt_deg * kRadPerDeg;
   p.max_speed_xy = c.max_speed_xy;
   p.max_speed_z = c.max_speed_z;
   p.max_acceleration = c.max_acceleration;
-  p.max_rate = xy_z(c.max_rate_rp_deg, c.max_rate_yaw_deg) * kDeg;
+  p.max_rate = xy_z(c.max_rate_rp_deg, c.max_rate_yaw_deg) * kRadPerDeg;
   p.gravity_feedforward = c.gravity_feedforward;
   return p;
 }
@@ -70,44 +70,34 @@ ControllerConfig config_from_params(const ControllerParams& p) {
   c.rate_d_yaw = p.rate.kd.z();
   c.rate_i_limit_rp = p.rate.integral_limit.x();
   c.rate_i_limit_yaw = p.rate.integral_limit.z();
-  c.max_tilt_deg = p.max_tilt / kDeg;
+  c.max_tilt_deg = p.max_tilt / kRadPerDeg;
   c.max_speed_xy = p.max_speed_xy;
   c.max_speed_z = p.max_speed_z;
   c.max_acceleration = p.max_acceleration;
-  c.max_rate_rp_deg = p.max_rate.x() / kDeg;
-  c.max_rate_yaw_deg = p.max_rate.z() / kDeg;
+  c.max_rate_rp_deg = p.max_rate.x() / kRadPerDeg;
+  c.max_rate_yaw_deg = p.max_rate.z() / kRadPerDeg;
   c.gravity_feedforward = p.gravity_feedforward;
   return c;
 }
 
 ControllerNode::ControllerNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
-  const std::string share = ros::package::getPath("quadrotor_sim");
   std::string airframe_path, config_path;
-  pnh.param("airframe", airframe_path, share + "/config/airframes/hummingbird_x.yaml");
-  pnh.param("config", config_path, share + "/config/controller.yaml");
+  pnh.param("airframe", airframe_path, default_airframe_path());
+  pnh.param("config", config_path, package_file("config/controller.yaml"));
   pnh.param("world_frame", world_frame_, std::string("world"));
-  pnh.param("rate", rate_, 250.0);
+  rate_ = positive_param(pnh, "rate", 250.0);
   pnh.param("auto_takeoff", auto_takeoff_, true);
-  pnh.param("takeoff_height", takeoff_height_, 1.0);
-  pnh.param("odom_timeout", odom_timeout_, 0.5);
-  pnh.param("velocity_timeout", velocity_timeout_, 0.5);
-  pnh.param("land_speed", land_speed_, 0.5);
+  takeoff_height_ = positive_param(pnh, "takeoff_height", 1.0);
+  odom_timeout_ = positive_param(pnh, "odom_timeout", 0.5);
+  velocity_timeout_ = positive_param(pnh, "velocity_timeout", 0.5);
+  land_speed_ = positive_param(pnh, "land_speed", 0.5);
   pnh.param("lockstep", lockstep_, false);
-  for (const auto& [value, name] : {std::pair<double, const char*>{rate_, "rate"},
-                                    {takeoff_height_, "takeoff_height"},
-                                    {odom_timeout_, "odom_timeout"},
-                                    {velocity_timeout_, "velocity_timeout"},
-                                    {land_speed_, "land_speed"}}) {
-    if (!(std::isfinite(value) && value > 0.0)) {
-      throw std::runtime_error(std::string("parameter ~") + name + " must be > 0");
-    }
-  }
   const Airframe airframe = load_airframe(airframe_path);             // throws AirframeError
-  file_params_ = load_controller_params(config_path);                 // throws ControllerParamsError
-  controller_ = std::make_unique<PositionController>(airframe, file_params_);
+  const ControllerParams file_params = load_controller_params(config_path);  // throws ControllerParamsError
+  controller_ = std::make_unique<PositionController>(airframe, file_params);
 
   reconfigure_ = std::make_unique<dynamic_reconfigure::Server<ControllerConfig>>(mutex_, pnh);
-  reconfigure_->updateConfig(config_from_params(file_params_));
+  reconfigure_->updateConfig(config_from_params(file_params));
   reconfigure_->setCallback([this](ControllerConfig& c, uint32_t level) { on_reconfigure(c, level); });
 
   command_pub_ = nh.advertise<RotorSpeeds>("command/rotor_speeds", 10);
@@ -157,7 +147,7 @@ void ControllerNode::on_odometry(const nav_msgs::Odometry::ConstPtr& msg) {
   const Eigen::Quaterniond q = from_msg(msg->pose.pose.orientation);
   x.velocity = from_msg(msg->twist.twist.linear);
   x.body_rates = from_msg(msg->twist.twist.angular);
-  if (!x.position.allFinite() || !q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > 1e-3 ||
+  if (!x.position.allFinite() || !q.coeffs().allFinite() || !is_unit(q) ||
       !x.velocity.allFinite() || !x.body_rates.allFinite()) {
     if (reject_log_.ready()) ROS_WARN("%s: ignored odometry that is not finite or not unit", odom_sub_.getTopic().c_str());
     return;
@@ -232,7 +222,7 @@ bool ControllerNode::valid_pose(const geometry_msgs::PoseStamped& msg, Eigen::Ve
   std::string why;
   if (!p.allFinite() || !q.coeffs().allFinite()) {
     why = "it is not finite";
-  } else if (std::abs(q.norm() - 1.0) > 1e-3) {
+  } else if (!is_unit(q)) {
     why = "its orientation is not a unit quaternion (norm " + std::to_string(q.norm()) + ")";
   } else if (!msg.header.frame_id.empty() && msg.header.frame_id != world_frame_) {
     why = "it is in frame '" + msg.header.frame_id + "', not '" + world_frame_ + "'";
@@ -272,7 +262,7 @@ void ControllerNode::on_goal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
   setpoint_.yaw = yaw;
   if (mode_ != Mode::kWaitingForOdometry) mode_ = Mode::kFlying;
   ever_took_off_ = true;
-  ROS_INFO("goal: (%.2f, %.2f) at %.2f m, heading %.0f deg", p.x(), p.y(), z, yaw / kDeg);
+  ROS_INFO("goal: (%.2f, %.2f) at %.2f m, heading %.0f deg", p.x(), p.y(), z, yaw / kRadPerDeg);
 }
 
 void ControllerNode::on_velocity(const geometry_msgs::TwistStamped::ConstPtr& msg) {
@@ -283,13 +273,13 @@ void ControllerNode::on_velocity(const geometry_msgs::TwistStamped::ConstPtr& ms
     if (reject_log_.ready()) ROS_WARN("rejected a velocity command that is not finite");
     return;
   }
+  const double psi = euler_from_quaternion(state_.attitude).psi;
   const std::string& frame = msg->header.frame_id;
   if (!frame.empty() && frame != world_frame_) {
     // Any other frame is taken as the body's heading frame: rotate by yaw.
-    const double psi = euler_from_quaternion(state_.attitude).psi;
     v = Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()) * v;
   }
-  if (setpoint_.mode != Setpoint::Mode::kVelocity) setpoint_.yaw = euler_from_quaternion(state_.attitude).psi;
+  if (setpoint_.mode != Setpoint::Mode::kVelocity) setpoint_.yaw = psi;
   setpoint_.mode = Setpoint::Mode::kVelocity;
   setpoint_.velocity = v;
   yaw_rate_ = yaw_rate;

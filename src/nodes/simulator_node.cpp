@@ -1,7 +1,6 @@
 #include "quadrotor_sim/nodes/simulator_node.hpp"
 
 #include <ros/callback_queue.h>
-#include <ros/package.h>
 #include <rosgraph_msgs/Clock.h>
 
 #include <cmath>
@@ -12,15 +11,6 @@
 namespace quadrotor_sim {
 namespace {
 
-double positive_param(const ros::NodeHandle& pnh, const std::string& name, double fallback) {
-  double value = fallback;
-  pnh.param(name, value, fallback);
-  if (!(std::isfinite(value) && value > 0.0)) {
-    throw std::runtime_error("parameter ~" + name + " must be > 0, got " + std::to_string(value));
-  }
-  return value;
-}
-
 Eigen::Vector3d vector3_param(const ros::NodeHandle& pnh, const std::string& name,
                               const Eigen::Vector3d& fallback) {
   std::vector<double> v;
@@ -29,11 +19,6 @@ Eigen::Vector3d vector3_param(const ros::NodeHandle& pnh, const std::string& nam
     throw std::runtime_error("parameter ~" + name + " must be a list of 3 finite numbers");
   }
   return {v[0], v[1], v[2]};
-}
-
-std::string default_airframe() {
-  const std::string share = ros::package::getPath("quadrotor_sim");
-  return share + "/config/airframes/hummingbird_x.yaml";
 }
 
 }  // namespace
@@ -81,7 +66,7 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
 
   // What every vehicle shares unless its entry in ~vehicles says otherwise.
   std::string airframe_path;
-  pnh.param("airframe", airframe_path, default_airframe());
+  pnh.param("airframe", airframe_path, default_airframe_path());
   VehicleConfig common;
   pnh.param("world_frame", common.world_frame, std::string("world"));
   common.command_timeout = loop_.command_timeout;
@@ -99,8 +84,7 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
     throw std::runtime_error("parameters ~imu/accel_noise and ~imu/gyro_noise must be >= 0");
   }
 
-  std::string ns = nh.getNamespace();
-  while (!ns.empty() && ns.front() == '/') ns.erase(0, 1);
+  const std::string ns = relative_namespace(nh);
   XmlRpc::XmlRpcValue list;
   int swarm_count = 0;
   pnh.param("swarm_count", swarm_count, 0);
@@ -138,7 +122,7 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
       const std::string path = v.hasMember("airframe") ? static_cast<std::string>(v["airframe"]) : airframe_path;
       if (!airframes.count(path)) airframes.emplace(path, load_airframe(path));
       const Airframe& airframe = airframes.at(path);
-      vc.body_frame = vc.name + "/base_link";
+      vc.body_frame = body_frame_in(vc.name);
       vc.initial_position = Eigen::Vector3d(0.0, 0.0, airframe.ground_height);
       if (v.hasMember("initial_position")) {
         XmlRpc::XmlRpcValue& p = v["initial_position"];
@@ -160,7 +144,7 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
     const Airframe airframe = load_airframe(airframe_path);  // throws AirframeError
     VehicleConfig vc = common;
     vc.name = ns;
-    pnh.param("body_frame", vc.body_frame, ns.empty() ? std::string("base_link") : ns + "/base_link");
+    pnh.param("body_frame", vc.body_frame, body_frame_in(ns));
     vc.initial_position =
         vector3_param(pnh, "initial_position", Eigen::Vector3d(0.0, 0.0, airframe.ground_height));
     pnh.param("initial_yaw", vc.initial_yaw, 0.0);

@@ -10,7 +10,6 @@
 #include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
-#include <ros/package.h>
 #include <ros/ros.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -23,6 +22,7 @@
 #include "quadrotor_sim/core/airframe.hpp"
 #include "quadrotor_sim/core/allocation.hpp"
 #include "quadrotor_sim/nodes/conversions.hpp"
+#include "quadrotor_sim/nodes/node_util.hpp"
 
 namespace quadrotor_sim {
 namespace {
@@ -50,14 +50,12 @@ class Visualizer {
  public:
   Visualizer(ros::NodeHandle nh, ros::NodeHandle pnh) {
     std::string airframe_path;
-    pnh.param("airframe", airframe_path,
-              ros::package::getPath("quadrotor_sim") + "/config/airframes/hummingbird_x.yaml");
+    pnh.param("airframe", airframe_path, default_airframe_path());
     airframe_ = load_airframe(airframe_path);
     hover_ = Allocation(airframe_).hover_speeds(airframe_);
-    std::string ns = nh.getNamespace();
-    while (!ns.empty() && ns.front() == '/') ns.erase(0, 1);
+    const std::string ns = relative_namespace(nh);
     name_ = ns.empty() ? "quadrotor" : ns;
-    pnh.param("body_frame", body_frame_, ns.empty() ? std::string("base_link") : ns + "/base_link");
+    pnh.param("body_frame", body_frame_, body_frame_in(ns));
     pnh.param("world_frame", world_frame_, std::string("world"));
     pnh.param("trail_length", trail_length_, 600);
     pnh.param("trail_marker", trail_marker_, false);

@@ -3,7 +3,9 @@ runs: each in its own process group, stopped with Ctrl-C (SIGINT) as a user
 would, and killed only if it does not stop."""
 import os
 import signal
+import socket
 import subprocess
+import time
 
 
 def start(args, **popen):
@@ -11,6 +13,24 @@ def start(args, **popen):
     popen.setdefault("stdout", subprocess.DEVNULL)
     popen.setdefault("stderr", subprocess.DEVNULL)
     return subprocess.Popen(args, preexec_fn=os.setsid, **popen)
+
+
+def start_roscore(timeout=30.0):
+    """roscore on a free port, for runs that must not meet another master.
+    Points ROS_MASTER_URI of this process (and what it starts) at it and
+    returns the process once the master answers."""
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    os.environ["ROS_MASTER_URI"] = "http://localhost:%d" % port
+    core = start(["roscore", "-p", str(port)])
+    deadline = time.monotonic() + timeout
+    while subprocess.run(["rosparam", "list"], capture_output=True).returncode != 0:
+        if core.poll() is not None or time.monotonic() > deadline:
+            stop(core)
+            raise RuntimeError("roscore did not start on port %d" % port)
+        time.sleep(0.2)
+    return core
 
 
 def kill(proc):

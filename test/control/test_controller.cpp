@@ -13,15 +13,13 @@
 #include "quadrotor_sim/core/airframe.hpp"
 #include "quadrotor_sim/core/attitude.hpp"
 #include "quadrotor_sim/core/model.hpp"
+#include "../core/test_util.hpp"
 
 namespace qs = quadrotor_sim;
 using Eigen::Vector3d;
+using qs::test::shipped;
 
 namespace {
-
-qs::Airframe airframe(const std::string& name) {
-  return qs::load_airframe(std::string(QS_AIRFRAME_DIR) + "/" + name + ".yaml");
-}
 
 qs::ControllerParams shipped_params() {
   return qs::load_controller_params(std::string(QS_CONFIG_DIR) + "/controller.yaml");
@@ -77,8 +75,8 @@ double yaw_of(const qs::State& x) { return qs::euler_from_quaternion(x.attitude)
 }  // namespace
 
 TEST(Controller, TakesOffToOneMetreForEveryShippedAirframe) {
-  for (const char* name : {"hummingbird_x", "seed001", "seed003"}) {
-    ClosedLoop loop(airframe(name), shipped_params());
+  for (const char* name : qs::test::kShippedAirframes) {
+    ClosedLoop loop(shipped(name), shipped_params());
     double z_max = 0.0;
     loop.fly(hold(Vector3d(0, 0, 1)), 5.0, [&](double, const qs::State& x) {
       z_max = std::max(z_max, x.position.z());
@@ -90,7 +88,7 @@ TEST(Controller, TakesOffToOneMetreForEveryShippedAirframe) {
 }
 
 TEST(Controller, StepToAPoseWithYawSettlesWithoutOffset) {
-  ClosedLoop loop(airframe("hummingbird_x"), shipped_params());
+  ClosedLoop loop(shipped("hummingbird_x"), shipped_params());
   loop.start_hovering(Vector3d(0, 0, 1));
   const Vector3d target(2, 1, 3);
   const double step = (target - Vector3d(0, 0, 1)).norm();
@@ -115,7 +113,7 @@ TEST(Controller, Seed002POnlyOffsetAndItsRemoval) {
   p_only.max_speed_z = 10.0;
   const double K = p_only.position_p.z() * p_only.velocity.kp.z();
   const double z_d = 3.0;
-  ClosedLoop loop(airframe("hummingbird_x"), p_only);
+  ClosedLoop loop(shipped("hummingbird_x"), p_only);
   loop.start_hovering(Vector3d(0, 0, z_d));
   loop.fly(hold(Vector3d(0, 0, z_d)), 15.0);
   const double g = loop.sim.model().airframe().gravity;
@@ -124,16 +122,16 @@ TEST(Controller, Seed002POnlyOffsetAndItsRemoval) {
   // Gravity feed-forward removes it...
   qs::ControllerParams feedforward = p_only;
   feedforward.gravity_feedforward = true;
-  ClosedLoop ff(airframe("hummingbird_x"), feedforward);
+  ClosedLoop ff(shipped("hummingbird_x"), feedforward);
   ff.start_hovering(Vector3d(0, 0, z_d - g / K));
   ff.fly(hold(Vector3d(0, 0, z_d)), 15.0);
   EXPECT_NEAR(ff.sim.state().position.z(), z_d, 1e-3);
 
   // ...and so does the shipped controller, whose integral also takes out
   // what the feed-forward does not know (here a payload 10 % heavier).
-  qs::Airframe heavier = airframe("hummingbird_x");
-  ClosedLoop full(heavier, shipped_params());
-  qs::Airframe plant = heavier;
+  const qs::Airframe nominal = shipped("hummingbird_x");
+  ClosedLoop full(nominal, shipped_params());
+  qs::Airframe plant = nominal;
   plant.mass *= 1.1;
   full.sim = qs::Simulator(plant);
   full.start_hovering(Vector3d(0, 0, z_d));
@@ -142,7 +140,7 @@ TEST(Controller, Seed002POnlyOffsetAndItsRemoval) {
 }
 
 TEST(Controller, RejectsAConstantSideForce) {
-  ClosedLoop loop(airframe("hummingbird_x"), shipped_params());
+  ClosedLoop loop(shipped("hummingbird_x"), shipped_params());
   loop.start_hovering(Vector3d(0, 0, 2));
   loop.input.external_force = Vector3d(2.0, 0.0, 0.0);
   // The force is in the loop's input, which fly() keeps apart from the rotors.
@@ -158,7 +156,7 @@ TEST(Controller, ALegWithAQuarterTurnHoldsTheAltitude) {
   // The demo's second leg: 2 m sideways while turning 90 deg. Tilt comes
   // first in the attitude loop, so the large yaw error does not pull the
   // thrust axis off the direction asked for, and the altitude holds.
-  ClosedLoop loop(airframe("hummingbird_x"), shipped_params());
+  ClosedLoop loop(shipped("hummingbird_x"), shipped_params());
   const Vector3d start(2, 0, 1.5), target(2, 2, 1.5);
   loop.start_hovering(start);
   double worst_dz = 0.0, worst_off_leg = 0.0;
@@ -177,7 +175,7 @@ TEST(Controller, ALegWithAQuarterTurnHoldsTheAltitude) {
 
 TEST(Controller, YawTakesTheShortWayRound) {
   const double from = 170.0 * M_PI / 180.0, to = -170.0 * M_PI / 180.0;
-  ClosedLoop loop(airframe("hummingbird_x"), shipped_params());
+  ClosedLoop loop(shipped("hummingbird_x"), shipped_params());
   loop.start_hovering(Vector3d(0, 0, 2), from);
   double farthest_from_180 = 0.0;
   loop.fly(hold(Vector3d(0, 0, 2), to), 5.0, [&](double, const qs::State& x) {
@@ -193,7 +191,7 @@ TEST(Controller, RecoversFromAnyAttitude) {
   // singularity, so each recovers to level hover.
   for (const qs::Euler& start : {qs::Euler{M_PI, 0.0, 0.0}, qs::Euler{M_PI / 2, 0.0, 1.0},
                                  qs::Euler{0.0, M_PI / 2 - 1e-9, 0.0}, qs::Euler{2.5, -1.2, -2.0}}) {
-    ClosedLoop loop(airframe("hummingbird_x"), shipped_params());
+    ClosedLoop loop(shipped("hummingbird_x"), shipped_params());
     qs::State x = loop.sim.rest_state(Vector3d(0, 0, 20));
     x.attitude = qs::quaternion_from_euler(start);
     x.rotor_speeds = loop.sim.model().allocation().hover_speeds(loop.sim.model().airframe());
@@ -215,7 +213,7 @@ TEST(Controller, RecoversFromAnyAttitude) {
 }
 
 TEST(Controller, DesaturationKeepsThrustRollPitchAndGivesUpYaw) {
-  const qs::Airframe a = airframe("hummingbird_x");
+  const qs::Airframe a = shipped("hummingbird_x");
   const qs::Allocation alloc(a);
   const double lo = 0.0, hi = a.max_speed * a.max_speed;
   qs::Wrench w;
@@ -241,7 +239,7 @@ TEST(Controller, DesaturationKeepsThrustRollPitchAndGivesUpYaw) {
 }
 
 TEST(Controller, NeverOutputsNaN) {
-  qs::PositionController ctrl(airframe("hummingbird_x"), shipped_params());
+  qs::PositionController ctrl(shipped("hummingbird_x"), shipped_params());
   qs::State x;
   x.position = Vector3d(std::nan(""), 0, 1);
   const qs::ControlOutput& out = ctrl.update(x, hold(Vector3d(0, 0, 1)), 0.004);
@@ -289,7 +287,7 @@ gravity_feedforward: true
 TEST(Controller, AFailingRotorGivesNoNaNAndTheDroneHolds) {
   // Rotor 1 at 70 %: the controller does not know, its integrators take the
   // loss up; the output stays finite and within the rotors' range.
-  ClosedLoop loop(airframe("hummingbird_x"), shipped_params());
+  ClosedLoop loop(shipped("hummingbird_x"), shipped_params());
   loop.start_hovering(Vector3d(0, 0, 3));
   loop.sim.set_rotor_efficiency(0, 0.7);
   const double max = loop.sim.model().airframe().max_speed;

@@ -30,9 +30,4 @@ inline Input constant_rotors(const Airframe& a, double Omega) {
   return u;
 }
 
-/// Angle of the rotation between two attitudes, rad.
-inline double angle_between(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
-  return a.angularDistance(b);
-}
-
 }  // namespace quadrotor_sim::test

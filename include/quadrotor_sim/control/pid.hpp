@@ -39,7 +39,6 @@ class Pid3 {
   }
 
   void reset() { integral_.setZero(); }
-  const Eigen::Vector3d& integral() const { return integral_; }
 
  private:
   Eigen::Vector3d integral_ = Eigen::Vector3d::Zero();

@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
 #include <stdexcept>
 
 namespace quadrotor_sim {
@@ -34,6 +35,9 @@ class SingularAttitudeError : public std::domain_error {
 
 /// |cos(theta)| below this counts as the singularity of seed 001 eq. (1).
 constexpr double kGimbalLockCosine = 1e-9;
+
+/// Radians per degree, for the parameters given in degrees.
+constexpr double kRadPerDeg = M_PI / 180.0;
 
 /// Rotation body -> world from z-y-x Euler angles (seed 002, "DCM" slide).
 Eigen::Matrix3d rotation_from_euler(const Euler& e);

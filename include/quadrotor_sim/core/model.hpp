@@ -69,7 +69,6 @@ class Model {
   /// A damaged or failing rotor: its thrust and drag torque scaled by
   /// `efficiency` in [0, 1] (1: healthy, 0: no thrust). Rotor index from 0.
   void set_rotor_efficiency(int rotor, double efficiency);
-  const RotorVector& rotor_efficiency() const { return efficiency_; }
 
   const Airframe& airframe() const { return airframe_; }
   const Allocation& allocation() const { return allocation_; }

@@ -21,7 +21,8 @@ inline std::string format_number(double x) {
 }
 
 // Reads typed values out of one YAML document and turns every problem into
-// an AirframeError that names the file and the dotted key.
+// an Error that names the file and the dotted key; also checks the ranges of
+// values read, with the same kind of message.
 template <typename Error>
 class YamlReader {
  public:
@@ -69,6 +70,24 @@ class YamlReader {
     const std::vector<double> v = numbers(node, key);
     if (v.size() != 3) fail(key, "expected 3 numbers, got " + std::to_string(v.size()));
     return {v[0], v[1], v[2]};
+  }
+
+  Eigen::Vector3d vector3(const YAML::Node& map, const std::string& name,
+                          const std::string& key) const {
+    return vector3(child(map, name, key, true), key);
+  }
+
+  void positive(double x, const std::string& key) const {
+    if (!(std::isfinite(x) && x > 0.0)) fail(key, "must be > 0, got " + format_number(x));
+  }
+  void positive(const Eigen::Vector3d& v, const std::string& key) const {
+    for (int k = 0; k < 3; ++k) positive(v(k), key);
+  }
+  void non_negative(double x, const std::string& key) const {
+    if (!(std::isfinite(x) && x >= 0.0)) fail(key, "must be >= 0, got " + format_number(x));
+  }
+  void non_negative(const Eigen::Vector3d& v, const std::string& key) const {
+    for (int k = 0; k < 3; ++k) non_negative(v(k), key);
   }
 
   bool boolean(const YAML::Node& node, const std::string& key) const {

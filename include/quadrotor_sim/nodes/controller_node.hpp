@@ -18,7 +18,7 @@
 
 #include "quadrotor_sim/ControllerConfig.h"
 #include "quadrotor_sim/control/position_controller.hpp"
-#include "quadrotor_sim/nodes/simulated_vehicle.hpp"
+#include "quadrotor_sim/nodes/node_util.hpp"
 
 namespace quadrotor_sim {
 
@@ -67,7 +67,6 @@ class ControllerNode {
   void take_off();
 
   std::unique_ptr<PositionController> controller_;
-  ControllerParams file_params_;
   Setpoint setpoint_;
   Mode mode_ = Mode::kWaitingForOdometry;
   Mode mode_before_loss_ = Mode::kIdle;

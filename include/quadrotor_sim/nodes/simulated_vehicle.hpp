@@ -19,25 +19,9 @@
 #include "quadrotor_sim/core/airframe.hpp"
 #include "quadrotor_sim/core/imu.hpp"
 #include "quadrotor_sim/core/model.hpp"
+#include "quadrotor_sim/nodes/node_util.hpp"
 
 namespace quadrotor_sim {
-
-/// Rate limit on the wall clock, so that a fast simulation does not flood the log.
-class WallThrottle {
- public:
-  explicit WallThrottle(double period_s = 2.0) : period_(period_s) {}
-  /// True at most once per period.
-  bool ready() {
-    const ros::WallTime now = ros::WallTime::now();
-    if (!last_.isZero() && (now - last_).toSec() < period_) return false;
-    last_ = now;
-    return true;
-  }
-
- private:
-  double period_;
-  ros::WallTime last_;
-};
 
 struct VehicleConfig {
   std::string name;         ///< for logs and status ("" for the node's own namespace)
@@ -72,7 +56,6 @@ class SimulatedVehicle {
   /// Any valid command arrived since start or reset.
   bool ever_commanded() const { return !last_command_stamp_.isZero(); }
   const VehicleConfig& config() const { return config_; }
-  const Simulator& simulator() const { return sim_; }
   /// For what acts between vehicles (collisions).
   Simulator& simulator() { return sim_; }
   void count_collision() { ++status_.collisions; }
