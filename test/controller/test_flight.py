@@ -17,7 +17,7 @@ from std_srvs.srv import Empty, Trigger
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "simulator"))
 from quadrotor_sim.msg import RotorSpeeds  # noqa: E402
 from quadrotor_sim.srv import ApplyWrench  # noqa: E402
-from sim_test_util import Recorder, wait_until  # noqa: E402
+from sim_test_util import Recorder, distance, wait_until  # noqa: E402
 
 
 def yaw_of(q):
@@ -26,11 +26,6 @@ def yaw_of(q):
 
 def wrap(a):
     return math.atan2(math.sin(a), math.cos(a))
-
-
-def distance(odom, p):
-    q = odom.pose.pose.position
-    return math.sqrt((q.x - p[0]) ** 2 + (q.y - p[1]) ** 2 + (q.z - p[2]) ** 2)
 
 
 class Flight(unittest.TestCase):
@@ -81,8 +76,12 @@ class Flight(unittest.TestCase):
         at5 = self.rec.between(self.rec.odom, t0 + 5.0, t0 + 5.01)[0]
         self.assertLess(distance(at5, (2.0, 1.0, 3.0)), 0.02 * step)
         self.assertLess(abs(wrap(yaw_of(at5.pose.pose.orientation) - math.pi / 2)), 0.02 * math.pi / 2)
-        for m in self.rec.between(self.rec.odom, t0 + 8.0, t0 + 10.0):
+        settled = self.rec.between(self.rec.odom, t0 + 8.0, t0 + 10.0)
+        self.assertGreaterEqual(len(settled), 250)  # 2 s at 250 Hz: 500
+        for m in settled:
             self.assertLess(distance(m, (2.0, 1.0, 3.0)), 0.01)
+        # One command per odometry: this test's 10 s alone are 2,500.
+        self.assertGreaterEqual(len(self.commands), 1250)
         for c in self.commands:
             self.assertTrue(all(math.isfinite(w) for w in c.angular_velocities))
 
@@ -126,7 +125,9 @@ class Flight(unittest.TestCase):
             window = self.rec.between(self.rec.odom, t0, t0 + 10.0)
             near = [m.header.stamp.to_sec() for m in window if distance(m, target) < 0.10]
             self.assertTrue(near, corner)
+            self.rec.until(self.rec.odom, near[0] + 4.0)
             held = self.rec.between(self.rec.odom, near[0] + 3.0, near[0] + 4.0)
+            self.assertGreaterEqual(len(held), 125, corner)  # 1 s at 250 Hz: 250
             self.assertTrue(all(distance(m, target) < 0.10 for m in held), corner)
 
     def test_6_rejects_a_constant_2_N_side_force(self):
@@ -138,7 +139,9 @@ class Flight(unittest.TestCase):
         self.rec.until(self.rec.odom, t0 + 14.0)
         pushed = max(distance(m, (0.0, 0.0, 2.0)) for m in self.rec.between(self.rec.odom, t0, t0 + 14.0))
         self.assertGreater(pushed, 0.05)  # it did push
-        for m in self.rec.between(self.rec.odom, t0 + 10.0, t0 + 14.0):
+        rejected = self.rec.between(self.rec.odom, t0 + 10.0, t0 + 14.0)
+        self.assertGreaterEqual(len(rejected), 500)  # 4 s at 250 Hz: 1,000
+        for m in rejected:
             self.assertLess(distance(m, (0.0, 0.0, 2.0)), 0.05)
         self.rec.until(self.rec.odom, t0 + 22.0)
 
@@ -179,7 +182,9 @@ class Flight(unittest.TestCase):
             v.twist.linear.x, v.twist.angular.z = (nan, 0.0) if k % 2 else (0.3, float("inf"))
             vflood.publish(v)
         self.rec.until(self.rec.odom, t0 + 3.0)
-        for m in self.rec.between(self.rec.odom, t0, t0 + 3.0):
+        kept = self.rec.between(self.rec.odom, t0, t0 + 3.0)
+        self.assertGreaterEqual(len(kept), 375)  # 3 s at 250 Hz: 750
+        for m in kept:
             self.assertLess(distance(m, (0.0, 0.0, 2.0)), 0.05)
         wait_until(lambda: any("rejected" in w for w in self.warnings[before:]), 10.0, "a rejection warning")
 
@@ -189,9 +194,12 @@ class Flight(unittest.TestCase):
         t0 = self.now()
         self.rec.until(self.rec.rotors, t0 + 8.0)
         last = self.rec.between(self.rec.odom, t0 + 7.0, t0 + 8.0)
+        self.assertGreaterEqual(len(last), 125)  # 1 s at 250 Hz: 250
         for m in last:
             self.assertEqual(m.pose.pose.position.z, 0.0)
-        for m in self.rec.between(self.rec.rotors, t0 + 7.5, t0 + 8.0):
+        stopped = self.rec.between(self.rec.rotors, t0 + 7.5, t0 + 8.0)
+        self.assertGreaterEqual(len(stopped), 62)  # 0.5 s at 250 Hz (the odometry's stamps): 125
+        for m in stopped:
             self.assertLess(max(m.angular_velocities), 1e-6)
         self.assertTrue(self.rec.status[-1].on_ground)
         self.assertLess(distance(last[-1], (0.0, 0.0, 0.0)), 0.1)

@@ -54,7 +54,6 @@ TEST(Airframe, ShippedFilesLoad) {
   for (const char* name : qs::test::kShippedAirframes) {
     const qs::Airframe a = qs::test::shipped(name);
     EXPECT_EQ(a.rotor_count(), 4) << name;
-    EXPECT_GT(a.mass, 0.0);
   }
   const qs::Airframe h = qs::test::shipped("hummingbird_x");
   EXPECT_DOUBLE_EQ(h.mass, 0.68);

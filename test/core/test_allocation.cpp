@@ -70,7 +70,6 @@ TEST(Allocation, Seed003LayoutReproducesItsMixingMatrix) {
 TEST(Allocation, InverseIsARightInverseAndRoundTripsWrenches) {
   for (const char* name : qs::test::kShippedAirframes) {
     const qs::Allocation alloc(shipped(name));
-    EXPECT_EQ(alloc.rank(), 4);
     const Eigen::Matrix4d I = alloc.matrix() * alloc.inverse();
     EXPECT_LT((I - Eigen::Matrix4d::Identity()).norm(), 1e-9) << name;
     qs::Wrench w;

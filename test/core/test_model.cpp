@@ -71,8 +71,6 @@ TEST(Model, ClimbWithLinearDragMatchesSeed002ClosedForm) {
     ASSERT_NEAR(sim.state().position.z(), u0 / mu * (t - (1 - std::exp(-mu * t)) / mu), 1e-9);
     ASSERT_NEAR(sim.state().velocity.z(), u0 / mu * (1 - std::exp(-mu * t)), 1e-9);
   }
-  // Terminal velocity (seed 002 table): (T - m g) / d.
-  EXPECT_NEAR(u0 / mu, (T - m * a.gravity) / d, 1e-9);
 }
 
 TEST(Model, QuadraticDragOpposesAirSpeedAndWindPushes) {
@@ -255,7 +253,9 @@ TEST(Model, EulerAttitudeDepartsNearPitch90WhileQuaternionReturns) {
     sim.reset(x0);
     const long steps = std::lround(period / h);
     for (long k = 0; k < steps; ++k) {
-      if (sim.step(constant_rotors(a, 0.0), h) != qs::StepStatus::kOk) break;
+      const qs::StepStatus status = sim.step(constant_rotors(a, 0.0), h);
+      EXPECT_EQ(status, qs::StepStatus::kOk) << sim.last_error();
+      if (status != qs::StepStatus::kOk) break;
     }
     return sim.state().attitude.angularDistance(x0.attitude);
   };

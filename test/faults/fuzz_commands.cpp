@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   while (ros::ok() && pub.getNumSubscribers() == 0) ros::WallDuration(0.01).sleep();
   ros::WallDuration(0.5).sleep();
 
-  std::uniform_int_distribution<int> kind(0, 9);
+  std::uniform_int_distribution<int> kind(0, 9), stamp_kind(0, 2);
   std::uniform_real_distribution<double> speed(-2000.0, 2000.0);
   const double inf = std::numeric_limits<double>::infinity();
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -38,12 +38,13 @@ int main(int argc, char** argv) {
   for (long k = 0; k < count && ros::ok(); ++k) {
     quadrotor_sim::RotorSpeeds m;
     const int c = kind(rng);
-    m.header.stamp = c % 3 == 0 ? ros::Time(1e9) : (c % 3 == 1 ? ros::Time(0, 1) : ros::Time());
+    const int s = stamp_kind(rng);  // far future, far past, or none
+    m.header.stamp = s == 0 ? ros::Time(1e9) : (s == 1 ? ros::Time(0, 1) : ros::Time());
     std::size_t n = static_cast<std::size_t>(rotors);
     if (c == 0) n = 0;                                    // empty
     if (c == 1) n = static_cast<std::size_t>(rotors) + 1 + rng() % 5;  // too long
     if (c == 2 && rotors > 1) n = rng() % rotors;         // too short
-    if (c == 3 && k % 10000 == 3) n = 100000;             // huge, now and then
+    if (k % 10000 == 3) n = 100000;                       // huge, once in 10,000
     m.angular_velocities.resize(n);
     for (double& w : m.angular_velocities) w = speed(rng);
     if (c == 4 && n > 0) m.angular_velocities[rng() % n] = nan;

@@ -25,7 +25,7 @@ class Faults(unittest.TestCase):
     def setUpClass(cls):
         rospy.init_node("test_faults")
 
-    def airborne(self, rec, since_wall, timeout=60.0):
+    def airborne(self, rec, timeout=60.0):
         """Waits until the drone hovers at 1 m; returns the largest height seen."""
         wait_until(lambda: rec.odom and rec.odom[-1].pose.pose.position.z > 0.98 and
                    abs(rec.odom[-1].twist.twist.linear.z) < 0.02, timeout, "a hover at 1 m")
@@ -36,7 +36,7 @@ class Faults(unittest.TestCase):
         ctrl = start("controller")
         rec = Recorder()
         try:
-            self.airborne(rec, time.monotonic())
+            self.airborne(rec)
             kill(ctrl)
             t_kill = rec.odom[-1].header.stamp.to_sec()
             # The simulator's timeout (0.5 s) spins the rotors down; the drone
@@ -52,11 +52,13 @@ class Faults(unittest.TestCase):
             a = (falling[-1].twist.twist.linear.z - falling[0].twist.twist.linear.z) / \
                 (falling[-1].header.stamp.to_sec() - falling[0].header.stamp.to_sec())
             self.assertAlmostEqual(a, -G, delta=0.05 * G)  # free fall, level
-            for m in rec.between(rec.odom, t_kill + 2.0, t_kill + 3.0):
+            resting = rec.between(rec.odom, t_kill + 2.0, t_kill + 3.0)
+            self.assertGreaterEqual(len(resting), 50)  # 1 s at 100 Hz: 100
+            for m in resting:
                 self.assertEqual(m.pose.pose.position.z, 0.0)
             # A new controller takes off again.
             ctrl = start("controller")
-            top = self.airborne(rec, time.monotonic())
+            top = self.airborne(rec)
             self.assertLess(top, 1.1)
         finally:
             stop(ctrl)
@@ -68,17 +70,15 @@ class Faults(unittest.TestCase):
         ctrl = start("controller")
         rec = Recorder()
         try:
-            self.airborne(rec, time.monotonic())
+            self.airborne(rec)
             kill(sim)
             time.sleep(2.0)  # wall: the controller's odometry timeout is 0.5 s
-            n = len(rec.odom)
             rec.odom.clear()
             rec.rotors.clear()
             sim = start("simulator")
             # The controller waited without winding up: the new drone takes
             # off to the same 1 m with no more overshoot than the first time.
-            top = self.airborne(rec, time.monotonic())
-            self.assertGreater(n, 0)
+            top = self.airborne(rec)
             self.assertLess(top, 1.1)
             self.assertLess(rec.odom[0].header.stamp.to_sec(), 1.0)  # a new sim time
         finally:

@@ -4,7 +4,6 @@ Afterwards the simulator is alive, every odometry and IMU message it sent is
 finite, its counters match what was sent, and its memory grew by little."""
 import math
 import os
-import signal
 import subprocess
 import sys
 import time
@@ -14,6 +13,7 @@ import rospy
 import rostest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "simulator"))
+from quadrotor_sim.processes import start, stop  # noqa: E402
 from sim_test_util import Recorder, wait_until  # noqa: E402
 
 COUNT = 100000
@@ -34,9 +34,8 @@ def finite(*values):
 class Fuzz(unittest.TestCase):
     def test_simulator_survives_100000_fuzzed_commands(self):
         rospy.init_node("test_fuzz")
-        sim = subprocess.Popen(["rosrun", "quadrotor_sim", "simulator_node", "__name:=simulator",
-                                "_command_queue_size:=%d" % (COUNT + 10)],
-                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, preexec_fn=os.setsid)
+        sim = start(["rosrun", "quadrotor_sim", "simulator_node", "__name:=simulator",
+                     "_command_queue_size:=%d" % (COUNT + 10)])
         try:
             rec = Recorder()
             rec.wait_connected()
@@ -62,7 +61,9 @@ class Fuzz(unittest.TestCase):
             for m in list(rec.odom):
                 p, q, v, w = m.pose.pose.position, m.pose.pose.orientation, m.twist.twist.linear, m.twist.twist.angular
                 self.assertTrue(finite(p.x, p.y, p.z, q.w, q.x, q.y, q.z, v.x, v.y, v.z, w.x, w.y, w.z))
-            for m in list(rec.imu):
+            imu = list(rec.imu)
+            self.assertGreater(len(imu), 200)  # as the odometry's > 100 below, at twice its rate
+            for m in imu:
                 a, w = m.linear_acceleration, m.angular_velocity
                 self.assertTrue(finite(a.x, a.y, a.z, w.x, w.y, w.z))
             self.assertGreater(len(rec.odom), 100)
@@ -70,8 +71,7 @@ class Fuzz(unittest.TestCase):
             print("simulator memory: %d KiB before, grew by %d KiB" % (rss_before, grown))
             self.assertLess(grown, 20 * 1024)
         finally:
-            os.killpg(sim.pid, signal.SIGINT)
-            sim.wait(10)
+            stop(sim)
 
 
 if __name__ == "__main__":

@@ -119,5 +119,7 @@ class LockstepController(object):
         self.sub.unregister()
 
 
-def norm3(v):
-    return math.sqrt(v.x * v.x + v.y * v.y + v.z * v.z)
+def distance(odom, p):
+    """How far the odometry's position is from the point p = (x, y, z)."""
+    q = odom.pose.pose.position
+    return math.sqrt((q.x - p[0]) ** 2 + (q.y - p[1]) ** 2 + (q.z - p[2]) ** 2)

@@ -10,7 +10,7 @@ import tf2_ros
 
 from std_srvs.srv import Empty
 
-from sim_test_util import G, Recorder
+from sim_test_util import G, Recorder, wait_until
 
 Z0 = 10.0
 
@@ -23,7 +23,6 @@ class SimBasics(unittest.TestCase):
         cls.tf_listener = tf2_ros.TransformListener(cls.tf_buffer)
         cls.rec = Recorder()
         cls.rec.wait_connected()
-        from sim_test_util import wait_until
         wait_until(lambda: cls.tf_listener.tf_sub.get_num_connections() > 0, 30.0, "/tf")
         # The simulator starts paused: sim time begins once we listen.
         rospy.wait_for_service("unpause", 30.0)
@@ -43,7 +42,9 @@ class SimBasics(unittest.TestCase):
         self.assertEqual(samples[0].child_frame_id, "base_link")
 
     def test_imu_reads_zero_in_free_fall_and_plus_g_at_rest(self):
-        for m in self.rec.between(self.rec.imu, 0.1, 1.0):
+        falling = self.rec.between(self.rec.imu, 0.1, 1.0)
+        self.assertGreaterEqual(len(falling), 90)  # 0.9 s at 200 Hz: 180
+        for m in falling:
             a = m.linear_acceleration
             self.assertLess(math.sqrt(a.x ** 2 + a.y ** 2 + a.z ** 2), 1e-6)
         # It lands at sqrt(2 z0 / g) = 1.43 s.
@@ -57,7 +58,9 @@ class SimBasics(unittest.TestCase):
             self.assertAlmostEqual(m.orientation.w, 1.0, delta=1e-9)
 
     def test_rests_on_the_ground_after_landing(self):
-        for m in self.rec.between(self.rec.odom, 1.5, 4.0):
+        landed = self.rec.between(self.rec.odom, 1.5, 4.0)
+        self.assertGreaterEqual(len(landed), 125)  # 2.5 s at 100 Hz: 250
+        for m in landed:
             self.assertEqual(m.pose.pose.position.z, 0.0)
             self.assertEqual(m.twist.twist.linear.z, 0.0)
 

@@ -11,7 +11,7 @@ from geometry_msgs.msg import Pose, Twist, Vector3Stamped, Wrench
 
 from quadrotor_sim.msg import RotorSpeeds
 from quadrotor_sim.srv import ApplyWrench, SetPose, SetRotorEfficiency
-from sim_test_util import LockstepController, Recorder, wait_until
+from sim_test_util import LockstepController, Recorder, distance, wait_until
 
 MASS = 0.68
 DRAG = 0.3
@@ -49,9 +49,10 @@ class SimLockstep(unittest.TestCase):
         self.assertEqual(len(self.hover), 4)
         self.assertAlmostEqual(self.hover[0], math.sqrt(MASS * 9.81 / (4 * 8.54858e-6)), delta=1e-6)
         self.rec.until(self.rec.odom, 10.0)
-        for m in self.rec.between(self.rec.odom, 0.0, 10.0):
-            p = m.pose.pose.position
-            self.assertLess(math.sqrt(p.x ** 2 + p.y ** 2 + (p.z - Z0) ** 2), 1e-3)
+        hovering = self.rec.between(self.rec.odom, 0.0, 10.0)
+        self.assertGreaterEqual(len(hovering), 500)  # 10 s at 100 Hz: 1,000
+        for m in hovering:
+            self.assertLess(distance(m, (0.0, 0.0, Z0)), 1e-3)
 
     def test_2_bad_commands_are_rejected_whole(self):
         before = self.latest_status()
@@ -73,11 +74,13 @@ class SimLockstep(unittest.TestCase):
         bad.unregister()
         t = self.rec.odom[-1].header.stamp.to_sec()
         self.rec.until(self.rec.odom, t + 0.5)
-        for m in self.rec.between(self.rec.rotors, t, t + 0.5):
+        held = self.rec.between(self.rec.rotors, t, t + 0.5)
+        self.assertGreaterEqual(len(held), 25)  # 0.5 s at 100 Hz (the odometry's stamps): 50
+        for m in held:
+            self.assertEqual(len(m.angular_velocities), 4)
             for w, h in zip(m.angular_velocities, self.hover):
                 self.assertAlmostEqual(w, h, delta=1e-9)
-        p = self.rec.odom[-1].pose.pose.position
-        self.assertLess(math.sqrt(p.x ** 2 + p.y ** 2 + (p.z - Z0) ** 2), 1e-3)
+        self.assertLess(distance(self.rec.odom[-1], (0.0, 0.0, Z0)), 1e-3)
 
     def test_3_apply_wrench_matches_the_drag_closed_form(self):
         odom, _ = self.put_at_rest(0.0, 0.0, Z0)
@@ -111,7 +114,9 @@ class SimLockstep(unittest.TestCase):
         odom, _ = self.ctrl.before_next_answer(lambda o: self.wind.publish(wind))
         t0 = odom.header.stamp.to_sec()
         self.rec.until(self.rec.odom, t0 + 2.0)
-        for m in self.rec.between(self.rec.odom, t0 + 0.01, t0 + 2.0):
+        samples = self.rec.between(self.rec.odom, t0 + 0.01, t0 + 2.0)
+        self.assertGreaterEqual(len(samples), 100)  # 1.99 s at 100 Hz: 200
+        for m in samples:
             s = m.header.stamp.to_sec() - t0
             # m y'' = d (W - y'): y' = W (1 - e^{-mu s})
             self.assertAlmostEqual(m.twist.twist.linear.y, W * (1 - math.exp(-MU * s)), delta=1e-6)
@@ -143,9 +148,10 @@ class SimLockstep(unittest.TestCase):
                    "the reset to be counted")
         t = self.rec.odom[-1].header.stamp.to_sec()
         self.rec.until(self.rec.odom, t + 0.5)
-        for m in self.rec.between(self.rec.odom, t, t + 0.5):
-            p = m.pose.pose.position
-            self.assertLess(math.sqrt(p.x ** 2 + p.y ** 2 + (p.z - Z0) ** 2), 1e-3)
+        after = self.rec.between(self.rec.odom, t, t + 0.5)
+        self.assertGreaterEqual(len(after), 25)  # 0.5 s at 100 Hz: 50
+        for m in after:
+            self.assertLess(distance(m, (0.0, 0.0, Z0)), 1e-3)
             self.assertLess(abs(m.twist.twist.angular.x), 1e-9)
 
     def test_7_a_failing_rotor_tips_the_drone_its_way(self):

@@ -40,9 +40,12 @@ class SimSwarm(unittest.TestCase):
             self.assertAlmostEqual(first.pose.pose.position.y, start[1], delta=1e-9)
         q = self.rec["uav3"].odom[0].pose.pose.orientation
         self.assertAlmostEqual(math.atan2(2 * q.w * q.z, 1 - 2 * q.z * q.z), 1.0, delta=1e-9)
-        # uav3 started at 5 m with its rotors stopped: it falls.
-        t = self.rec["uav3"].odom[0].header.stamp.to_sec()
-        self.assertAlmostEqual(self.rec["uav3"].odom[0].pose.pose.position.z, 5 - G * t * t / 2, delta=1e-3)
+        # uav3 started at 5 m with its rotors stopped: it falls (and lands at
+        # 1.01 s). At 0.5 s it has fallen 1.23 m, far more than the tolerance.
+        uav3 = self.rec["uav3"]
+        t = 0.5
+        uav3.until(uav3.odom, t)
+        self.assertAlmostEqual(uav3.at(uav3.odom, t).pose.pose.position.z, 5 - G * t * t / 2, delta=1e-3)
 
     def test_2_one_tf_message_carries_every_vehicle(self):
         wait_until(lambda: len(self.tf) > 5, 30.0, "/tf")

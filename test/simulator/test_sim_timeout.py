@@ -44,7 +44,9 @@ class SimTimeout(unittest.TestCase):
                                .angular_velocities[0], SPEED, delta=1e-3)
         # ...and spun down (lag 12.5 ms) well after the 0.5 s timeout.
         self.rec.until(self.rec.status, t_last + 1.0)
-        for m in self.rec.between(self.rec.rotors, t_last + 0.8, t_last + 1.0):
+        spun_down = self.rec.between(self.rec.rotors, t_last + 0.8, t_last + 1.0)
+        self.assertGreaterEqual(len(spun_down), 10)  # 0.2 s at 100 Hz (the odometry's stamps): 20
+        for m in spun_down:
             self.assertLess(max(m.angular_velocities), 1e-3)
         status = self.rec.between(self.rec.status, t_last + 0.8, t_last + 1.0)[-1]
         self.assertTrue(status.rotors_timed_out)
