@@ -11,6 +11,13 @@
 namespace quadrotor_sim {
 namespace {
 
+/// An int or a double of a parameter list (YAML writes 1 for 1.0), or throws.
+double xmlrpc_number(XmlRpc::XmlRpcValue& v, const std::string& where) {
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<int>(v);
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) return static_cast<double>(v);
+  throw std::runtime_error(where + " must be a number");
+}
+
 Eigen::Vector3d vector3_param(const ros::NodeHandle& pnh, const std::string& name,
                               const Eigen::Vector3d& fallback) {
   std::vector<double> v;
@@ -119,6 +126,9 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
       }
       VehicleConfig vc = common;
       vc.name = static_cast<std::string>(v["ns"]);
+      if (v.hasMember("airframe") && v["airframe"].getType() != XmlRpc::XmlRpcValue::TypeString) {
+        throw std::runtime_error(where + ".airframe must be a path");
+      }
       const std::string path = v.hasMember("airframe") ? static_cast<std::string>(v["airframe"]) : airframe_path;
       if (!airframes.count(path)) airframes.emplace(path, load_airframe(path));
       const Airframe& airframe = airframes.at(path);
@@ -130,12 +140,10 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
           throw std::runtime_error(where + ".initial_position must be [x, y, z]");
         }
         for (int k = 0; k < 3; ++k) {
-          vc.initial_position(k) = p[k].getType() == XmlRpc::XmlRpcValue::TypeInt
-                                       ? static_cast<double>(static_cast<int>(p[k]))
-                                       : static_cast<double>(p[k]);
+          vc.initial_position(k) = xmlrpc_number(p[k], where + ".initial_position[" + std::to_string(k) + "]");
         }
       }
-      if (v.hasMember("initial_yaw")) vc.initial_yaw = static_cast<double>(v["initial_yaw"]);
+      if (v.hasMember("initial_yaw")) vc.initial_yaw = xmlrpc_number(v["initial_yaw"], where + ".initial_yaw");
       vc.imu_noise.seed = common.imu_noise.seed + static_cast<std::uint32_t>(i);
       ros::NodeHandle vehicle_nh(nh, vc.name);
       vehicles_.push_back(std::make_unique<SimulatedVehicle>(vehicle_nh, vc, airframe));

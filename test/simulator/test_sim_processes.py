@@ -3,6 +3,7 @@
 faster than real time, lockstep makes two runs with the same inputs give
 identical odometry, namespaces give each drone its own topics and frame, and
 an airframe that does not load stops the node with the loader's message."""
+import math
 import os
 import subprocess
 import tempfile
@@ -92,6 +93,31 @@ class SimProcesses(unittest.TestCase):
         self.assertIn("key 'gravity': missing", out)
         self.assertIn(bad, out)
         os.unlink(bad)
+
+    def test_4_a_vehicle_list_takes_whole_numbers_and_names_what_is_wrong(self):
+        # YAML reads 1 and 2 as integers: they are numbers all the same.
+        # (A list cannot be given as _vehicles:= on the command line.)
+        subprocess.run(["rosparam", "set", "/listed/simulator/vehicles",
+                        "[{ns: a, initial_yaw: 1, initial_position: [2, 0, 0]}]"], check=True)
+        proc = start_simulator("listed", ("real_time_factor", "1.0"))
+        try:
+            rec = Recorder("listed/a")
+            wait_until(lambda: rec.odom, 30.0, "odometry of listed/a")
+            o = rec.odom[0]
+            self.assertAlmostEqual(o.pose.pose.position.x, 2.0, delta=1e-9)
+            # yaw 1 rad: q = (cos 0.5, 0, 0, sin 0.5)
+            self.assertAlmostEqual(o.pose.pose.orientation.z, math.sin(0.5), delta=1e-9)
+            self.assertAlmostEqual(o.pose.pose.orientation.w, math.cos(0.5), delta=1e-9)
+            rec.unregister()
+        finally:
+            self.assertEqual(stop(proc), 0)
+        # Not a number: the node stops with a message naming the entry.
+        subprocess.run(["rosparam", "set", "/listed_bad/simulator/vehicles", "[{ns: a, initial_yaw: north}]"],
+                       check=True)
+        proc = start_simulator("listed_bad", stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+        out, _ = proc.communicate(timeout=30)
+        self.assertEqual(proc.returncode, 1, out)
+        self.assertIn("~vehicles[0].initial_yaw must be a number", out)
 
 
 if __name__ == "__main__":
