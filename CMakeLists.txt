@@ -61,6 +61,9 @@ add_library(quadrotor_sim_core
   src/core/model.cpp
   src/core/imu.cpp
   src/core/collisions.cpp
+  src/core/vehicle.cpp
+  src/core/vehicle_list.cpp
+  src/core/world.cpp
 )
 target_include_directories(quadrotor_sim_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -73,23 +76,32 @@ target_compile_options(quadrotor_sim_core PRIVATE -Wall -Wextra)
 # Control law, beside the core and as free of ROS.
 add_library(quadrotor_sim_control
   src/control/controller_params.cpp
-  src/control/position_controller.cpp
+  src/control/stages.cpp
+  src/control/cascade.cpp
+  src/control/flight_params.cpp
+  src/control/flight_manager.cpp
 )
 target_link_libraries(quadrotor_sim_control PUBLIC quadrotor_sim_core)
 target_compile_options(quadrotor_sim_control PRIVATE -Wall -Wextra)
 
 # Offline runner: no ROS master needed.
 add_executable(quadrotor_sim_offline src/tools/offline_runner_main.cpp)
-target_link_libraries(quadrotor_sim_offline quadrotor_sim_core)
+target_link_libraries(quadrotor_sim_offline quadrotor_sim_control)
 
 # ---------------------------------------------------------------------------
 # Nodes: thin ROS glue over the core.
+# Strict private parameters, shared by the nodes.
+add_library(quadrotor_sim_params src/nodes/param_reader.cpp)
+target_include_directories(quadrotor_sim_params PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(quadrotor_sim_params quadrotor_sim_core ${catkin_LIBRARIES})
+target_compile_options(quadrotor_sim_params PRIVATE -Wall -Wextra)
+
 add_library(quadrotor_sim_nodes
-  src/nodes/simulated_vehicle.cpp
+  src/nodes/vehicle_interface.cpp
   src/nodes/simulator_node.cpp
 )
 target_include_directories(quadrotor_sim_nodes PUBLIC ${catkin_INCLUDE_DIRS})
-target_link_libraries(quadrotor_sim_nodes quadrotor_sim_core ${catkin_LIBRARIES})
+target_link_libraries(quadrotor_sim_nodes quadrotor_sim_core quadrotor_sim_params ${catkin_LIBRARIES})
 add_dependencies(quadrotor_sim_nodes ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 target_compile_options(quadrotor_sim_nodes PRIVATE -Wall -Wextra)
 
@@ -98,7 +110,7 @@ target_link_libraries(simulator_node quadrotor_sim_nodes)
 
 add_library(quadrotor_sim_controller_node src/nodes/controller_node.cpp)
 target_include_directories(quadrotor_sim_controller_node PUBLIC ${catkin_INCLUDE_DIRS})
-target_link_libraries(quadrotor_sim_controller_node quadrotor_sim_control ${catkin_LIBRARIES})
+target_link_libraries(quadrotor_sim_controller_node quadrotor_sim_control quadrotor_sim_params ${catkin_LIBRARIES})
 add_dependencies(quadrotor_sim_controller_node ${PROJECT_NAME}_gencfg
   ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 target_compile_options(quadrotor_sim_controller_node PRIVATE -Wall -Wextra)
@@ -127,7 +139,7 @@ endforeach()
 
 # ---------------------------------------------------------------------------
 # Install: everything runs from the install space as from devel.
-install(TARGETS quadrotor_sim_core quadrotor_sim_control quadrotor_sim_nodes quadrotor_sim_controller_node
+install(TARGETS quadrotor_sim_core quadrotor_sim_control quadrotor_sim_params quadrotor_sim_nodes quadrotor_sim_controller_node
   quadrotor_sim_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -158,7 +170,7 @@ if(CATKIN_ENABLE_TESTING)
     QS_AIRFRAME_DIR="${PROJECT_SOURCE_DIR}/config/airframes"
     QS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
   )
-  foreach(t attitude airframe allocation model integrator imu collisions)
+  foreach(t attitude airframe allocation model integrator imu collisions world)
     catkin_add_gtest(test_core_${t} test/core/test_${t}.cpp)
     target_link_libraries(test_core_${t} quadrotor_sim_core gtest_main)
     target_compile_definitions(test_core_${t} PRIVATE ${QS_TEST_DEFS})
@@ -168,6 +180,11 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_control test/control/test_controller.cpp)
   target_link_libraries(test_control quadrotor_sim_control gtest_main)
   target_compile_definitions(test_control PRIVATE ${QS_TEST_DEFS})
+  foreach(t stages flight_manager)
+    catkin_add_gtest(test_control_${t} test/control/test_${t}.cpp)
+    target_link_libraries(test_control_${t} quadrotor_sim_control gtest_main)
+    target_compile_definitions(test_control_${t} PRIVATE ${QS_TEST_DEFS})
+  endforeach()
   catkin_add_gtest(test_offline_runner test/core/test_offline_runner.cpp)
   target_link_libraries(test_offline_runner quadrotor_sim_core gtest_main)
   target_compile_definitions(test_offline_runner PRIVATE ${QS_TEST_DEFS}

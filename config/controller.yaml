@@ -1,6 +1,7 @@
 # Gains and limits of the cascade controller (controller_node, and the control
 # library's tests). x, y, z are the world axes for position and velocity, the
-# body axes (roll, pitch, yaw) for attitude and rates. Every key is required.
+# body axes (roll, pitch, yaw) for attitude and rates. Every gain and limit key
+# is required; the flight section below is optional, key by key.
 # The node can retune them at run time through dynamic_reconfigure.
 
 position:
@@ -24,3 +25,18 @@ limits:
   max_acceleration: 6.0       # m/s^2
   max_rate_deg: [220.0, 220.0, 120.0]   # deg/s, roll pitch yaw
 gravity_feedforward: true
+
+# The flight manager's thresholds. controller_node's private parameters of
+# the same names (~takeoff_height, ~land_speed, ...) override them.
+flight:
+  auto_takeoff: true           # take off on the first odometry
+  takeoff_height: 1.0          # m above where the take-off starts
+  takeoff_tolerance: 0.1       # m: this close to the take-off height, tracking begins
+  takeoff_timeout: 10.0        # s: tracking begins then anyway, with a warning
+  land_speed: 0.5              # m/s of the landing descent
+  landing_depth: 0.5           # m below the ground the descending setpoint may go
+  touchdown_time: 0.5          # s on the ground before the rotors stop
+  ground_height_margin: 0.02   # m above the ground that count as on it
+  ground_speed_margin: 0.05    # m/s of vertical speed that count as still
+  odom_timeout: 0.5            # s (wall time) without odometry before commanding stops
+  velocity_timeout: 0.5        # s without a velocity command before holding position

@@ -167,7 +167,8 @@ void Simulator::reset(const State& state, double t) {
     const Euler e = euler_from_quaternion(state_.attitude);
     state_.euler = Eigen::Vector3d(e.phi, e.theta, e.psi);
   }
-  t_ = t;
+  t0_ = t;
+  steps_ = 0;
   on_ground_ = ground_active() && state_.position.z() <= model_.airframe().ground_height;
   if (on_ground_) apply_ground_contact(state_);
   last_error_.clear();
@@ -202,10 +203,10 @@ StepStatus Simulator::step(const Input& input, double h) {
 
   State next;
   try {
-    next = rk4_step(state_, t_, h,
+    next = rk4_step(state_, time(), h,
                     [&](const State& x, double /*t*/) { return model_.derivative(x, u); });
   } catch (const SingularAttitudeError& e) {
-    last_error_ = std::string(e.what()) + " at t=" + std::to_string(t_) +
+    last_error_ = std::string(e.what()) + " at t=" + std::to_string(time()) +
                   "; last good state: " + describe(state_);
     return StepStatus::kSingularAttitude;
   }
@@ -219,7 +220,7 @@ StepStatus Simulator::step(const Input& input, double h) {
   next.rotor_speeds = model_.clamp_speeds(next.rotor_speeds);
 
   if (!next.all_finite()) {
-    last_error_ = "non-finite state after the step at t=" + std::to_string(t_) +
+    last_error_ = "non-finite state after the step at t=" + std::to_string(time()) +
                   "; last good state: " + describe(state_);
     return StepStatus::kNonFinite;
   }
@@ -228,7 +229,12 @@ StepStatus Simulator::step(const Input& input, double h) {
   if (on_ground_) apply_ground_contact(next);
 
   state_ = next;
-  t_ += h;
+  if (h != h_) {
+    t0_ = time();
+    steps_ = 0;
+    h_ = h;
+  }
+  ++steps_;
   return StepStatus::kOk;
 }
 

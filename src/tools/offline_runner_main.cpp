@@ -1,5 +1,6 @@
-// quadrotor_sim_offline: runs the physics core for a fixed duration with
-// constant rotor commands and writes the trajectory as CSV. No ROS master.
+// quadrotor_sim_offline: steps the vehicle runtime for a fixed duration with
+// constant rotor commands, a schedule of them, or the flight controller
+// flying a setpoint file, and writes the trajectory as CSV. No ROS master.
 //
 // Exit codes: 0 done, 1 the simulation failed (non-finite state, Euler
 // singularity), 2 bad arguments or files.
@@ -9,14 +10,18 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "quadrotor_sim/control/closed_loop.hpp"
+#include "quadrotor_sim/control/controller_params.hpp"
+#include "quadrotor_sim/control/flight_manager.hpp"
 #include "quadrotor_sim/core/airframe.hpp"
 #include "quadrotor_sim/core/attitude.hpp"
-#include "quadrotor_sim/core/model.hpp"
+#include "quadrotor_sim/core/world.hpp"
 
 namespace qs = quadrotor_sim;
 
@@ -24,12 +29,18 @@ namespace {
 
 const char* const kUsage =
     "usage: quadrotor_sim_offline --airframe FILE --duration S [--dt S]\n"
-    "         (--rotor-speeds W1,W2,... | --rotor-speeds-squared S1,S2,...)\n"
+    "         (--rotor-speeds W1,W2,... | --rotor-speeds-squared S1,S2,...\n"
+    "          | --rotor-speeds-schedule FILE.csv\n"
+    "          | --controller FILE.yaml --setpoints FILE.csv [--odom-rate HZ])\n"
     "         [--initial-position x,y,z] [--initial-rpy r,p,y] [--initial-velocity u,v,w]\n"
     "         [--initial-rates p,q,r] [--initial-rotor-speeds W1,...] [--attitude-only]\n"
     "         [--attitude-model quaternion|euler] [--no-ground] [--every N] [--output FILE]\n"
     "Writes CSV: t,x,y,z,qw,qx,qy,qz,roll,pitch,yaw,u,v,w,p,q,r,rotor1,...,rotorN\n"
-    "(world ENU, body FLU, SI units, rotor speeds in rad/s, dt default 0.001 s).\n";
+    "(world ENU, body FLU, SI units, rotor speeds in rad/s, dt default 0.001 s).\n"
+    "--rotor-speeds-schedule: CSV t,rotor1,...,rotorN (rad/s); each row holds until the next.\n"
+    "--controller with --setpoints: the flight controller (gains and flight section of the\n"
+    "  file) flies the setpoints (CSV t,x,y,z,yaw; each row holds until the next), answering\n"
+    "  every odometry (--odom-rate, default 100 Hz) as controller_node does in lockstep.\n";
 
 struct UsageError {
   std::string message;
@@ -81,6 +92,10 @@ struct Options {
   double dt = 0.001;
   std::optional<std::vector<double>> rotor_speeds;
   std::optional<std::vector<double>> rotor_speeds_squared;
+  std::string rotor_speeds_schedule;
+  std::string controller;
+  std::string setpoints;
+  double odom_rate = 100.0;
   Eigen::Vector3d initial_position = Eigen::Vector3d::Zero();
   bool has_initial_position = false;
   Eigen::Vector3d initial_rpy = Eigen::Vector3d::Zero();
@@ -123,6 +138,14 @@ Options parse_args(int argc, char** argv) {
       o.rotor_speeds = parse_list(val, opt);
     } else if (opt == "--rotor-speeds-squared") {
       o.rotor_speeds_squared = parse_list(val, opt);
+    } else if (opt == "--rotor-speeds-schedule") {
+      o.rotor_speeds_schedule = val;
+    } else if (opt == "--controller") {
+      o.controller = val;
+    } else if (opt == "--setpoints") {
+      o.setpoints = val;
+    } else if (opt == "--odom-rate") {
+      o.odom_rate = parse_number(val, opt);
     } else if (opt == "--initial-position") {
       o.initial_position = parse_vector3(val, opt);
       o.has_initial_position = true;
@@ -155,12 +178,16 @@ Options parse_args(int argc, char** argv) {
   if (o.airframe.empty()) bad("--airframe FILE is required");
   if (o.duration < 0.0) bad("--duration S is required and must be >= 0");
   if (!(o.dt > 0.0)) bad("--dt: must be > 0");
-  if (o.rotor_speeds && o.rotor_speeds_squared) {
-    bad("give --rotor-speeds or --rotor-speeds-squared, not both");
+  const int sources = (o.rotor_speeds ? 1 : 0) + (o.rotor_speeds_squared ? 1 : 0) +
+                      (o.rotor_speeds_schedule.empty() ? 0 : 1) + (o.controller.empty() ? 0 : 1);
+  if (sources > 1) {
+    bad("give one of --rotor-speeds, --rotor-speeds-squared, --rotor-speeds-schedule and --controller");
   }
-  if (!o.rotor_speeds && !o.rotor_speeds_squared) {
-    bad("--rotor-speeds W1,W2,... (or --rotor-speeds-squared) is required");
+  if (sources == 0) {
+    bad("--rotor-speeds W1,W2,... (or --rotor-speeds-squared, --rotor-speeds-schedule, --controller) is required");
   }
+  if (o.controller.empty() != o.setpoints.empty()) bad("--controller and --setpoints go together");
+  if (!(o.odom_rate > 0.0)) bad("--odom-rate: must be > 0");
   return o;
 }
 
@@ -192,44 +219,114 @@ void write_row(std::ostream& out, double t, const qs::State& x, qs::AttitudeMode
   out << '\n';
 }
 
+/// Rows t,rotor1..rotorN of rotor speeds, each holding until the next.
+struct RotorSchedule {
+  std::vector<double> t;
+  std::vector<qs::RotorVector> speeds;
+  /// The row in force at time `now` (-1 before the first), rows within 1e-6 s counting as reached.
+  int index_at(double now) const {
+    int i = -1;
+    while (i + 1 < static_cast<int>(t.size()) && t[i + 1] <= now + 1e-6) ++i;
+    return i;
+  }
+};
+
+RotorSchedule load_rotor_schedule(const std::string& path, int n) {
+  std::ifstream file(path);
+  if (!file) bad("--rotor-speeds-schedule: cannot open '" + path + "'");
+  std::string line;
+  std::string header = "t";
+  for (int i = 1; i <= n; ++i) header += ",rotor" + std::to_string(i);
+  if (!std::getline(file, line) || (line.empty() ? line : line.substr(0, line.find_last_not_of('\r') + 1)) != header) {
+    bad(path + ": line 1: expected the header " + header);
+  }
+  RotorSchedule s;
+  for (int number = 2; std::getline(file, line); ++number) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const std::string where = path + ": line " + std::to_string(number);
+    const std::vector<double> v = parse_list(line, where);
+    if (static_cast<int>(v.size()) != n + 1) {
+      bad(where + ": expected " + std::to_string(n + 1) + " values, got " + std::to_string(v.size()));
+    }
+    if (!s.t.empty() && !(v[0] > s.t.back())) bad(where + ": t must increase from row to row");
+    s.t.push_back(v[0]);
+    s.speeds.push_back(to_rotor_vector(std::vector<double>(v.begin() + 1, v.end()), n, where));
+  }
+  if (s.t.empty()) bad(path + ": no rows after the header");
+  return s;
+}
+
 int run(const Options& o) {
   qs::Airframe airframe = qs::load_airframe(o.airframe);
   const int n = airframe.rotor_count();
+  const bool closed_loop = !o.controller.empty();
 
-  qs::Input input;
+  qs::RotorVector constant;
+  RotorSchedule schedule;
   if (o.rotor_speeds) {
-    input.rotor_speed_commands = to_rotor_vector(*o.rotor_speeds, n, "--rotor-speeds");
-  } else {
+    constant = to_rotor_vector(*o.rotor_speeds, n, "--rotor-speeds");
+  } else if (o.rotor_speeds_squared) {
     const qs::RotorVector squared =
         to_rotor_vector(*o.rotor_speeds_squared, n, "--rotor-speeds-squared");
     if (squared.minCoeff() < 0.0) bad("--rotor-speeds-squared: values must be >= 0");
-    input.rotor_speed_commands = squared.cwiseSqrt();
+    constant = squared.cwiseSqrt();
+  } else if (!o.rotor_speeds_schedule.empty()) {
+    schedule = load_rotor_schedule(o.rotor_speeds_schedule, n);
   }
 
-  qs::SimulatorOptions sim_options;
-  sim_options.model.attitude_model = o.attitude_model;
-  sim_options.model.attitude_only = o.attitude_only;
-  sim_options.ground = o.ground;
-  qs::Simulator sim(airframe, sim_options);
+  qs::WorldOptions world_options;
+  world_options.dt = o.dt;
+  world_options.odom_rate = closed_loop ? o.odom_rate : 0.0;
+  world_options.imu_rate = 0.0;
+  world_options.status_rate = 0.0;
+  qs::World world(world_options);  // throws ConfigError for a rate that does not divide 1/dt
 
-  const qs::RotorVector clamped = sim.model().clamp_speeds(input.rotor_speed_commands);
-  if (!clamped.isApprox(input.rotor_speed_commands)) {
-    std::cerr << "quadrotor_sim_offline: warning: rotor commands limited to ["
-              << airframe.min_speed << ", " << airframe.max_speed << "] rad/s\n";
+  qs::VehicleOptions vehicle_options;
+  vehicle_options.simulator.model.attitude_model = o.attitude_model;
+  vehicle_options.simulator.model.attitude_only = o.attitude_only;
+  vehicle_options.simulator.ground = o.ground;
+  vehicle_options.restart_on_failure = false;  // a failed step ends the run (exit 1)
+  vehicle_options.initial_position =
+      o.has_initial_position ? o.initial_position : Eigen::Vector3d(0.0, 0.0, airframe.ground_height);
+  vehicle_options.initial_yaw = o.initial_rpy.z();
+  // Open loop, the commands are held for the whole run; closed loop, the
+  // controller answers every odometry, and the timeout is the simulator node's.
+  if (!closed_loop) vehicle_options.command_timeout = 1e300;
+  qs::Vehicle& vehicle = world.add_vehicle(airframe, vehicle_options);
+
+  std::unique_ptr<qs::FlightManager> manager;
+  if (closed_loop) {
+    manager = std::make_unique<qs::FlightManager>(airframe, qs::load_controller_params(o.controller),
+                                                  qs::load_flight_params(o.controller),
+                                                  [](qs::FlightManager::Severity s, const std::string& what) {
+                                                    if (s == qs::FlightManager::Severity::kWarn) {
+                                                      std::cerr << "quadrotor_sim_offline: warning: " << what << '\n';
+                                                    }
+                                                  });
+    manager->set_schedule(qs::load_setpoint_schedule(o.setpoints));
   }
 
-  qs::State x0;
-  x0.position = o.has_initial_position ? o.initial_position
-                                       : Eigen::Vector3d(0.0, 0.0, airframe.ground_height);
+  qs::State x0 = vehicle.state();
   const qs::Euler rpy{o.initial_rpy.x(), o.initial_rpy.y(), o.initial_rpy.z()};
   x0.attitude = qs::quaternion_from_euler(rpy);
   x0.euler = o.initial_rpy;
   x0.velocity = o.initial_velocity;
   x0.body_rates = o.initial_rates;
-  x0.rotor_speeds = o.initial_rotor_speeds
-                        ? to_rotor_vector(*o.initial_rotor_speeds, n, "--initial-rotor-speeds")
-                        : clamped;
-  sim.reset(x0);
+  if (o.initial_rotor_speeds) {
+    x0.rotor_speeds = to_rotor_vector(*o.initial_rotor_speeds, n, "--initial-rotor-speeds");
+  } else if (constant.size() == n) {
+    x0.rotor_speeds = constant;
+  }
+  vehicle.place(x0);
+
+  auto command = [&](const qs::RotorVector& speeds) {
+    if (vehicle.command(speeds).clamped) {
+      std::cerr << "quadrotor_sim_offline: warning: rotor commands limited to [" << airframe.min_speed << ", "
+                << airframe.max_speed << "] rad/s\n";
+    }
+  };
+  if (constant.size() == n) command(constant);
 
   std::ofstream file;
   if (!o.output.empty()) {
@@ -243,16 +340,23 @@ int run(const Options& o) {
   out << '\n';
 
   const long steps = std::lround(o.duration / o.dt);
-  write_row(out, 0.0, sim.state(), o.attitude_model);
-  for (long k = 1; k <= steps; ++k) {
-    const qs::StepStatus status = sim.step(input, o.dt);
-    if (status != qs::StepStatus::kOk) {
+  const std::vector<qs::FlightManager*> managers = {manager.get()};
+  int row = -1;
+  write_row(out, 0.0, vehicle.state(), o.attitude_model);
+  while (world.step_count() < steps) {
+    if (!schedule.t.empty()) {
+      const int i = schedule.index_at(world.time());
+      if (i != row && i >= 0) command(schedule.speeds[i]);
+      row = i;
+    }
+    qs::step_closed_loop(world, managers);
+    if (vehicle.last_step().failed) {
       out.flush();
-      std::cerr << "quadrotor_sim_offline: simulation stopped: " << sim.last_error() << '\n';
+      std::cerr << "quadrotor_sim_offline: simulation stopped: " << vehicle.last_step().error << '\n';
       return 1;
     }
     // Time as k dt, not a running sum, so rows stay on the step grid.
-    if (k % o.every == 0) write_row(out, static_cast<double>(k) * o.dt, sim.state(), o.attitude_model);
+    if (world.step_count() % o.every == 0) write_row(out, world.time(), vehicle.state(), o.attitude_model);
   }
   out.flush();
   if (!out) {
@@ -271,6 +375,12 @@ int main(int argc, char** argv) {
     std::cerr << "quadrotor_sim_offline: " << e.message << " (see --help)\n";
     return 2;
   } catch (const qs::AirframeError& e) {
+    std::cerr << "quadrotor_sim_offline: " << e.what() << '\n';
+    return 2;
+  } catch (const qs::ControllerParamsError& e) {
+    std::cerr << "quadrotor_sim_offline: " << e.what() << '\n';
+    return 2;
+  } catch (const qs::ConfigError& e) {
     std::cerr << "quadrotor_sim_offline: " << e.what() << '\n';
     return 2;
   }

@@ -9,7 +9,8 @@
 #include <vector>
 
 #include "quadrotor_sim/control/controller_params.hpp"
-#include "quadrotor_sim/control/position_controller.hpp"
+#include "quadrotor_sim/control/cascade.hpp"
+#include "quadrotor_sim/core/world.hpp"
 #include "quadrotor_sim/core/airframe.hpp"
 #include "quadrotor_sim/core/attitude.hpp"
 #include "quadrotor_sim/core/model.hpp"
@@ -28,43 +29,61 @@ qs::ControllerParams shipped_params() {
 constexpr double kDt = 0.001;          // physics step
 constexpr int kStepsPerControl = 4;    // 250 Hz control
 
-/// Physics and controller in one loop (the controller sees the true state).
+/// Physics and controller in one loop (the controller sees the true
+/// state): the World steps the vehicle and says when odometry falls due, at
+/// 250 Hz, and the cascade answers it.
 struct ClosedLoop {
-  ClosedLoop(const qs::Airframe& a, const qs::ControllerParams& p) : sim(a), ctrl(a, p) {
-    input.rotor_speed_commands = qs::RotorVector::Zero(a.rotor_count());
+  ClosedLoop(const qs::Airframe& a, const qs::ControllerParams& p) : ClosedLoop(a, p, a) {}
+  /// The controller's model of the airframe and the simulated plant may differ.
+  ClosedLoop(const qs::Airframe& model, const qs::ControllerParams& p, const qs::Airframe& plant)
+      : world(options()), vehicle(world.add_vehicle(plant, {})), sim(vehicle.simulator()), ctrl(model, p) {}
+
+  static qs::WorldOptions options() {
+    qs::WorldOptions o;
+    o.dt = kDt;
+    o.odom_rate = 1.0 / (kDt * kStepsPerControl);
+    o.imu_rate = 0.0;
+    o.status_rate = 0.0;
+    return o;
   }
 
   void start_hovering(const Vector3d& position, double yaw = 0.0) {
     qs::State x = sim.rest_state(position, yaw);
     x.rotor_speeds = sim.model().allocation().hover_speeds(sim.model().airframe());
-    sim.reset(x);
+    vehicle.place(x);
+    vehicle.command(x.rotor_speeds);
   }
+
+  /// A constant force on the body (world frame, N) from now on.
+  void push(const Vector3d& force) { vehicle.apply_wrench(force, Vector3d::Zero(), 1e9); }
 
   /// Flies for `seconds`; calls watch(t, state) after each control period.
   template <typename Watch>
-  void fly(const qs::Setpoint& sp, double seconds, Watch&& watch) {
+  void fly(const qs::Reference& sp, double seconds, Watch&& watch) {
     const long periods = std::lround(seconds / (kDt * kStepsPerControl));
-    for (long k = 0; k < periods; ++k) {
-      const qs::ControlOutput& out = ctrl.update(sim.state(), sp, kDt * kStepsPerControl);
+    for (long k = 0; k < periods;) {
+      world.step();
+      ASSERT_FALSE(vehicle.last_step().failed) << vehicle.last_step().error;
+      if (!world.odometry_due()) continue;
+      watch(world.time(), vehicle.state());
+      const qs::ControlOutput& out = ctrl.update(qs::measure(world.time(), vehicle.state()), sp, kDt * kStepsPerControl);
       ASSERT_TRUE(out.rotor_speeds.allFinite());
-      input.rotor_speed_commands = out.rotor_speeds;
-      for (int s = 0; s < kStepsPerControl; ++s) {
-        ASSERT_EQ(sim.step(input, kDt), qs::StepStatus::kOk) << sim.last_error();
-      }
-      watch(sim.time(), sim.state());
+      vehicle.command(out.rotor_speeds);
+      ++k;
     }
   }
-  void fly(const qs::Setpoint& sp, double seconds) {
+  void fly(const qs::Reference& sp, double seconds) {
     fly(sp, seconds, [](double, const qs::State&) {});
   }
 
-  qs::Simulator sim;
-  qs::PositionController ctrl;
-  qs::Input input;
+  qs::World world;
+  qs::Vehicle& vehicle;
+  qs::Simulator& sim;  ///< the vehicle's physics, for its state and model
+  qs::Cascade ctrl;
 };
 
-qs::Setpoint hold(const Vector3d& p, double yaw = 0.0) {
-  qs::Setpoint sp;
+qs::Reference hold(const Vector3d& p, double yaw = 0.0) {
+  qs::Reference sp;
   sp.position = p;
   sp.yaw = yaw;
   return sp;
@@ -130,10 +149,9 @@ TEST(Controller, Seed002POnlyOffsetAndItsRemoval) {
   // ...and so does the shipped controller, whose integral also takes out
   // what the feed-forward does not know (here a payload 10 % heavier).
   const qs::Airframe nominal = shipped("hummingbird_x");
-  ClosedLoop full(nominal, shipped_params());
   qs::Airframe plant = nominal;
   plant.mass *= 1.1;
-  full.sim = qs::Simulator(plant);
+  ClosedLoop full(nominal, shipped_params(), plant);
   full.start_hovering(Vector3d(0, 0, z_d));
   full.fly(hold(Vector3d(0, 0, z_d)), 15.0);
   EXPECT_NEAR(full.sim.state().position.z(), z_d, 1e-3);
@@ -142,8 +160,7 @@ TEST(Controller, Seed002POnlyOffsetAndItsRemoval) {
 TEST(Controller, RejectsAConstantSideForce) {
   ClosedLoop loop(shipped("hummingbird_x"), shipped_params());
   loop.start_hovering(Vector3d(0, 0, 2));
-  loop.input.external_force = Vector3d(2.0, 0.0, 0.0);
-  // The force is in the loop's input, which fly() keeps apart from the rotors.
+  loop.push(Vector3d(2.0, 0.0, 0.0));
   double worst = 0.0;
   loop.fly(hold(Vector3d(0, 0, 2)), 15.0, [&](double t, const qs::State& x) {
     if (t > 8.0) worst = std::max(worst, (x.position - Vector3d(0, 0, 2)).norm());
@@ -195,7 +212,8 @@ TEST(Controller, RecoversFromAnyAttitude) {
     qs::State x = loop.sim.rest_state(Vector3d(0, 0, 20));
     x.attitude = qs::quaternion_from_euler(start);
     x.rotor_speeds = loop.sim.model().allocation().hover_speeds(loop.sim.model().airframe());
-    loop.sim.reset(x);
+    loop.vehicle.place(x);
+    loop.vehicle.command(x.rotor_speeds);
     double lowest = 20.0;
     loop.fly(hold(Vector3d(0, 0, 20)), 3.0, [&](double, const qs::State& s) {
       lowest = std::min(lowest, s.position.z());
@@ -239,13 +257,13 @@ TEST(Controller, DesaturationKeepsThrustRollPitchAndGivesUpYaw) {
 }
 
 TEST(Controller, NeverOutputsNaN) {
-  qs::PositionController ctrl(shipped("hummingbird_x"), shipped_params());
+  qs::Cascade ctrl(shipped("hummingbird_x"), shipped_params());
   qs::State x;
   x.position = Vector3d(std::nan(""), 0, 1);
   const qs::ControlOutput& out = ctrl.update(x, hold(Vector3d(0, 0, 1)), 0.004);
   EXPECT_TRUE(out.rotor_speeds.allFinite());
   x.position = Vector3d(0, 0, 1);
-  qs::Setpoint far = hold(Vector3d(1e300, -1e300, 1e300), 1e10);
+  qs::Reference far = hold(Vector3d(1e300, -1e300, 1e300), 1e10);
   EXPECT_TRUE(ctrl.update(x, far, 0.004).rotor_speeds.allFinite());
   EXPECT_TRUE(ctrl.update(x, hold(Vector3d(0, 0, 1)), 0.0).rotor_speeds.allFinite());
 }
@@ -289,7 +307,7 @@ TEST(Controller, AFailingRotorGivesNoNaNAndTheDroneHolds) {
   // loss up; the output stays finite and within the rotors' range.
   ClosedLoop loop(shipped("hummingbird_x"), shipped_params());
   loop.start_hovering(Vector3d(0, 0, 3));
-  loop.sim.set_rotor_efficiency(0, 0.7);
+  loop.vehicle.set_rotor_efficiency(1, 0.7);
   const double max = loop.sim.model().airframe().max_speed;
   loop.fly(hold(Vector3d(0, 0, 3)), 15.0, [&](double, const qs::State&) {
     ASSERT_LE(loop.ctrl.output().rotor_speeds.maxCoeff(), max);

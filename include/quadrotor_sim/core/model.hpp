@@ -115,7 +115,9 @@ class Simulator {
   StepStatus step(const Input& input, double h);
 
   const State& state() const { return state_; }
-  double time() const { return t_; }
+  /// t_0 + n h: the time of the last reset plus whole steps since then (never
+  /// a running sum, so it stays on the step grid).
+  double time() const { return t0_ + static_cast<double>(steps_) * h_; }
   /// True while the body rests on the ground plane.
   bool on_ground() const { return on_ground_; }
   /// Specific force (body frame) at the current state under `input`. On the
@@ -137,7 +139,9 @@ class Simulator {
   Model model_;
   SimulatorOptions options_;
   State state_;
-  double t_ = 0.0;
+  double t0_ = 0.0;   ///< time at the last reset or change of step size
+  long steps_ = 0;    ///< steps of h_ since then
+  double h_ = 0.0;
   bool on_ground_ = false;
   std::string last_error_;
 };

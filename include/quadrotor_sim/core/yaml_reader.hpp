@@ -32,6 +32,16 @@ class YamlReader {
     throw Error(source_ + ": key '" + key + "': " + what);
   }
 
+  /// Every key of `map` is one of `known`, or throws naming `key`.KEY.
+  void check_keys(const YAML::Node& map, const std::string& key, const std::vector<std::string>& known) const {
+    for (const auto& kv : map) {
+      const std::string name = kv.first.Scalar();
+      bool found = false;
+      for (const std::string& k : known) found = found || k == name;
+      if (!found) fail(key.empty() ? name : key + "." + name, "unknown key");
+    }
+  }
+
   YAML::Node child(const YAML::Node& map, const std::string& name,
                    const std::string& key, bool required) const {
     if (!map.IsMap()) fail(key, "expected a mapping");

@@ -1,7 +1,7 @@
-// The simulator node: reads its parameters, builds the vehicles (one, or a
-// list in ~vehicles) and runs the fixed-step loop that owns (or follows)
-// time. The same class runs as a node and as a nodelet: it serves its
-// callbacks from its own queue, in the loop's thread.
+// The simulator node: reads its parameters, builds the World (one vehicle,
+// or a list in ~vehicles) and steps it, owning (or following) time and
+// publishing what falls due. The same class runs as a node and as a nodelet:
+// it serves its callbacks from its own queue, in the loop's thread.
 #pragma once
 
 #include <ros/callback_queue.h>
@@ -13,8 +13,9 @@
 #include <memory>
 #include <vector>
 
-#include "quadrotor_sim/core/collisions.hpp"
-#include "quadrotor_sim/nodes/simulated_vehicle.hpp"
+#include "quadrotor_sim/core/lockstep.hpp"
+#include "quadrotor_sim/core/world.hpp"
+#include "quadrotor_sim/nodes/vehicle_interface.hpp"
 
 namespace quadrotor_sim {
 
@@ -31,10 +32,6 @@ enum class TimeSource {
 };
 
 struct LoopConfig {
-  double dt = 0.001;
-  double odom_rate = 100.0;
-  double imu_rate = 200.0;
-  double status_rate = 10.0;
   double clock_rate = 1000.0;
   double real_time_factor = 1.0;
   bool lockstep = false;
@@ -57,9 +54,8 @@ class SimulatorNode {
   void stop() { stop_ = true; }
 
  private:
-  /// Physics steps between two events of the given rate (>= 1).
-  long steps_per(double rate, const char* name) const;
   bool running() const { return ros::ok() && !stop_; }
+  void build_vehicles(ros::NodeHandle& nh, class ParamReader& params);
   void publish_odometry(const ros::Time& stamp);
   void wait_for_commands(const ros::Time& stamp);
   void pace(long steps);
@@ -71,12 +67,11 @@ class SimulatorNode {
   ros::CallbackQueue* queue_ = &own_queue_;
   std::atomic<bool> stop_{false};
   LoopConfig loop_;
+  std::unique_ptr<World> world_;
+  std::unique_ptr<lockstep::Gate> gate_;
+  std::vector<std::unique_ptr<VehicleInterface>> vehicles_;
   tf2_ros::TransformBroadcaster tf_;
   std::vector<geometry_msgs::TransformStamped> transforms_;
-  std::vector<std::unique_ptr<SimulatedVehicle>> vehicles_;
-  bool collisions_ = false;
-  SphereCollisions spheres_;
-  std::vector<Simulator*> simulators_;  ///< the vehicles' simulators, for collisions
   WallThrottle collision_log_;
   ros::Publisher clock_pub_;
   ros::ServiceServer pause_srv_, unpause_srv_;
@@ -84,6 +79,7 @@ class SimulatorNode {
   ros::Time origin_;
   ros::WallTime wall_origin_;
   long paced_from_steps_ = 0;
+  long clock_every_ = 1;
   WallThrottle lockstep_log_{5.0};
 };
 

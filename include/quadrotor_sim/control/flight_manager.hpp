@@ -1,0 +1,136 @@
+// The flight manager (no ROS): what the vehicle is doing (waiting for
+// odometry, idle, taking off, tracking, landing, landed), the reference it
+// flies, command timeouts and recovery from lost odometry; it runs the
+// cascade and says which rotor speeds to send. A front end (controller_node,
+// the offline runner, a test) feeds it measurements and commands and sends
+// what update() returns.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "quadrotor_sim/control/cascade.hpp"
+#include "quadrotor_sim/control/flight_params.hpp"
+
+namespace quadrotor_sim {
+
+enum class FlightState { kWaitingForOdometry, kIdle, kTakingOff, kTracking, kLanding, kLanded };
+
+const char* flight_state_name(FlightState s);
+
+/// A pose to fly to from time t on: one row of a setpoint file.
+struct TimedSetpoint {
+  double t = 0.0;  ///< s
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< world, m
+  double yaw = 0.0;                                     ///< rad
+};
+
+/// Setpoints that each hold until the next one's time (rows sorted by t).
+class SetpointSchedule {
+ public:
+  SetpointSchedule() = default;
+  /// Throws ControllerParamsError when the rows are not finite or not sorted.
+  explicit SetpointSchedule(std::vector<TimedSetpoint> rows, const std::string& source = "setpoints");
+  /// Index of the row in force at t (-1 before the first). Times within
+  /// kTimeTolerance count as reached, so t = k dt lands on a row written as
+  /// a decimal whichever way it was rounded.
+  int index_at(double t) const;
+  const TimedSetpoint& row(int i) const { return rows_[i]; }
+  bool empty() const { return rows_.empty(); }
+  static constexpr double kTimeTolerance = 1e-6;  ///< s
+
+ private:
+  std::vector<TimedSetpoint> rows_;
+};
+
+/// Reads a CSV file with the header t,x,y,z,yaw (s, m, m, m, rad); throws
+/// ControllerParamsError naming the file and the line.
+SetpointSchedule load_setpoint_schedule(const std::string& path);
+
+/// The answer to a request: done, or why not.
+struct Outcome {
+  bool ok = true;
+  std::string message;
+};
+
+class FlightManager {
+ public:
+  enum class Severity { kInfo, kWarn };
+  /// Where the manager tells what it does ("taking off to 1.00 m").
+  using Log = std::function<void(Severity, const std::string&)>;
+
+  FlightManager(const Airframe& airframe, const ControllerParams& gains, const FlightParams& params,
+                Log log = {});
+
+  /// Odometry (REP 103: position and orientation in the world, velocity and
+  /// rates in the body frame) at time t. Refused (returns why) when not
+  /// finite or the orientation is not a unit quaternion.
+  Outcome measured(double t, const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
+                   const Eigen::Vector3d& body_velocity, const Eigen::Vector3d& body_rates);
+  /// The front end saw no odometry for `age` s (wall time): past the
+  /// odometry timeout it stops commanding until odometry comes back.
+  void check_odometry_age(double age);
+  /// The simulator went back to its initial state: so does the manager.
+  void simulator_reset();
+
+  // Commands. Each is refused, with the reason, when not finite.
+  Outcome pose(const Eigen::Vector3d& position, double yaw);
+  /// rviz's 2D Nav Goal: x, y and heading; the altitude stays.
+  Outcome goal(double x, double y, double yaw);
+  /// Velocity (world, m/s) and yaw rate (rad/s) at time t; held for
+  /// velocity_timeout, then the vehicle holds its position.
+  Outcome velocity(const Eigen::Vector3d& v_world, double yaw_rate, double t);
+  Outcome takeoff();
+  Outcome land();
+  /// Setpoints by time, applied in update() as their rows fall due.
+  void set_schedule(SetpointSchedule schedule) { schedule_ = std::move(schedule); schedule_index_ = -1; }
+
+  /// One control step at time t with the latest measurement: the rotor
+  /// speeds to send, or nothing while waiting for odometry (the simulator's
+  /// own command timeout then spins the rotors down).
+  std::optional<RotorVector> update(double t);
+
+  FlightState state() const { return state_; }
+  /// What the vehicle is asked to fly now.
+  const Reference& reference() const { return reference_; }
+  /// The measurement last accepted.
+  const Measurement& measurement() const { return measurement_; }
+  /// The current heading psi of the body, rad.
+  double heading() const;
+  bool on_ground() const;
+  Cascade& cascade() { return cascade_; }
+  const FlightParams& params() const { return params_; }
+  void set_params(const FlightParams& p) { params_ = p; }
+
+ private:
+  void say(Severity s, const std::string& what) const {
+    if (log_) log_(s, what);
+  }
+  void take_off();
+  void fly_to(const Eigen::Vector3d& position, double yaw);
+  bool flying() const { return state_ == FlightState::kTakingOff || state_ == FlightState::kTracking; }
+
+  Cascade cascade_;
+  FlightParams params_;
+  Log log_;
+  FlightState state_ = FlightState::kWaitingForOdometry;
+  FlightState state_before_loss_ = FlightState::kIdle;
+  Reference reference_;
+  Measurement measurement_;
+  bool have_measurement_ = false;
+  bool ever_took_off_ = false;  ///< a take-off or a setpoint was ever given
+  bool have_control_time_ = false;
+  double last_control_t_ = 0.0;
+  double velocity_t_ = 0.0;     ///< when the last velocity command came
+  double yaw_rate_ = 0.0;
+  double takeoff_t_ = 0.0;      ///< when the take-off began (its first control step)
+  bool takeoff_clock_started_ = false;
+  bool landed_clock_started_ = false;
+  double landed_since_ = 0.0;
+  SetpointSchedule schedule_;
+  int schedule_index_ = -1;
+};
+
+}  // namespace quadrotor_sim

@@ -1,0 +1,74 @@
+// The lockstep protocol, in one place. The simulator and the controller both
+// follow it; no ROS here (stamps are integer nanoseconds of sim time).
+//
+// Who waits for what:
+//   1. The simulator owns sim time. It steps the world until odometry falls
+//      due (every 1 / odom_rate s of sim time), publishes the odometry of
+//      every vehicle stamped with the sim time t_k, and then holds sim time
+//      at t_k until every vehicle has a command that answers it.
+//   2. The controller answers each odometry message at once, in the thread
+//      that receives it, with one rotor command.
+// The stamp rule: a command answers odometry stamped t_k when its header
+//   stamp is t_k or later. The controller stamps each command with the stamp
+//   of the odometry it answers (command_stamp_for). A command with a zero
+//   stamp counts as "commanded" but answers no particular odometry.
+// The first-command rule: until a vehicle's first command arrives, the
+//   simulator sends that vehicle's odometry again every kFirstRepeat s of wall
+//   time (a controller that was still connecting may have missed it) and
+//   holds sim time for as long as that takes.
+// Timeouts: once a vehicle has been commanded, the simulator waits at most
+//   the command timeout (wall time) for an answer, then warns and goes on
+//   with the last command; the vehicle's own command timeout (sim time) then
+//   spins its rotors down if no command comes at all.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace quadrotor_sim::lockstep {
+
+/// s of wall time between repeats of the first odometry.
+constexpr double kFirstRepeat = 0.1;
+
+/// The header stamp a controller puts on the command answering odometry
+/// stamped `odometry_stamp_ns`.
+inline std::int64_t command_stamp_for(std::int64_t odometry_stamp_ns) { return odometry_stamp_ns; }
+
+/// What the simulator does next while it waits.
+enum class Decision {
+  kGo,           ///< every vehicle answered: step on
+  kWait,         ///< keep serving callbacks
+  kResendFirst,  ///< past the deadline, some vehicle never commanded: resend its odometry, wait kFirstRepeat more
+  kGiveUp,       ///< past the deadline: warn and step on with the last commands
+};
+
+/// The simulator's side: which vehicle has answered which odometry.
+class Gate {
+ public:
+  explicit Gate(int vehicles) : stamps_(vehicles, kNever) {}
+
+  /// Vehicle i accepted a command with this header stamp (ns; 0: none).
+  void commanded(int i, std::int64_t stamp_ns) { stamps_[i] = stamp_ns == 0 ? 1 : stamp_ns; }
+  /// Vehicle i went back to its start: it waits for a first command again.
+  void forget(int i) { stamps_[i] = kNever; }
+  bool ever_commanded(int i) const { return stamps_[i] != kNever; }
+  /// Vehicle i has a command for odometry stamped `stamp_ns` (the stamp rule).
+  bool answered(int i, std::int64_t stamp_ns) const { return ever_commanded(i) && stamps_[i] >= stamp_ns; }
+
+  Decision decide(std::int64_t stamp_ns, bool past_deadline) const {
+    bool all = true, any_never = false;
+    for (int i = 0; i < static_cast<int>(stamps_.size()); ++i) {
+      all = all && answered(i, stamp_ns);
+      any_never = any_never || !ever_commanded(i);
+    }
+    if (all) return Decision::kGo;
+    if (!past_deadline) return Decision::kWait;
+    return any_never ? Decision::kResendFirst : Decision::kGiveUp;
+  }
+
+ private:
+  static constexpr std::int64_t kNever = -1;
+  std::vector<std::int64_t> stamps_;
+};
+
+}  // namespace quadrotor_sim::lockstep

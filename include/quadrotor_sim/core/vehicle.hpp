@@ -1,0 +1,129 @@
+// One simulated vehicle: the physics (Simulator) with everything that acts
+// on it from outside and is not ROS: the rotor command it holds, the command
+// timeout that spins the rotors down, the timed external wrench, wind, rotor
+// efficiency, reset and the restart after a refused step. The World steps it
+// on its clock; a front end (ROS node, offline runner, test, benchmark) only
+// hands it inputs and reads its state.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "quadrotor_sim/core/airframe.hpp"
+#include "quadrotor_sim/core/imu.hpp"
+#include "quadrotor_sim/core/model.hpp"
+
+namespace quadrotor_sim {
+
+struct VehicleOptions {
+  std::string name;  ///< for messages ("" for a lone vehicle)
+  Eigen::Vector3d initial_position = Eigen::Vector3d::Zero();  ///< world, m
+  double initial_yaw = 0.0;                                    ///< rad
+  double command_timeout = 0.5;  ///< s of sim time without a command before the rotors stop
+  /// Start in the air with the rotors at the hover speeds (and that command
+  /// held until the timeout), instead of at rest with the rotors stopped.
+  bool start_at_hover = false;
+  /// After a refused step (NaN, Euler singularity): back to the initial state
+  /// (true), or stay at the last good state and report it (false).
+  bool restart_on_failure = true;
+  ImuNoise imu_noise;
+  SimulatorOptions simulator;
+};
+
+/// What a vehicle counted since it was built.
+struct VehicleCounters {
+  unsigned long steps = 0;
+  unsigned long commands_received = 0;
+  unsigned long commands_rejected = 0;
+  unsigned long commands_clamped = 0;
+  unsigned long command_timeouts = 0;
+  unsigned long non_finite_resets = 0;
+  unsigned long collisions = 0;
+  unsigned long inputs_rejected = 0;  ///< wind, pose, wrench and efficiency requests refused
+};
+
+/// The answer to an input: accepted, or why not (a sentence for a log line).
+struct Verdict {
+  bool accepted = true;
+  bool clamped = false;  ///< rotor commands: accepted, but limited to the rotors' range
+  bool resumed = false;  ///< rotor commands: the first after a timeout, rotors spinning up
+  std::string why;       ///< the reason, when refused or clamped
+  explicit operator bool() const { return accepted; }
+};
+
+/// What the last step did that a front end may want to tell its user.
+struct StepReport {
+  bool timed_out = false;  ///< the command timeout began in this step: rotors spinning down
+  bool failed = false;     ///< the step was refused (see error)
+  std::string error;       ///< why, with the last good state
+};
+
+class Vehicle {
+ public:
+  Vehicle(const Airframe& airframe, VehicleOptions options);
+
+  // Inputs: each is validated; a refusal is counted and changes nothing.
+  /// Rotor speeds (rad/s), one per rotor in airframe order; limited to the
+  /// rotors' range and held until the next one or the command timeout.
+  Verdict command(const std::vector<double>& speeds);
+  Verdict command(const RotorVector& speeds);
+  /// Wind in the world frame, m/s, held until the next one.
+  Verdict set_wind(const Eigen::Vector3d& wind);
+  /// A force (world, N) and torque (world, N m) for `duration` s from now.
+  Verdict apply_wrench(const Eigen::Vector3d& force, const Eigen::Vector3d& torque, double duration);
+  /// Rotor `rotor` (from 1) gives `efficiency` in [0, 1] of its thrust and torque.
+  Verdict set_rotor_efficiency(int rotor, double efficiency);
+  /// Teleports the body: position (world), orientation, velocity (body), rates (body).
+  Verdict set_pose(const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
+                   const Eigen::Vector3d& velocity, const Eigen::Vector3d& body_rates);
+  /// Counts an input a front end refused for a reason of its own (a frame
+  /// it does not know) and returns the refusal.
+  Verdict refuse_input(std::string why);
+  /// Puts the body in any state (offline runs, tests); the time stays.
+  void place(const State& x);
+  /// Back to the initial state and command, every rotor healthy; the time stays.
+  void reset();
+
+  /// Step k: from sim time k dt to (k + 1) dt (the World calls this).
+  void step(long k, double dt);
+  /// One IMU sample of the current state (draws noise).
+  ImuReading sample_imu();
+
+  const State& state() const { return sim_.state(); }
+  double time() const { return t_; }
+  bool on_ground() const { return sim_.on_ground(); }
+  bool rotors_timed_out() const { return timed_out_; }
+  /// The command acting now (after the timeout), rad/s.
+  const RotorVector& rotor_commands() const { return input_.rotor_speed_commands; }
+  const VehicleCounters& counters() const { return counters_; }
+  const StepReport& last_step() const { return report_; }
+  const VehicleOptions& options() const { return options_; }
+  const Model& model() const { return sim_.model(); }
+  const Airframe& airframe() const { return sim_.model().airframe(); }
+  const ImuNoise& imu_noise() const { return imu_.noise(); }
+
+  /// For what acts between vehicles (the World's collisions).
+  Simulator& simulator() { return sim_; }
+  void count_collision() { ++counters_.collisions; }
+
+ private:
+  State initial_state() const;
+
+  VehicleOptions options_;
+  Simulator sim_;
+  ImuModel imu_;
+  Input input_;                     ///< what acts now (commands after timeout handling)
+  RotorVector last_command_;        ///< last accepted command, clamped
+  double t_ = 0.0;                  ///< sim time now (the end of the last step), s
+  double last_command_t_ = -1e300;  ///< sim time the last command was accepted
+  bool timed_out_ = false;
+  Eigen::Vector3d wrench_force_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d wrench_torque_ = Eigen::Vector3d::Zero();
+  double wrench_end_t_ = -1.0;
+  VehicleCounters counters_;
+  StepReport report_;
+};
+
+}  // namespace quadrotor_sim

@@ -1,0 +1,28 @@
+// The list of vehicles one simulator process steps (the simulator node's
+// ~vehicles or ~swarm_count): a ROS-free parser and the swarm grid.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace quadrotor_sim {
+
+struct VehicleEntry {
+  std::string ns;        ///< namespace of its topics, services and frame
+  std::string airframe;  ///< file; "" for the common one
+  std::optional<Eigen::Vector3d> initial_position;  ///< world, m; none: at the origin on the ground
+  double initial_yaw = 0.0;                         ///< rad
+};
+
+/// A list of {ns, airframe, initial_position, initial_yaw}; throws
+/// ConfigError naming `source`[i].key for anything else.
+std::vector<VehicleEntry> parse_vehicle_list(const YAML::Node& list, const std::string& source);
+
+/// uav1 ... uavN on a square grid `spacing` m apart, in rows along x.
+std::vector<VehicleEntry> swarm_grid(int count, double spacing);
+
+}  // namespace quadrotor_sim

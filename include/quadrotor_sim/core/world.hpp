@@ -1,0 +1,81 @@
+// The vehicle runtime: N vehicles stepped on one integer step clock
+// (t = k dt, never a running sum), collisions between them, and the steps on
+// which odometry, IMU and status fall due. Every front end (the simulator
+// node and nodelet, the offline runner, the tests, the benchmarks) steps this
+// one code, so one input gives one answer everywhere. No ROS.
+#pragma once
+
+#include <deque>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "quadrotor_sim/core/collisions.hpp"
+#include "quadrotor_sim/core/vehicle.hpp"
+
+namespace quadrotor_sim {
+
+/// A rate or option that cannot be used; what() names it and says why.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Physics steps of dt between two events of `rate` Hz. The rate must divide
+/// the physics rate 1/dt (1/(rate dt) a whole number >= 1); otherwise throws
+/// ConfigError naming `name`. A rate of 0 means never: returns 0.
+long steps_per_event(double rate, double dt, const std::string& name);
+
+struct WorldOptions {
+  double dt = 0.001;          ///< physics step, s
+  double odom_rate = 100.0;   ///< Hz (0: never)
+  double imu_rate = 200.0;    ///< Hz (0: never)
+  double status_rate = 10.0;  ///< Hz (0: never)
+  bool collisions = false;    ///< sphere collisions between vehicles
+  SphereCollisions spheres;
+};
+
+class World {
+ public:
+  /// Throws ConfigError for a step that is not > 0 or a rate that does not
+  /// divide the physics rate.
+  explicit World(WorldOptions options);
+
+  /// Adds a vehicle; the reference stays valid for the World's lifetime.
+  Vehicle& add_vehicle(const Airframe& airframe, VehicleOptions options);
+
+  /// One physics step of every vehicle from t_k = k dt to t_{k+1}, then the
+  /// collisions between them.
+  void step();
+
+  long step_count() const { return k_; }
+  /// k dt, s.
+  double time() const { return static_cast<double>(k_) * options_.dt; }
+  double dt() const { return options_.dt; }
+
+  /// Whether the step just taken ends on an event of that kind.
+  bool odometry_due() const { return due(odom_every_); }
+  bool imu_due() const { return due(imu_every_); }
+  bool status_due() const { return due(status_every_); }
+  long odometry_every() const { return odom_every_; }
+
+  int size() const { return static_cast<int>(vehicles_.size()); }
+  Vehicle& vehicle(int i) { return vehicles_[i]; }
+  const Vehicle& vehicle(int i) const { return vehicles_[i]; }
+  /// The pairs (vehicle indices, smaller first) that touched in the last step.
+  const std::vector<std::pair<int, int>>& collisions() const { return touched_; }
+  const WorldOptions& options() const { return options_; }
+
+ private:
+  bool due(long every) const { return every > 0 && k_ % every == 0; }
+
+  WorldOptions options_;
+  long odom_every_ = 0, imu_every_ = 0, status_every_ = 0;
+  std::deque<Vehicle> vehicles_;  // a deque: references stay valid as vehicles are added
+  std::vector<Simulator*> simulators_;
+  std::vector<std::pair<int, int>> touched_;
+  long k_ = 0;
+};
+
+}  // namespace quadrotor_sim

@@ -1,0 +1,78 @@
+// One core Vehicle on ROS: its topics, TF and services. Messages in are
+// converted and handed to the Vehicle, which decides; what it answers is
+// logged (rate-limited) with the topic's name. The simulator node steps the
+// World that owns the Vehicle.
+#pragma once
+
+#include <geometry_msgs/TransformStamped.h>
+#include <geometry_msgs/Vector3Stamped.h>
+#include <ros/ros.h>
+#include <std_srvs/Empty.h>
+
+#include <cstdint>
+#include <string>
+
+#include "quadrotor_sim/ApplyWrench.h"
+#include "quadrotor_sim/RotorSpeeds.h"
+#include "quadrotor_sim/SetPose.h"
+#include "quadrotor_sim/SetRotorEfficiency.h"
+#include "quadrotor_sim/SimulatorStatus.h"
+#include "quadrotor_sim/core/lockstep.hpp"
+#include "quadrotor_sim/core/vehicle.hpp"
+#include "quadrotor_sim/nodes/node_util.hpp"
+
+namespace quadrotor_sim {
+
+struct VehicleFrames {
+  std::string world = "world";
+  std::string body = "base_link";
+};
+
+class VehicleInterface {
+ public:
+  /// `nh` is the namespace of the vehicle's topics and services; `index`
+  /// its place in the world and in the lockstep gate.
+  VehicleInterface(ros::NodeHandle nh, Vehicle& vehicle, int index, VehicleFrames frames, int command_queue_size,
+                   lockstep::Gate& gate);
+
+  /// Publishes odometry and rotor speeds; returns the world -> body
+  /// transform for the caller to broadcast (with the other vehicles').
+  geometry_msgs::TransformStamped publish_odometry(const ros::Time& stamp);
+  void publish_imu(const ros::Time& stamp);
+  void publish_status(const ros::Time& stamp, double sim_time, double real_time_factor);
+  /// Logs what the last step did (the rotors timed out, a step was refused).
+  void report_step();
+
+  const std::string& name() const { return vehicle_.options().name; }
+  const VehicleFrames& frames() const { return frames_; }
+
+ private:
+  void on_command(const RotorSpeeds::ConstPtr& msg);
+  void on_wind(const geometry_msgs::Vector3Stamped::ConstPtr& msg);
+  bool on_reset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
+  bool on_set_pose(SetPose::Request& req, SetPose::Response& res);
+  bool on_apply_wrench(ApplyWrench::Request& req, ApplyWrench::Response& res);
+  bool on_set_rotor_efficiency(SetRotorEfficiency::Request& req, SetRotorEfficiency::Response& res);
+  /// Logs a refused input or service request; returns whether it was accepted.
+  bool answer(const Verdict& v, const std::string& where);
+  /// The same, and fills a service response's success and message.
+  template <typename Response>
+  bool answer(const Verdict& v, const std::string& where, Response& res) {
+    res.success = v.accepted;
+    res.message = v.why;
+    return answer(v, where);
+  }
+  void reset();
+
+  Vehicle& vehicle_;
+  int index_;
+  VehicleFrames frames_;
+  lockstep::Gate& gate_;
+  SimulatorStatus status_;
+  WallThrottle reject_log_, clamp_log_, input_log_;
+  ros::Subscriber command_sub_, wind_sub_;
+  ros::Publisher odom_pub_, imu_pub_, rotor_pub_, status_pub_, reset_pub_;
+  ros::ServiceServer reset_srv_, set_pose_srv_, wrench_srv_, efficiency_srv_;
+};
+
+}  // namespace quadrotor_sim

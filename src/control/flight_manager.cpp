@@ -1,0 +1,315 @@
+#include "quadrotor_sim/control/flight_manager.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "quadrotor_sim/core/attitude.hpp"
+
+namespace quadrotor_sim {
+namespace {
+
+/// Orientations in odometry and poses must be unit quaternions to this.
+bool is_unit(const Eigen::Quaterniond& q) { return std::abs(q.norm() - 1.0) <= 1e-3; }
+
+std::string fixed(double x, int digits = 2) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
+  return buf;
+}
+
+Outcome refused(std::string why) { return {false, std::move(why)}; }
+
+}  // namespace
+
+const char* flight_state_name(FlightState s) {
+  switch (s) {
+    case FlightState::kWaitingForOdometry: return "waiting for odometry";
+    case FlightState::kIdle: return "idle on the ground";
+    case FlightState::kTakingOff: return "taking off";
+    case FlightState::kTracking: return "tracking";
+    case FlightState::kLanding: return "landing";
+    case FlightState::kLanded: return "landed";
+  }
+  return "?";
+}
+
+// ---------------------------------------------------------------------------
+SetpointSchedule::SetpointSchedule(std::vector<TimedSetpoint> rows, const std::string& source)
+    : rows_(std::move(rows)) {
+  for (std::size_t i = 0; i < rows_.size(); ++i) {
+    const TimedSetpoint& r = rows_[i];
+    if (!std::isfinite(r.t) || !r.position.allFinite() || !std::isfinite(r.yaw)) {
+      throw ControllerParamsError(source + ": row " + std::to_string(i + 1) + " is not finite");
+    }
+    if (i > 0 && !(r.t > rows_[i - 1].t)) {
+      throw ControllerParamsError(source + ": row " + std::to_string(i + 1) + ": t " + fixed(r.t, 6) +
+                                  " is not after the row before it (" + fixed(rows_[i - 1].t, 6) + ")");
+    }
+  }
+}
+
+int SetpointSchedule::index_at(double t) const {
+  // The last row with t_row <= t (within the tolerance).
+  const auto after = std::upper_bound(rows_.begin(), rows_.end(), t + kTimeTolerance,
+                                      [](double x, const TimedSetpoint& r) { return x < r.t; });
+  return static_cast<int>(after - rows_.begin()) - 1;
+}
+
+SetpointSchedule load_setpoint_schedule(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw ControllerParamsError(path + ": cannot open the setpoint file");
+  std::string line;
+  if (!std::getline(file, line)) throw ControllerParamsError(path + ": empty; expected the header t,x,y,z,yaw");
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line != "t,x,y,z,yaw") {
+    throw ControllerParamsError(path + ": line 1: expected the header t,x,y,z,yaw, got '" + line + "'");
+  }
+  std::vector<TimedSetpoint> rows;
+  for (int n = 2; std::getline(file, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    std::vector<double> v;
+    std::stringstream in(line);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+      std::size_t used = 0;
+      double x = 0.0;
+      try {
+        x = std::stod(item, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
+      if (item.empty() || used != item.size() || !std::isfinite(x)) {
+        throw ControllerParamsError(path + ": line " + std::to_string(n) + ": '" + item + "' is not a finite number");
+      }
+      v.push_back(x);
+    }
+    if (v.size() != 5) {
+      throw ControllerParamsError(path + ": line " + std::to_string(n) + ": expected 5 values t,x,y,z,yaw, got " +
+                                  std::to_string(v.size()));
+    }
+    rows.push_back({v[0], Eigen::Vector3d(v[1], v[2], v[3]), v[4]});
+  }
+  if (rows.empty()) throw ControllerParamsError(path + ": no setpoint rows after the header");
+  return SetpointSchedule(std::move(rows), path);
+}
+
+// ---------------------------------------------------------------------------
+FlightManager::FlightManager(const Airframe& airframe, const ControllerParams& gains, const FlightParams& params,
+                             Log log)
+    : cascade_(airframe, gains), params_(params), log_(std::move(log)) {
+  validate_flight_params(params_, "flight parameters");
+}
+
+double FlightManager::heading() const { return euler_from_quaternion(measurement_.attitude).psi; }
+
+bool FlightManager::on_ground() const {
+  const Airframe& a = cascade_.airframe();
+  return a.ground_enabled && measurement_.position.z() < a.ground_height + params_.ground_height_margin &&
+         std::abs(measurement_.velocity.z()) < params_.ground_speed_margin;
+}
+
+Outcome FlightManager::measured(double t, const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
+                                const Eigen::Vector3d& body_velocity, const Eigen::Vector3d& body_rates) {
+  if (!position.allFinite() || !orientation.coeffs().allFinite() || !is_unit(orientation) ||
+      !body_velocity.allFinite() || !body_rates.allFinite() || !std::isfinite(t)) {
+    return refused("ignored odometry that is not finite or not unit");
+  }
+  Outcome out;
+  if (have_measurement_ && t < measurement_.t) {
+    // Time went backwards: the simulator was restarted.
+    out.message = "odometry time went back (" + fixed(measurement_.t, 3) + " s -> " + fixed(t, 3) +
+                  " s): starting over";
+    say(Severity::kWarn, out.message);
+    have_control_time_ = false;
+    cascade_.reset();
+  }
+  measurement_ = measure(t, position, orientation, body_velocity, body_rates);
+  have_measurement_ = true;
+  if (state_ == FlightState::kWaitingForOdometry) {
+    cascade_.reset();  // nothing wound up while waiting
+    FlightState next = state_before_loss_;
+    if (next == FlightState::kIdle && params_.auto_takeoff && !ever_took_off_) next = FlightState::kTakingOff;
+    if (next == FlightState::kTakingOff && !ever_took_off_) {
+      take_off();
+    } else {
+      state_ = next;
+      say(Severity::kInfo, std::string("odometry: ") + flight_state_name(state_));
+    }
+  }
+  return out;
+}
+
+void FlightManager::check_odometry_age(double age) {
+  if (state_ == FlightState::kWaitingForOdometry || !have_measurement_) return;
+  if (age > params_.odom_timeout) {
+    say(Severity::kWarn, "no odometry for " + fixed(params_.odom_timeout) + " s: stopped commanding until it comes back");
+    state_before_loss_ = state_;
+    state_ = FlightState::kWaitingForOdometry;
+    have_measurement_ = false;
+    cascade_.reset();
+  }
+}
+
+void FlightManager::simulator_reset() {
+  // Back to the start, with nothing carried over (integrators, reference, take-off).
+  cascade_.reset();
+  reference_ = Reference();
+  state_ = FlightState::kWaitingForOdometry;
+  state_before_loss_ = FlightState::kIdle;
+  ever_took_off_ = false;
+  have_measurement_ = false;
+  have_control_time_ = false;
+  schedule_index_ = -1;
+  say(Severity::kInfo, "the simulator was reset: controller back to its start, waiting for odometry");
+}
+
+void FlightManager::take_off() {
+  reference_ = Reference();
+  reference_.position = measurement_.position + Eigen::Vector3d(0.0, 0.0, params_.takeoff_height);
+  reference_.yaw = heading();
+  cascade_.reset();
+  state_ = FlightState::kTakingOff;
+  takeoff_clock_started_ = false;
+  ever_took_off_ = true;
+  say(Severity::kInfo, "taking off to " + fixed(reference_.position.z()) + " m");
+}
+
+void FlightManager::fly_to(const Eigen::Vector3d& position, double yaw) {
+  reference_ = Reference();
+  reference_.position = position;
+  reference_.yaw = yaw;
+  if (state_ != FlightState::kWaitingForOdometry) state_ = FlightState::kTracking;
+  ever_took_off_ = true;
+}
+
+Outcome FlightManager::pose(const Eigen::Vector3d& position, double yaw) {
+  if (!position.allFinite() || !std::isfinite(yaw)) return refused("it is not finite");
+  fly_to(position, yaw);
+  return {};
+}
+
+Outcome FlightManager::goal(double x, double y, double yaw) {
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(yaw)) return refused("it is not finite");
+  double z = reference_.position.z();
+  if (!flying() || reference_.level != Level::kPosition) {
+    z = std::max(measurement_.position.z(), cascade_.airframe().ground_height + params_.takeoff_height);
+  }
+  fly_to(Eigen::Vector3d(x, y, z), yaw);
+  return {true, "goal: (" + fixed(x) + ", " + fixed(y) + ") at " + fixed(z) + " m, heading " +
+                    fixed(yaw / kRadPerDeg, 0) + " deg"};
+}
+
+Outcome FlightManager::velocity(const Eigen::Vector3d& v_world, double yaw_rate, double t) {
+  if (!v_world.allFinite() || !std::isfinite(yaw_rate) || !std::isfinite(t)) {
+    return refused("a velocity command that is not finite");
+  }
+  if (reference_.level != Level::kVelocity) {
+    reference_ = Reference();
+    reference_.level = Level::kVelocity;
+    reference_.yaw = heading();
+  }
+  reference_.velocity = v_world;
+  yaw_rate_ = yaw_rate;
+  velocity_t_ = t;
+  if (state_ != FlightState::kWaitingForOdometry) state_ = FlightState::kTracking;
+  ever_took_off_ = true;
+  return {};
+}
+
+Outcome FlightManager::takeoff() {
+  if (!have_measurement_) return refused("no odometry yet");
+  if (flying() && !on_ground()) return refused("already flying");
+  take_off();
+  return {true, "taking off to " + std::to_string(reference_.position.z()) + " m"};
+}
+
+Outcome FlightManager::land() {
+  if (!flying()) return refused(std::string("not flying (") + flight_state_name(state_) + ")");
+  const double yaw = reference_.yaw;
+  reference_ = Reference();
+  reference_.position = measurement_.position;
+  reference_.yaw = yaw;
+  state_ = FlightState::kLanding;
+  landed_clock_started_ = false;
+  say(Severity::kInfo, "landing at (" + fixed(measurement_.position.x()) + ", " +
+                           fixed(measurement_.position.y()) + ")");
+  return {true, "landing"};
+}
+
+std::optional<RotorVector> FlightManager::update(double t) {
+  if (state_ == FlightState::kWaitingForOdometry) return std::nullopt;  // the simulator spins down
+  double dt = have_control_time_ ? t - last_control_t_ : 0.0;
+  if (dt < 0.0) dt = 0.0;
+  last_control_t_ = t;
+  have_control_time_ = true;
+
+  if (!schedule_.empty()) {
+    const int i = schedule_.index_at(t);
+    if (i != schedule_index_ && i >= 0) {
+      const TimedSetpoint& row = schedule_.row(i);
+      fly_to(row.position, row.yaw);
+      say(Severity::kInfo, "setpoint " + std::to_string(i + 1) + ": (" + fixed(row.position.x()) + ", " +
+                               fixed(row.position.y()) + ", " + fixed(row.position.z()) + "), yaw " +
+                               fixed(row.yaw / kRadPerDeg, 0) + " deg");
+    }
+    schedule_index_ = i;
+  }
+
+  const Measurement& m = measurement_;
+  if (reference_.level == Level::kVelocity) {
+    if (t - velocity_t_ > params_.velocity_timeout) {
+      // Velocity commands stopped: hold where we are.
+      const double yaw = reference_.yaw;
+      reference_ = Reference();
+      reference_.position = m.position;
+      reference_.yaw = yaw;
+      say(Severity::kInfo, "no velocity command for " + fixed(params_.velocity_timeout) + " s: holding position");
+    } else {
+      reference_.yaw = wrap_angle(reference_.yaw + yaw_rate_ * dt);
+    }
+  }
+  if (state_ == FlightState::kTakingOff) {
+    if (!takeoff_clock_started_) {
+      takeoff_t_ = t;
+      takeoff_clock_started_ = true;
+    }
+    if (std::abs(m.position.z() - reference_.position.z()) < params_.takeoff_tolerance) {
+      state_ = FlightState::kTracking;
+      say(Severity::kInfo, "at the take-off height " + fixed(reference_.position.z()) + " m");
+    } else if (t - takeoff_t_ > params_.takeoff_timeout) {
+      state_ = FlightState::kTracking;
+      say(Severity::kWarn, "the take-off did not reach " + fixed(reference_.position.z()) + " m within " +
+                               fixed(params_.takeoff_timeout, 1) + " s (at " + fixed(m.position.z()) +
+                               " m): holding the take-off setpoint");
+    }
+  }
+  if (state_ == FlightState::kLanding) {
+    // Descend at land_speed; once down and still for touchdown_time, stop the rotors.
+    const double floor = cascade_.airframe().ground_height - params_.landing_depth;
+    reference_.position.z() =
+        std::max(floor, std::min(reference_.position.z(), m.position.z()) - params_.land_speed * dt);
+    if (on_ground()) {
+      if (!landed_clock_started_) {
+        landed_since_ = t;
+        landed_clock_started_ = true;
+      }
+      if (t - landed_since_ > params_.touchdown_time) {
+        state_ = FlightState::kLanded;
+        cascade_.reset();
+        say(Severity::kInfo, "landed: rotors stopped");
+      }
+    } else {
+      landed_clock_started_ = false;
+    }
+  }
+  if (state_ == FlightState::kIdle || state_ == FlightState::kLanded) return cascade_.idle_speeds();
+  // On the ground the integrators would only wind up against it.
+  return cascade_.update(m, reference_, dt, !on_ground()).rotor_speeds;
+}
+
+}  // namespace quadrotor_sim

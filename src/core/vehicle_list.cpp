@@ -1,0 +1,74 @@
+#include "quadrotor_sim/core/vehicle_list.hpp"
+
+#include <cmath>
+
+#include "quadrotor_sim/core/world.hpp"
+
+namespace quadrotor_sim {
+namespace {
+
+bool read_number(const YAML::Node& n, double& out) {
+  if (!n.IsScalar()) return false;
+  try {
+    out = n.as<double>();
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+  return std::isfinite(out);
+}
+
+}  // namespace
+
+std::vector<VehicleEntry> parse_vehicle_list(const YAML::Node& list, const std::string& source) {
+  if (!list.IsSequence() || list.size() == 0) {
+    throw ConfigError(source + " must be a non-empty list of {ns: ..., ...}");
+  }
+  const std::vector<std::string> known = {"ns", "airframe", "initial_position", "initial_yaw"};
+  std::vector<VehicleEntry> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string where = source + "[" + std::to_string(i) + "]";
+    const YAML::Node v = list[i];
+    if (!v.IsMap() || !v["ns"] || !v["ns"].IsScalar()) throw ConfigError(where + " must be a mapping with a string 'ns'");
+    for (const auto& kv : v) {
+      const std::string key = kv.first.Scalar();
+      bool ok = false;
+      for (const std::string& k : known) ok = ok || k == key;
+      if (!ok) {
+        throw ConfigError(where + "." + key + ": unknown key (known: ns, airframe, initial_position, initial_yaw)");
+      }
+    }
+    VehicleEntry e;
+    e.ns = v["ns"].Scalar();
+    if (const YAML::Node a = v["airframe"]) {
+      if (!a.IsScalar()) throw ConfigError(where + ".airframe must be a path");
+      e.airframe = a.Scalar();
+    }
+    if (const YAML::Node p = v["initial_position"]) {
+      Eigen::Vector3d position;
+      if (!p.IsSequence() || p.size() != 3) throw ConfigError(where + ".initial_position must be [x, y, z]");
+      for (int k = 0; k < 3; ++k) {
+        if (!read_number(p[k], position(k))) {
+          throw ConfigError(where + ".initial_position[" + std::to_string(k) + "] must be a number");
+        }
+      }
+      e.initial_position = position;
+    }
+    if (const YAML::Node y = v["initial_yaw"]) {
+      if (!read_number(y, e.initial_yaw)) throw ConfigError(where + ".initial_yaw must be a number");
+    }
+    out.push_back(e);
+  }
+  return out;
+}
+
+std::vector<VehicleEntry> swarm_grid(int count, double spacing) {
+  const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(count))));
+  std::vector<VehicleEntry> out(count);
+  for (int i = 0; i < count; ++i) {
+    out[i].ns = "uav" + std::to_string(i + 1);
+    out[i].initial_position = Eigen::Vector3d(spacing * (i % side), spacing * (i / side), 0.0);
+  }
+  return out;
+}
+
+}  // namespace quadrotor_sim

@@ -1,0 +1,58 @@
+#include "quadrotor_sim/core/world.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace quadrotor_sim {
+
+long steps_per_event(double rate, double dt, const std::string& name) {
+  std::ostringstream why;
+  if (!std::isfinite(rate) || rate < 0.0) {
+    why << name << ": must be >= 0 Hz (0: off), got " << rate;
+    throw ConfigError(why.str());
+  }
+  if (rate == 0.0) return 0;
+  const double exact = 1.0 / (rate * dt);
+  const long steps = std::lround(exact);
+  if (steps < 1 || std::abs(exact - static_cast<double>(steps)) > 1e-9 * exact) {
+    why << name << ": " << rate << " Hz does not divide the physics rate " << 1.0 / dt << " Hz (dt " << dt
+        << " s): it must be " << 1.0 / dt << " Hz divided by a whole number";
+    if (steps >= 1) why << ", such as " << 1.0 / (static_cast<double>(steps) * dt) << " Hz";
+    throw ConfigError(why.str());
+  }
+  return steps;
+}
+
+World::World(WorldOptions options) : options_(options) {
+  if (!(std::isfinite(options_.dt) && options_.dt > 0.0)) {
+    throw ConfigError("dt: the physics step must be > 0 s, got " + std::to_string(options_.dt));
+  }
+  odom_every_ = steps_per_event(options_.odom_rate, options_.dt, "odom_rate");
+  imu_every_ = steps_per_event(options_.imu_rate, options_.dt, "imu_rate");
+  status_every_ = steps_per_event(options_.status_rate, options_.dt, "status_rate");
+  if (!(options_.spheres.radius > 0.0) ||
+      !(options_.spheres.restitution >= 0.0 && options_.spheres.restitution <= 1.0)) {
+    throw ConfigError("collisions: the radius must be > 0 and the restitution in [0, 1]");
+  }
+}
+
+Vehicle& World::add_vehicle(const Airframe& airframe, VehicleOptions options) {
+  vehicles_.emplace_back(airframe, std::move(options));
+  simulators_.push_back(&vehicles_.back().simulator());
+  return vehicles_.back();
+}
+
+void World::step() {
+  for (Vehicle& v : vehicles_) v.step(k_, options_.dt);
+  touched_.clear();
+  if (options_.collisions && vehicles_.size() > 1) {
+    touched_ = resolve_collisions(simulators_, options_.spheres);
+    for (const auto& [a, b] : touched_) {
+      vehicles_[a].count_collision();
+      vehicles_[b].count_collision();
+    }
+  }
+  ++k_;
+}
+
+}  // namespace quadrotor_sim

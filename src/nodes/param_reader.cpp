@@ -1,0 +1,198 @@
+#include "quadrotor_sim/nodes/param_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace quadrotor_sim {
+namespace {
+
+const char* type_name(const XmlRpc::XmlRpcValue& v) {
+  switch (v.getType()) {
+    case XmlRpc::XmlRpcValue::TypeBoolean: return "a boolean";
+    case XmlRpc::XmlRpcValue::TypeInt: return "an integer";
+    case XmlRpc::XmlRpcValue::TypeDouble: return "a number";
+    case XmlRpc::XmlRpcValue::TypeString: return "a string";
+    case XmlRpc::XmlRpcValue::TypeArray: return "a list";
+    case XmlRpc::XmlRpcValue::TypeStruct: return "a mapping";
+    default: return "a value of another type";
+  }
+}
+
+std::string shown(const XmlRpc::XmlRpcValue& v) {
+  std::string s = type_name(v);
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeString) s += " '" + static_cast<std::string>(XmlRpc::XmlRpcValue(v)) + "'";
+  return s;
+}
+
+bool as_number(const XmlRpc::XmlRpcValue& value, double& out) {
+  XmlRpc::XmlRpcValue v = value;
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) {
+    out = static_cast<int>(v);
+    return true;
+  }
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) {
+    out = static_cast<double>(v);
+    return std::isfinite(out);
+  }
+  return false;
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+std::string nearest_name(const std::string& name, const std::vector<std::string>& known) {
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(2, name.size() / 3) + 1;
+  for (const std::string& k : known) {
+    const std::size_t d = edit_distance(name, k);
+    if (d < best_d) {
+      best_d = d;
+      best = k;
+    }
+  }
+  return best;
+}
+
+bool ParamReader::get(const std::string& name, XmlRpc::XmlRpcValue& v) {
+  read_.insert(name);
+  return pnh_.getParam(name, v);
+}
+
+void ParamReader::fail(const std::string& name, const std::string& what, const XmlRpc::XmlRpcValue& v) const {
+  throw std::runtime_error("parameter " + display(name) + " must be " + what + ", got " + shown(v));
+}
+
+double ParamReader::number(const std::string& name, double fallback) {
+  XmlRpc::XmlRpcValue v;
+  if (!get(name, v)) return fallback;
+  double x = 0.0;
+  if (!as_number(v, x)) fail(name, "a finite number", v);
+  return x;
+}
+
+double ParamReader::positive(const std::string& name, double fallback) {
+  const double x = number(name, fallback);
+  if (!(x > 0.0)) throw std::runtime_error("parameter " + display(name) + " must be > 0, got " + std::to_string(x));
+  return x;
+}
+
+double ParamReader::non_negative(const std::string& name, double fallback) {
+  const double x = number(name, fallback);
+  if (!(x >= 0.0)) throw std::runtime_error("parameter " + display(name) + " must be >= 0, got " + std::to_string(x));
+  return x;
+}
+
+int ParamReader::integer(const std::string& name, int fallback, int at_least) {
+  XmlRpc::XmlRpcValue v;
+  int x = fallback;
+  if (get(name, v)) {
+    if (v.getType() != XmlRpc::XmlRpcValue::TypeInt) fail(name, "an integer", v);
+    x = static_cast<int>(v);
+  }
+  if (x < at_least) {
+    throw std::runtime_error("parameter " + display(name) + " must be >= " + std::to_string(at_least) + ", got " +
+                             std::to_string(x));
+  }
+  return x;
+}
+
+bool ParamReader::boolean(const std::string& name, bool fallback) {
+  XmlRpc::XmlRpcValue v;
+  if (!get(name, v)) return fallback;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeBoolean) fail(name, "true or false", v);
+  return static_cast<bool>(v);
+}
+
+std::string ParamReader::text(const std::string& name, const std::string& fallback) {
+  XmlRpc::XmlRpcValue v;
+  if (!get(name, v)) return fallback;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeString) fail(name, "a string", v);
+  return static_cast<std::string>(v);
+}
+
+Eigen::Vector3d ParamReader::vector3(const std::string& name, const Eigen::Vector3d& fallback) {
+  XmlRpc::XmlRpcValue v;
+  if (!get(name, v)) return fallback;
+  Eigen::Vector3d out;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeArray || v.size() != 3) fail(name, "a list of 3 finite numbers", v);
+  for (int k = 0; k < 3; ++k) {
+    if (!as_number(v[k], out(k))) fail(name, "a list of 3 finite numbers", v);
+  }
+  return out;
+}
+
+std::optional<YAML::Node> ParamReader::yaml(const std::string& name) {
+  XmlRpc::XmlRpcValue v;
+  if (!get(name, v)) return std::nullopt;
+  return to_yaml(v);
+}
+
+void ParamReader::reject_unknown() const {
+  std::vector<std::string> names;
+  if (!ros::param::getParamNames(names)) return;
+  const std::string prefix = pnh_.getNamespace() + "/";
+  const std::vector<std::string> known(read_.begin(), read_.end());
+  std::string unknown;
+  for (const std::string& full : names) {
+    if (full.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string rest = full.substr(prefix.size());
+    // A parameter of a mapping (~imu/accel_noise) counts as read when its
+    // mapping or itself was.
+    bool is_read = false;
+    for (std::string part = rest;; part = part.substr(0, part.rfind('/'))) {
+      if (read_.count(part)) {
+        is_read = true;
+        break;
+      }
+      if (part.find('/') == std::string::npos) break;
+    }
+    if (is_read) continue;
+    const std::string near = nearest_name(rest, known);
+    unknown += (unknown.empty() ? "" : "; ") + display(rest) + (near.empty() ? "" : " (did you mean " + display(near) + "?)");
+  }
+  if (!unknown.empty()) throw std::runtime_error("unknown parameter: " + unknown);
+}
+
+YAML::Node to_yaml(const XmlRpc::XmlRpcValue& value) {
+  XmlRpc::XmlRpcValue v = value;
+  YAML::Node n;
+  switch (v.getType()) {
+    case XmlRpc::XmlRpcValue::TypeBoolean: n = static_cast<bool>(v); break;
+    case XmlRpc::XmlRpcValue::TypeInt: n = static_cast<int>(v); break;
+    case XmlRpc::XmlRpcValue::TypeDouble: {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.17g", static_cast<double>(v));
+      n = std::string(buf);
+      break;
+    }
+    case XmlRpc::XmlRpcValue::TypeString: n = static_cast<std::string>(v); break;
+    case XmlRpc::XmlRpcValue::TypeArray:
+      n = YAML::Node(YAML::NodeType::Sequence);
+      for (int i = 0; i < v.size(); ++i) n.push_back(to_yaml(v[i]));
+      break;
+    case XmlRpc::XmlRpcValue::TypeStruct:
+      n = YAML::Node(YAML::NodeType::Map);
+      for (auto it = v.begin(); it != v.end(); ++it) n[it->first] = to_yaml(it->second);
+      break;
+    default: break;
+  }
+  return n;
+}
+
+}  // namespace quadrotor_sim

@@ -1,0 +1,175 @@
+#include "quadrotor_sim/nodes/vehicle_interface.hpp"
+
+#include <nav_msgs/Odometry.h>
+#include <sensor_msgs/Imu.h>
+#include <std_msgs/Header.h>
+
+#include <cmath>
+
+#include "quadrotor_sim/nodes/conversions.hpp"
+
+namespace quadrotor_sim {
+
+VehicleInterface::VehicleInterface(ros::NodeHandle nh, Vehicle& vehicle, int index, VehicleFrames frames,
+                                   int command_queue_size, lockstep::Gate& gate)
+    : vehicle_(vehicle), index_(index), frames_(std::move(frames)), gate_(gate) {
+  status_.vehicle = vehicle_.options().name;
+  // Relative names: a namespace gives a second vehicle.
+  odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 10);
+  imu_pub_ = nh.advertise<sensor_msgs::Imu>("imu", 10);
+  rotor_pub_ = nh.advertise<RotorSpeeds>("rotor_speeds", 10);
+  status_pub_ = nh.advertise<SimulatorStatus>("status", 10);
+  // Tells controllers that the vehicle went back to its initial state.
+  reset_pub_ = nh.advertise<std_msgs::Header>("reset_events", 10);
+  command_sub_ = nh.subscribe("command/rotor_speeds", command_queue_size, &VehicleInterface::on_command, this,
+                              ros::TransportHints().tcpNoDelay());
+  wind_sub_ = nh.subscribe("wind", 10, &VehicleInterface::on_wind, this);
+  reset_srv_ = nh.advertiseService("reset", &VehicleInterface::on_reset, this);
+  set_pose_srv_ = nh.advertiseService("set_pose", &VehicleInterface::on_set_pose, this);
+  wrench_srv_ = nh.advertiseService("apply_wrench", &VehicleInterface::on_apply_wrench, this);
+  efficiency_srv_ = nh.advertiseService("set_rotor_efficiency", &VehicleInterface::on_set_rotor_efficiency, this);
+}
+
+void VehicleInterface::on_command(const RotorSpeeds::ConstPtr& msg) {
+  const Verdict v = vehicle_.command(msg->angular_velocities);
+  const char* topic = command_sub_.getTopic().c_str();
+  if (!v) {
+    if (reject_log_.ready()) {
+      ROS_WARN("%s: %s (%lu rejected so far; the last good command stays)", topic, v.why.c_str(),
+               vehicle_.counters().commands_rejected);
+    }
+    return;
+  }
+  if (v.clamped && clamp_log_.ready()) {
+    ROS_WARN("%s: %s (%lu commands so far)", topic, v.why.c_str(), vehicle_.counters().commands_clamped);
+  }
+  if (v.resumed) ROS_INFO("%s: commands again: rotors spinning up", topic);
+  gate_.commanded(index_, static_cast<std::int64_t>(msg->header.stamp.toNSec()));
+}
+
+bool VehicleInterface::answer(const Verdict& v, const std::string& where) {
+  if (!v && input_log_.ready()) ROS_WARN("%s: %s", where.c_str(), v.why.c_str());
+  return v.accepted;
+}
+
+void VehicleInterface::on_wind(const geometry_msgs::Vector3Stamped::ConstPtr& msg) {
+  const std::string& frame = msg->header.frame_id;
+  answer(!frame.empty() && frame != frames_.world
+             ? vehicle_.refuse_input("rejected a wind in frame '" + frame + "': it must be in the world frame '" +
+                                     frames_.world + "'")
+             : vehicle_.set_wind(from_msg(msg->vector)),
+         wind_sub_.getTopic());
+}
+
+void VehicleInterface::reset() {
+  vehicle_.reset();
+  gate_.forget(index_);
+}
+
+bool VehicleInterface::on_reset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+  reset();
+  std_msgs::Header event;
+  event.stamp = ros::Time::now();
+  event.frame_id = frames_.body;
+  reset_pub_.publish(event);
+  ROS_INFO("%s: reset to the initial state", reset_srv_.getService().c_str());
+  return true;
+}
+
+bool VehicleInterface::on_set_pose(SetPose::Request& req, SetPose::Response& res) {
+  const Eigen::Quaterniond q = from_msg(req.pose.orientation);
+  answer(vehicle_.set_pose(from_msg(req.pose.position), q, from_msg(req.twist.linear), from_msg(req.twist.angular)),
+         set_pose_srv_.getService(), res);
+  return true;
+}
+
+bool VehicleInterface::on_apply_wrench(ApplyWrench::Request& req, ApplyWrench::Response& res) {
+  answer(vehicle_.apply_wrench(from_msg(req.wrench.force), from_msg(req.wrench.torque), req.duration),
+         wrench_srv_.getService(), res);
+  return true;
+}
+
+bool VehicleInterface::on_set_rotor_efficiency(SetRotorEfficiency::Request& req, SetRotorEfficiency::Response& res) {
+  if (answer(vehicle_.set_rotor_efficiency(req.rotor, req.efficiency), efficiency_srv_.getService(), res)) {
+    ROS_WARN("%s: rotor %d now gives %.0f %% of its thrust", efficiency_srv_.getService().c_str(), req.rotor,
+             100.0 * req.efficiency);
+  }
+  return true;
+}
+
+void VehicleInterface::report_step() {
+  const StepReport& r = vehicle_.last_step();
+  if (r.timed_out) {
+    ROS_WARN("%s: no command for %.2f s: spinning the rotors down", command_sub_.getTopic().c_str(),
+             vehicle_.options().command_timeout);
+  }
+  if (r.failed) {
+    ROS_ERROR("%s: the simulation failed (%s); resetting to the initial state",
+              name().empty() ? "vehicle" : name().c_str(), r.error.c_str());
+    gate_.forget(index_);
+  }
+}
+
+geometry_msgs::TransformStamped VehicleInterface::publish_odometry(const ros::Time& stamp) {
+  const State& x = vehicle_.state();
+  // Published by pointer: a nodelet in the same process gets it without a copy.
+  const nav_msgs::Odometry::Ptr odom = boost::make_shared<nav_msgs::Odometry>();
+  odom->header.stamp = stamp;
+  odom->header.frame_id = frames_.world;
+  odom->child_frame_id = frames_.body;
+  odom->pose.pose.position = to_point_msg(x.position);
+  odom->pose.pose.orientation = to_quaternion_msg(x.attitude);
+  // nav_msgs/Odometry: the twist is in the child (body) frame.
+  odom->twist.twist.linear = to_vector3_msg(x.velocity);
+  odom->twist.twist.angular = to_vector3_msg(x.body_rates);
+  odom_pub_.publish(odom);
+
+  const RotorSpeeds::Ptr speeds = boost::make_shared<RotorSpeeds>();
+  speeds->header.stamp = stamp;
+  speeds->header.frame_id = frames_.body;
+  speeds->angular_velocities = to_std_vector(x.rotor_speeds);
+  rotor_pub_.publish(speeds);
+
+  geometry_msgs::TransformStamped tf;
+  tf.header = odom->header;
+  tf.child_frame_id = frames_.body;
+  tf.transform.translation = to_vector3_msg(x.position);
+  tf.transform.rotation = odom->pose.pose.orientation;
+  return tf;
+}
+
+void VehicleInterface::publish_imu(const ros::Time& stamp) {
+  const ImuReading r = vehicle_.sample_imu();
+  sensor_msgs::Imu imu;
+  imu.header.stamp = stamp;
+  imu.header.frame_id = frames_.body;
+  imu.orientation = to_quaternion_msg(vehicle_.state().attitude);
+  imu.angular_velocity = to_vector3_msg(r.angular_velocity);
+  imu.linear_acceleration = to_vector3_msg(r.linear_acceleration);
+  const double ga = std::pow(vehicle_.imu_noise().gyro_noise, 2), aa = std::pow(vehicle_.imu_noise().accel_noise, 2);
+  for (int k = 0; k < 3; ++k) {
+    imu.angular_velocity_covariance[4 * k] = ga;
+    imu.linear_acceleration_covariance[4 * k] = aa;
+  }
+  imu_pub_.publish(imu);
+}
+
+void VehicleInterface::publish_status(const ros::Time& stamp, double sim_time, double real_time_factor) {
+  const VehicleCounters& c = vehicle_.counters();
+  status_.header.stamp = stamp;
+  status_.sim_time = sim_time;
+  status_.real_time_factor = real_time_factor;
+  status_.steps = c.steps;
+  status_.commands_received = c.commands_received;
+  status_.commands_rejected = c.commands_rejected;
+  status_.commands_clamped = c.commands_clamped;
+  status_.command_timeouts = c.command_timeouts;
+  status_.non_finite_resets = c.non_finite_resets;
+  status_.collisions = c.collisions;
+  status_.inputs_rejected = c.inputs_rejected;
+  status_.rotors_timed_out = vehicle_.rotors_timed_out();
+  status_.on_ground = vehicle_.on_ground();
+  status_pub_.publish(status_);
+}
+
+}  // namespace quadrotor_sim

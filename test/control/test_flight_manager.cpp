@@ -1,0 +1,239 @@
+// The flight manager's transitions, flown closed-loop on the vehicle runtime
+// without ROS: take-off, tracking, landing, timeouts, lost odometry, reset.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "quadrotor_sim/control/closed_loop.hpp"
+#include "quadrotor_sim/control/flight_manager.hpp"
+#include "../core/test_util.hpp"
+
+namespace qs = quadrotor_sim;
+using Eigen::Vector3d;
+using qs::FlightState;
+using qs::test::shipped;
+
+namespace {
+
+std::string config_file() { return std::string(QS_CONFIG_DIR) + "/controller.yaml"; }
+
+/// One vehicle on the ground flown by a manager at 100 Hz.
+struct Flight {
+  explicit Flight(qs::FlightParams params = qs::load_flight_params(config_file()),
+                  const qs::Airframe& plant = shipped("hummingbird_x"))
+      : world(options()),
+        vehicle(world.add_vehicle(plant, {})),
+        manager(shipped("hummingbird_x"), qs::load_controller_params(config_file()), params,
+                [this](qs::FlightManager::Severity s, const std::string& what) {
+                  log.push_back((s == qs::FlightManager::Severity::kWarn ? "warn: " : "info: ") + what);
+                }) {}
+
+  static qs::WorldOptions options() {
+    qs::WorldOptions o;
+    o.imu_rate = 0.0;
+    o.status_rate = 0.0;
+    return o;
+  }
+
+  /// Flies until `until` (sim time) or `stop` holds; returns the time it stopped.
+  template <typename Stop>
+  double fly_until(double until, Stop&& stop) {
+    while (world.time() < until - 1e-9) {
+      qs::step_closed_loop(world, {&manager});
+      if (world.odometry_due() && stop()) break;
+    }
+    return world.time();
+  }
+  double fly(double seconds) {
+    return fly_until(world.time() + seconds, [] { return false; });
+  }
+  bool logged(const std::string& part) const {
+    for (const std::string& l : log) {
+      if (l.find(part) != std::string::npos) return true;
+    }
+    return false;
+  }
+
+  qs::World world;
+  qs::Vehicle& vehicle;
+  std::vector<std::string> log;
+  qs::FlightManager manager;
+};
+
+}  // namespace
+
+TEST(FlightManager, ShippedFileCarriesEveryThreshold) {
+  const qs::FlightParams p = qs::load_flight_params(config_file());
+  EXPECT_TRUE(p.auto_takeoff);
+  EXPECT_EQ(p.takeoff_height, 1.0);
+  EXPECT_EQ(p.odom_timeout, 0.5);
+  EXPECT_EQ(p.velocity_timeout, 0.5);
+  EXPECT_EQ(p.land_speed, 0.5);
+  EXPECT_EQ(p.touchdown_time, 0.5);
+}
+
+TEST(FlightManager, TakesOffOnTheFirstOdometryAndReachesItsHeightWithinItsTimeout) {
+  Flight f;
+  EXPECT_EQ(f.manager.state(), FlightState::kWaitingForOdometry);
+  EXPECT_FALSE(f.manager.update(0.0));  // nothing to send before odometry
+  f.fly(0.01);
+  EXPECT_EQ(f.manager.state(), FlightState::kTakingOff);
+  EXPECT_TRUE(f.logged("taking off to 1.00 m"));
+  const double t = f.fly_until(20.0, [&] { return f.manager.state() != FlightState::kTakingOff; });
+  std::printf("take-off to 1 m: tracking after %.2f s\n", t);
+  EXPECT_EQ(f.manager.state(), FlightState::kTracking);
+  EXPECT_LT(t, f.manager.params().takeoff_timeout);
+  EXPECT_NEAR(f.vehicle.state().position.z(), 1.0, f.manager.params().takeoff_tolerance);
+  EXPECT_FALSE(f.logged("did not reach"));
+  f.fly(5.0);
+  EXPECT_NEAR(f.vehicle.state().position.z(), 1.0, 0.02);
+}
+
+TEST(FlightManager, ATakeOffThatCannotClimbEndsAtItsTimeoutWithAWarning) {
+  // Four times the mass: the rotors give at most 3.6 times the nominal weight.
+  qs::Airframe heavy = shipped("hummingbird_x");
+  heavy.mass *= 4.0;
+  qs::FlightParams p = qs::load_flight_params(config_file());
+  p.takeoff_timeout = 2.0;
+  Flight f(p, heavy);
+  const double t = f.fly_until(10.0, [&] { return f.manager.state() == FlightState::kTracking; });
+  EXPECT_NEAR(t, 0.01 + 2.0, 0.011);  // the first odometry at 0.01 s starts the clock
+  EXPECT_TRUE(f.logged("warn: the take-off did not reach 1.00 m within 2.0 s"));
+}
+
+TEST(FlightManager, WithoutAutoTakeoffItIdlesUntilAskedThenLandsAndStops) {
+  qs::FlightParams p = qs::load_flight_params(config_file());
+  p.auto_takeoff = false;
+  Flight f(p);
+  EXPECT_FALSE(f.manager.takeoff().ok);  // no odometry yet
+  f.fly(1.0);
+  EXPECT_EQ(f.manager.state(), FlightState::kIdle);
+  EXPECT_EQ(*f.manager.update(f.world.time()), f.manager.cascade().idle_speeds());
+  EXPECT_EQ(f.vehicle.state().position.z(), 0.0);
+  EXPECT_FALSE(f.manager.land().ok);  // not flying
+  ASSERT_TRUE(f.manager.takeoff().ok);
+  f.fly(6.0);
+  EXPECT_EQ(f.manager.state(), FlightState::kTracking);
+  EXPECT_EQ(f.manager.takeoff().message, "already flying");
+  ASSERT_TRUE(f.manager.land().ok);
+  EXPECT_EQ(f.manager.state(), FlightState::kLanding);
+  // 1 m at 0.5 m/s: 2 s of descent, then 0.5 s still on the ground.
+  const double t0 = f.world.time();
+  const double t = f.fly_until(t0 + 10.0, [&] { return f.manager.state() == FlightState::kLanded; });
+  std::printf("landing from 1 m: rotors stopped after %.2f s\n", t - t0);
+  EXPECT_GT(t - t0, 1.0 / p.land_speed + p.touchdown_time);
+  EXPECT_LT(t - t0, 1.0 / p.land_speed + p.touchdown_time + 1.5);
+  EXPECT_TRUE(f.logged("landed: rotors stopped"));
+  EXPECT_EQ(*f.manager.update(f.world.time()), f.manager.cascade().idle_speeds());
+  f.fly(1.0);
+  EXPECT_LT(f.vehicle.state().position.z(), 0.01);
+  EXPECT_TRUE(f.manager.takeoff().ok);  // and again
+}
+
+TEST(FlightManager, AVelocityCommandTimesOutIntoAPositionHold) {
+  Flight f;
+  f.fly(6.0);
+  ASSERT_EQ(f.manager.state(), FlightState::kTracking);
+  ASSERT_TRUE(f.manager.velocity(Vector3d(1, 0, 0), 0.0, f.world.time()).ok);
+  EXPECT_FALSE(f.manager.velocity(Vector3d(std::nan(""), 0, 0), 0.0, f.world.time()).ok);
+  f.fly(0.4);
+  EXPECT_EQ(f.manager.reference().level, qs::Level::kVelocity);
+  EXPECT_GT(f.vehicle.state().world_velocity().x(), 0.3);
+  f.fly(0.2);  // past the 0.5 s timeout
+  EXPECT_EQ(f.manager.reference().level, qs::Level::kPosition);
+  EXPECT_TRUE(f.logged("no velocity command for 0.50 s: holding position"));
+  const double x_held = f.manager.reference().position.x();
+  f.fly(5.0);
+  EXPECT_NEAR(f.vehicle.state().position.x(), x_held, 0.02);
+}
+
+TEST(FlightManager, LostOdometryStopsCommandingAndItsReturnResumesTheFlight) {
+  Flight f;
+  f.fly(6.0);
+  f.manager.check_odometry_age(0.4);
+  EXPECT_EQ(f.manager.state(), FlightState::kTracking);
+  f.manager.check_odometry_age(0.6);
+  EXPECT_EQ(f.manager.state(), FlightState::kWaitingForOdometry);
+  EXPECT_FALSE(f.manager.update(f.world.time()));
+  f.fly(0.01);  // odometry again
+  EXPECT_EQ(f.manager.state(), FlightState::kTracking);
+  int takeoffs = 0;
+  for (const std::string& l : f.log) takeoffs += l.find("taking off") != std::string::npos;
+  EXPECT_EQ(takeoffs, 1);  // no second take-off
+}
+
+TEST(FlightManager, OdometryThatIsNotFiniteOrNotUnitIsRefused) {
+  Flight f;
+  EXPECT_FALSE(f.manager.measured(0.0, Vector3d(std::nan(""), 0, 0), Eigen::Quaterniond::Identity(),
+                                  Vector3d::Zero(), Vector3d::Zero()).ok);
+  EXPECT_FALSE(f.manager.measured(0.0, Vector3d::Zero(), Eigen::Quaterniond(2, 0, 0, 0), Vector3d::Zero(),
+                                  Vector3d::Zero()).ok);
+  EXPECT_EQ(f.manager.state(), FlightState::kWaitingForOdometry);
+}
+
+TEST(FlightManager, ASimulatorResetForgetsTheFlightAndTimeGoingBackStartsOver) {
+  Flight f;
+  f.fly(3.0);
+  f.manager.simulator_reset();
+  EXPECT_EQ(f.manager.state(), FlightState::kWaitingForOdometry);
+  f.vehicle.reset();
+  f.fly(0.01);
+  EXPECT_EQ(f.manager.state(), FlightState::kTakingOff);  // auto take-off again
+  // Odometry from before the last one: a restarted simulator.
+  EXPECT_TRUE(f.manager.measured(0.0, Vector3d::Zero(), Eigen::Quaterniond::Identity(), Vector3d::Zero(),
+                                 Vector3d::Zero()).message.find("starting over") != std::string::npos);
+}
+
+TEST(FlightManager, ASetpointScheduleAppliesEachRowAtItsTime) {
+  Flight f;
+  f.manager.set_schedule(qs::SetpointSchedule({{0.0, Vector3d(0, 0, 1), 0.0}, {3.0, Vector3d(1, 0, 1.5), 0.5}}));
+  f.fly(2.99);
+  EXPECT_EQ(f.manager.reference().position, Vector3d(0, 0, 1));
+  f.fly(0.02);
+  EXPECT_EQ(f.manager.reference().position, Vector3d(1, 0, 1.5));
+  EXPECT_EQ(f.manager.reference().yaw, 0.5);
+  f.fly(6.0);
+  EXPECT_LT((f.vehicle.state().position - Vector3d(1, 0, 1.5)).norm(), 0.02);
+  EXPECT_THROW(qs::SetpointSchedule({{1.0, Vector3d::Zero(), 0.0}, {1.0, Vector3d::Zero(), 0.0}}),
+               qs::ControllerParamsError);
+}
+
+TEST(FlightManager, ASetpointFileIsReadStrictly) {
+  const std::string path = testing::TempDir() + "setpoints.csv";
+  auto write = [&](const std::string& text) {
+    std::ofstream(path) << text;
+    try {
+      qs::load_setpoint_schedule(path);
+    } catch (const qs::ControllerParamsError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(write("t,x,y,z,yaw\n0,0,0,1,0\n2.5,1,0,1,1.57\n"), "");
+  EXPECT_NE(write("t,x,y,z\n0,0,0,1\n").find("line 1: expected the header t,x,y,z,yaw"), std::string::npos);
+  EXPECT_NE(write("t,x,y,z,yaw\n0,0,0,one,0\n").find("line 2: 'one' is not a finite number"), std::string::npos);
+  EXPECT_NE(write("t,x,y,z,yaw\n0,0,0,1\n").find("line 2: expected 5 values"), std::string::npos);
+  EXPECT_NE(write("t,x,y,z,yaw\n2,0,0,1,0\n1,0,0,1,0\n").find("row 2"), std::string::npos);
+  EXPECT_NE(write("t,x,y,z,yaw\n").find("no setpoint rows"), std::string::npos);
+}
+
+TEST(FlightParams, UnknownKeysAndBadValuesNameTheKey) {
+  auto error = [](const std::string& text) {
+    try {
+      qs::parse_flight_params(text, "c.yaml");
+    } catch (const qs::ControllerParamsError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error("flight: {takeoff_height: 2}"), "");
+  EXPECT_EQ(qs::parse_flight_params("flight: {takeoff_height: 2}", "c.yaml").takeoff_height, 2.0);
+  EXPECT_NE(error("flight: {takeoff_hieght: 2}").find("flight.takeoff_hieght"), std::string::npos);
+  EXPECT_NE(error("flight: {land_speed: -1}").find("'flight.land_speed': must be > 0"), std::string::npos);
+  EXPECT_NE(error("flight: {auto_takeoff: maybe}").find("flight.auto_takeoff"), std::string::npos);
+  EXPECT_NE(error("flight: 3").find("'flight'"), std::string::npos);
+}

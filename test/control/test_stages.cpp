@@ -1,0 +1,214 @@
+// Each stage of the cascade on its own, against its closed form, and the
+// cascade entered below the position loop.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "quadrotor_sim/control/cascade.hpp"
+#include "quadrotor_sim/control/stages.hpp"
+#include "quadrotor_sim/core/attitude.hpp"
+#include "quadrotor_sim/core/world.hpp"
+#include "../core/test_util.hpp"
+
+namespace qs = quadrotor_sim;
+using Eigen::Vector3d;
+using qs::test::shipped;
+
+namespace {
+
+qs::ControllerParams shipped_params() {
+  return qs::load_controller_params(std::string(QS_CONFIG_DIR) + "/controller.yaml");
+}
+
+qs::Measurement level_at_rest() { return qs::measure(0.0, Vector3d::Zero(), Eigen::Quaterniond::Identity(), Vector3d::Zero(), Vector3d::Zero()); }
+
+}  // namespace
+
+TEST(Measurement, TakesTheBodyVelocityOfOdometryIntoTheWorld) {
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitZ()));
+  const qs::Measurement m = qs::measure(1.5, Vector3d(1, 2, 3), q, Vector3d(1, 0, 0), Vector3d(0, 0, 0.3));
+  EXPECT_NEAR((m.velocity - Vector3d(0, 1, 0)).norm(), 0.0, 1e-15);  // forward, heading +y
+  EXPECT_EQ(m.t, 1.5);
+  EXPECT_EQ(m.body_rates, Vector3d(0, 0, 0.3));
+}
+
+TEST(PositionStage, IsProportionalWithFeedForwardAndLimitsItsSpeed) {
+  qs::PositionStage::Params P{Vector3d(1.0, 2.0, 3.0), 3.0, 1.0};
+  const qs::PositionStage stage;
+  const qs::Measurement m = level_at_rest();
+  EXPECT_NEAR((stage.update(P, m, Vector3d(0.5, 0.25, 0.1), Vector3d(0.1, 0, 0)) - Vector3d(0.6, 0.5, 0.3)).norm(),
+              0.0, 1e-15);
+  const Vector3d far = stage.update(P, m, Vector3d(30, 40, -10), Vector3d::Zero());
+  EXPECT_NEAR(far.head<2>().norm(), 3.0, 1e-12);
+  EXPECT_NEAR(far.x() / far.y(), 30.0 / 80.0, 1e-12);  // direction kept
+  EXPECT_EQ(far.z(), -1.0);
+}
+
+TEST(VelocityStage, IntegratesTheErrorAndLimitsTheNorm) {
+  qs::VelocityStage::Params P;
+  P.pid.kp = Vector3d(2, 2, 2);
+  P.pid.ki = Vector3d(1, 1, 1);
+  P.pid.integral_limit = Vector3d(10, 10, 10);
+  P.max_acceleration = 100.0;
+  qs::VelocityStage stage;
+  const qs::Measurement m = level_at_rest();
+  Vector3d a;
+  for (int k = 0; k < 10; ++k) a = stage.update(P, m, Vector3d(1, 0, 0), Vector3d(0, 0, 0.5), 0.1, true);
+  // kp e + ki (10 x 0.1) e + a_ff
+  EXPECT_NEAR((a - Vector3d(2.0 + 1.0, 0.0, 0.5)).norm(), 0.0, 1e-12);
+  P.max_acceleration = 1.0;
+  EXPECT_NEAR(stage.update(P, m, Vector3d(1, 0, 0), Vector3d::Zero(), 0.1, false).norm(), 1.0, 1e-12);
+}
+
+TEST(AccelerationStage, TiltsTheThrustAlongTheAccelerationAndLimitsTheTilt) {
+  qs::AccelerationStage::Params P{0.5, 9.81, 35.0 * M_PI / 180.0, true};
+  const qs::AccelerationStage stage;
+  const qs::Measurement m = level_at_rest();
+  const qs::AttitudeThrust hover = stage.update(P, m, Vector3d::Zero(), 0.3);
+  EXPECT_NEAR(hover.thrust, 0.5 * 9.81, 1e-12);
+  EXPECT_NEAR(qs::euler_from_quaternion(hover.attitude).psi, 0.3, 1e-12);
+  // a = (3, 0, 0): tilt atan(3 / g) about -y... the body z leans towards +x.
+  const qs::AttitudeThrust fwd = stage.update(P, m, Vector3d(3, 0, 0), 0.0);
+  const Vector3d z_b = fwd.attitude * Vector3d::UnitZ();
+  EXPECT_NEAR(std::atan2(z_b.x(), z_b.z()), std::atan2(3.0, 9.81), 1e-12);
+  // Level now, so the thrust along the current body z is only F_z.
+  EXPECT_NEAR(fwd.thrust, 0.5 * 9.81, 1e-12);
+  const qs::AttitudeThrust steep = stage.update(P, m, Vector3d(30, 0, 0), 0.0);
+  const Vector3d z_s = steep.attitude * Vector3d::UnitZ();
+  EXPECT_NEAR(std::acos(z_s.z()), P.max_tilt, 1e-12);
+  // Falling: the thrust never goes below its floor.
+  EXPECT_NEAR(stage.update(P, m, Vector3d(0, 0, -50), 0.0).thrust, 0.3 * 0.5 * 9.81, 1e-12);
+}
+
+TEST(AttitudeStage, ARollErrorConvergesAsTheClosedForm) {
+  // Rates followed exactly: theta_dot = -2 K sin(theta / 2), whose solution
+  // is tan(theta / 4) = tan(theta_0 / 4) exp(-K t).
+  qs::AttitudeStage::Params P{Vector3d(8, 8, 3), Vector3d(100, 100, 100)};
+  const qs::AttitudeStage stage;
+  const double theta0 = 1.0, h = 1e-5;
+  Eigen::Quaterniond q(Eigen::AngleAxisd(theta0, Vector3d::UnitX()));
+  for (int k = 1; k <= 50000; ++k) {
+    const qs::Measurement m = qs::measure(0.0, Vector3d::Zero(), q, Vector3d::Zero(), Vector3d::Zero());
+    const Vector3d omega = stage.update(P, m, Eigen::Quaterniond::Identity());
+    ASSERT_NEAR(omega.y(), 0.0, 1e-12);
+    ASSERT_NEAR(omega.z(), 0.0, 1e-12);
+    // Exact rotation over h at constant omega.
+    q = (q * Eigen::Quaterniond(Eigen::AngleAxisd(omega.norm() * h, omega.normalized()))).normalized();
+    if (k % 10000 == 0) {
+      const double t = k * h;
+      const double theta = 2.0 * std::atan2(q.x(), q.w());
+      const double expected = 4.0 * std::atan(std::tan(theta0 / 4) * std::exp(-P.kp.x() * t));
+      EXPECT_NEAR(theta, expected, 1e-4 * theta0) << t;
+    }
+  }
+}
+
+TEST(AttitudeStage, LimitsTheRates) {
+  qs::AttitudeStage::Params P{Vector3d(8, 8, 3), Vector3d(1, 2, 0.5)};
+  const qs::AttitudeStage stage;
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(1.0, Vector3d(1, 1, 1).normalized()));
+  const qs::Measurement m = qs::measure(0.0, Vector3d::Zero(), q, Vector3d::Zero(), Vector3d::Zero());
+  const Vector3d omega = stage.update(P, m, Eigen::Quaterniond::Identity());
+  EXPECT_EQ(omega.cwiseAbs(), Vector3d(1, 2, 0.5));
+}
+
+TEST(RateStage, AProportionalRateLoopIsFirstOrderWithTimeConstantOneOverKp) {
+  // Rates integrated exactly from the torque (J omega_dot = tau - omega x J
+  // omega, about one axis): omega_k = omega_d (1 - (1 - K h)^k).
+  qs::RateStage::Params P;
+  P.pid.kp = Vector3d(20, 20, 8);
+  P.inertia = Vector3d(0.007, 0.007, 0.012).asDiagonal();
+  qs::RateStage stage;
+  const double h = 0.001, omega_d = 1.0;
+  Vector3d omega = Vector3d::Zero();
+  for (int k = 1; k <= 200; ++k) {
+    const qs::Measurement m = qs::measure(0.0, Vector3d::Zero(), Eigen::Quaterniond::Identity(), Vector3d::Zero(), omega);
+    const Vector3d tau = stage.update(P, m, Vector3d(omega_d, 0, 0), h, true);
+    omega += h * P.inertia.inverse() * (tau - omega.cross(P.inertia * omega));
+    ASSERT_NEAR(omega.x(), omega_d * (1.0 - std::pow(1.0 - P.pid.kp.x() * h, k)), 1e-12) << k;
+  }
+}
+
+/// t90 of the rate loop with the motor lag, linearised about hover: the
+/// torque follows its command with the lag tau_m, so
+///   tau_m omega'' + omega' + K_p omega = K_p omega_d.
+double predicted_t90(double K_p, double tau_m) {
+  double omega = 0.0, omega_dot = 0.0, t = 0.0;
+  const double h = 1e-6;
+  while (omega < 0.9) {
+    const double omega_ddot = (K_p * (1.0 - omega) - omega_dot) / tau_m;
+    omega_dot += h * omega_ddot;
+    omega += h * omega_dot;
+    t += h;
+  }
+  return t;
+}
+
+TEST(RateStage, OnTheVehicleARateStepReaches90PercentInTheTimeTheGainPredicts) {
+  // The cascade entered at the rate level flies the simulated airframe.
+  const qs::Airframe a = shipped("hummingbird_x");
+  qs::ControllerParams p = shipped_params();
+  p.rate.ki.setZero();
+  qs::Cascade cascade(a, p);
+  qs::WorldOptions o;
+  o.odom_rate = 1000.0;
+  o.imu_rate = 0.0;
+  o.status_rate = 0.0;
+  qs::World w(o);
+  qs::VehicleOptions vo;
+  vo.initial_position = Vector3d(0, 0, 10);
+  vo.simulator.ground = false;
+  vo.start_at_hover = true;
+  qs::Vehicle& v = w.add_vehicle(a, vo);
+  qs::Reference r;
+  r.level = qs::Level::kRates;
+  r.body_rates = Vector3d(1.0, 0, 0);
+  r.thrust = a.mass * a.gravity;
+  double t90 = -1.0;
+  while (w.time() < 0.5 && t90 < 0.0) {
+    const qs::ControlOutput& out = cascade.update(qs::measure(w.time(), v.state()), r, w.dt());
+    EXPECT_NEAR(out.wrench.thrust, r.thrust, 1e-12);
+    v.command(out.rotor_speeds);
+    w.step();
+    if (v.state().body_rates.x() >= 0.9) t90 = w.time();
+  }
+  const double predicted = predicted_t90(p.rate.kp.x(), a.time_constant);
+  std::printf("rate step: 90 %% at %.4f s, predicted %.4f s (without the motor lag ln(10) / K_p = %.4f s)\n",
+              t90, predicted, std::log(10.0) / p.rate.kp.x());
+  EXPECT_NEAR(t90, predicted, 0.1 * predicted);
+}
+
+TEST(MixerStage, GivesTheWrenchBackThroughTheAllocation) {
+  const qs::Airframe a = shipped("hummingbird_x");
+  qs::MixerStage mixer(a);
+  qs::Wrench w;
+  w.thrust = 1.2 * a.mass * a.gravity;
+  w.torque = Vector3d(0.01, -0.02, 0.003);
+  const qs::RotorVector Omega = mixer.update(w);
+  const qs::Wrench back = mixer.allocation().wrench(Omega.cwiseAbs2());
+  EXPECT_NEAR(back.thrust, w.thrust, 1e-9);
+  EXPECT_NEAR((back.torque - w.torque).norm(), 0.0, 1e-12);
+  EXPECT_EQ(mixer.roll_pitch_kept(), 1.0);
+  EXPECT_EQ(mixer.yaw_kept(), 1.0);
+}
+
+TEST(Cascade, EnteredAtTheAttitudeLevelSkipsTheOuterLoops) {
+  const qs::Airframe a = shipped("hummingbird_x");
+  qs::Cascade cascade(a, shipped_params());
+  qs::Reference r;
+  r.level = qs::Level::kAttitude;
+  r.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(0.2, Vector3d::UnitX()));
+  r.thrust = 5.0;
+  const qs::ControlOutput& out = cascade.update(level_at_rest(), r, 0.004);
+  EXPECT_EQ(out.wrench.thrust, 5.0);
+  EXPECT_GT(out.rate_command.x(), 0.0);  // roll towards +x
+  EXPECT_NEAR(out.rate_command.y(), 0.0, 1e-12);
+  r.level = qs::Level::kWrench;
+  r.wrench.thrust = 6.0;
+  r.wrench.torque = Vector3d(0, 0, 0.001);
+  const qs::ControlOutput& direct = cascade.update(level_at_rest(), r, 0.004);
+  EXPECT_NEAR(cascade.allocation().wrench(direct.rotor_speeds.cwiseAbs2()).thrust, 6.0, 1e-9);
+  r.thrust = std::nan("");
+  EXPECT_EQ(cascade.update(level_at_rest(), r, 0.004).rotor_speeds, cascade.idle_speeds());
+}

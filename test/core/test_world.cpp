@@ -1,0 +1,302 @@
+// The vehicle runtime: the integer step clock, event rates as step divisors,
+// command hold and timeout, the timed wrench, rotor efficiency, reset, the
+// restart after a refused step, and collisions between vehicles.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "quadrotor_sim/core/vehicle_list.hpp"
+#include "quadrotor_sim/core/world.hpp"
+#include "test_util.hpp"
+
+namespace qs = quadrotor_sim;
+using Eigen::Vector3d;
+using qs::test::shipped;
+
+namespace {
+
+qs::WorldOptions quiet(double dt = 0.001) {
+  qs::WorldOptions o;
+  o.dt = dt;
+  o.odom_rate = 100.0;
+  o.imu_rate = 0.0;
+  o.status_rate = 0.0;
+  return o;
+}
+
+qs::VehicleOptions in_the_air(const Vector3d& p) {
+  qs::VehicleOptions o;
+  o.initial_position = p;
+  o.simulator.ground = false;
+  return o;
+}
+
+void run(qs::World& w, double seconds) {
+  const long steps = std::lround(seconds / w.dt());
+  for (long k = 0; k < steps; ++k) w.step();
+}
+
+std::string config_error(double rate, double dt) {
+  try {
+    qs::steps_per_event(rate, dt, "odom_rate");
+  } catch (const qs::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(World, TimeIsTheStepCountTimesDtNotARunningSum) {
+  qs::World w(quiet(0.001));
+  qs::Vehicle& v = w.add_vehicle(shipped("hummingbird_x"), {});
+  double sum = 0.0;
+  bool sum_drifted = false;
+  for (long k = 1; k <= 100000; ++k) {
+    w.step();
+    sum += 0.001;
+    ASSERT_EQ(w.time(), static_cast<double>(k) * 0.001);
+    ASSERT_EQ(v.time(), w.time());
+    ASSERT_EQ(v.simulator().time(), w.time());
+    sum_drifted = sum_drifted || sum != w.time();
+  }
+  EXPECT_TRUE(sum_drifted);  // what a running sum would have given instead
+  EXPECT_EQ(w.step_count(), 100000);
+}
+
+TEST(World, EventsFallDueOnStepDivisors) {
+  qs::WorldOptions o = quiet(0.001);
+  o.odom_rate = 100.0;
+  o.imu_rate = 250.0;
+  o.status_rate = 0.0;  // off
+  qs::World w(o);
+  w.add_vehicle(shipped("hummingbird_x"), {});
+  int odom = 0, imu = 0, status = 0;
+  for (int k = 1; k <= 1000; ++k) {
+    w.step();
+    odom += w.odometry_due();
+    imu += w.imu_due();
+    status += w.status_due();
+    if (w.odometry_due()) EXPECT_EQ(k % 10, 0);
+  }
+  EXPECT_EQ(odom, 100);
+  EXPECT_EQ(imu, 250);
+  EXPECT_EQ(status, 0);
+  EXPECT_EQ(qs::steps_per_event(50.0, 0.002, "x"), 10);
+  EXPECT_EQ(qs::steps_per_event(0.0, 0.001, "x"), 0);
+}
+
+TEST(World, ARateThatDoesNotDivideThePhysicsRateIsAnError) {
+  const std::string e = config_error(30.0, 0.001);
+  EXPECT_NE(e.find("odom_rate: 30 Hz does not divide the physics rate 1000 Hz"), std::string::npos) << e;
+  EXPECT_NE(e.find("such as"), std::string::npos) << e;
+  EXPECT_NE(config_error(2000.0, 0.001).find("does not divide"), std::string::npos);
+  EXPECT_NE(config_error(-1.0, 0.001).find("must be >= 0"), std::string::npos);
+  qs::WorldOptions o = quiet();
+  o.imu_rate = 333.0;
+  EXPECT_THROW(qs::World{o}, qs::ConfigError);
+  o = quiet();
+  o.dt = 0.0;
+  EXPECT_THROW(qs::World{o}, qs::ConfigError);
+}
+
+TEST(Vehicle, HoldsACommandThenTimesOutAndSpinsDown) {
+  qs::World w(quiet());
+  qs::VehicleOptions vo = in_the_air(Vector3d(0, 0, 10));
+  vo.command_timeout = 0.2005;
+  qs::Vehicle& v = w.add_vehicle(shipped("hummingbird_x"), vo);
+  const qs::RotorVector hover = v.model().allocation().hover_speeds(v.airframe());
+  ASSERT_TRUE(v.command(hover).accepted);
+  int timeouts_reported = 0;
+  long k_timeout = -1;
+  for (int k = 0; k < 500; ++k) {
+    w.step();
+    if (v.last_step().timed_out) {
+      ++timeouts_reported;
+      k_timeout = k;
+    }
+  }
+  EXPECT_EQ(timeouts_reported, 1);
+  // Commanded at t = 0: the step from t = 0.201 s is the first past 0.2005 s.
+  EXPECT_EQ(k_timeout, 201);
+  EXPECT_EQ(v.counters().command_timeouts, 1u);
+  EXPECT_TRUE(v.rotors_timed_out());
+  EXPECT_TRUE(v.rotor_commands().isZero(0.0));
+  const qs::Verdict again = v.command(hover);
+  EXPECT_TRUE(again.resumed);
+  w.step();
+  EXPECT_FALSE(v.rotors_timed_out());
+  EXPECT_EQ(v.rotor_commands(), hover);
+}
+
+TEST(Vehicle, BadCommandsAreRejectedWholeAndTheLastGoodOneStays) {
+  qs::World w(quiet());
+  qs::Vehicle& v = w.add_vehicle(shipped("hummingbird_x"), in_the_air(Vector3d(0, 0, 10)));
+  const std::vector<double> good = {400, 410, 420, 430};
+  ASSERT_TRUE(v.command(good).accepted);
+  const qs::Verdict short_one = v.command(std::vector<double>{400, 400, 400});
+  EXPECT_FALSE(short_one.accepted);
+  EXPECT_NE(short_one.why.find("3 speeds: the airframe has 4 rotors"), std::string::npos);
+  const qs::Verdict nan = v.command(std::vector<double>{400, std::nan(""), 400, 400});
+  EXPECT_FALSE(nan.accepted);
+  EXPECT_NE(nan.why.find("rotor 2"), std::string::npos);
+  const qs::Verdict fast = v.command(std::vector<double>{400, 400, 400, 5000});
+  EXPECT_TRUE(fast.accepted);
+  EXPECT_TRUE(fast.clamped);
+  w.step();
+  EXPECT_EQ(v.rotor_commands()(3), v.airframe().max_speed);
+  EXPECT_EQ(v.counters().commands_rejected, 2u);
+  EXPECT_EQ(v.counters().commands_clamped, 1u);
+  EXPECT_EQ(v.counters().commands_received, 2u);
+}
+
+TEST(Vehicle, ATimedWrenchActsForItsDurationOnly) {
+  // Rotors off, no ground: free fall plus F/m for 0.1 s, exactly.
+  const qs::Airframe a = shipped("hummingbird_x");
+  qs::World w(quiet());
+  qs::Vehicle& v = w.add_vehicle(a, in_the_air(Vector3d(0, 0, 100)));
+  ASSERT_TRUE(v.apply_wrench(Vector3d(0, 0, 2.0), Vector3d::Zero(), 0.1).accepted);
+  EXPECT_FALSE(v.apply_wrench(Vector3d(std::nan(""), 0, 0), Vector3d::Zero(), 1.0).accepted);
+  EXPECT_FALSE(v.apply_wrench(Vector3d::Zero(), Vector3d::Zero(), -1.0).accepted);
+  EXPECT_EQ(v.counters().inputs_rejected, 2u);
+  run(w, 0.3);
+  const double vz = v.state().world_velocity().z();
+  EXPECT_NEAR(vz, 2.0 / a.mass * 0.1 - a.gravity * 0.3, 1e-9);
+}
+
+TEST(Vehicle, RotorEfficiencyScalesThatRotorAndResetRestoresIt) {
+  const qs::Airframe a = shipped("hummingbird_x");
+  qs::World w(quiet());
+  qs::VehicleOptions vo = in_the_air(Vector3d(0, 0, 100));
+  vo.start_at_hover = true;
+  qs::Vehicle& v = w.add_vehicle(a, vo);
+  EXPECT_FALSE(v.set_rotor_efficiency(0, 0.5).accepted);
+  EXPECT_FALSE(v.set_rotor_efficiency(5, 0.5).accepted);
+  EXPECT_FALSE(v.set_rotor_efficiency(1, 1.5).accepted);
+  ASSERT_TRUE(v.set_rotor_efficiency(1, 0.0).accepted);
+  run(w, 0.1);
+  // Rotor 1 (front right, cw) gives nothing: three quarters of the weight
+  // held, the body falls at g/4 at first, and rolls right, pitches down.
+  EXPECT_LT(v.state().world_velocity().z(), -0.2 * a.gravity * 0.1);
+  EXPECT_GT(std::abs(v.state().body_rates.x()), 0.1);
+  v.reset();
+  run(w, 0.1);
+  EXPECT_NEAR(v.state().position.z(), 100.0, 1e-9);  // hovering again, all four rotors whole
+  EXPECT_LT(v.state().body_rates.norm(), 1e-9);
+}
+
+TEST(Vehicle, ResetGoesBackToTheInitialStateCommandAndStillAir) {
+  qs::World w(quiet());
+  qs::VehicleOptions vo;
+  vo.initial_position = Vector3d(1, 2, 0);
+  vo.initial_yaw = 0.5;
+  qs::Vehicle& v = w.add_vehicle(shipped("hummingbird_x"), vo);
+  v.command(std::vector<double>(4, 700.0));
+  v.set_wind(Vector3d(3, 0, 0));
+  run(w, 1.0);
+  ASSERT_GT(v.state().position.z(), 0.5);
+  v.reset();
+  EXPECT_EQ(v.state().position, Vector3d(1, 2, 0));
+  EXPECT_NEAR(qs::euler_from_quaternion(v.state().attitude).psi, 0.5, 1e-12);
+  EXPECT_TRUE(v.rotor_commands().isZero(0.0));
+  run(w, 1.0);
+  EXPECT_EQ(v.state().position, Vector3d(1, 2, 0));  // on the ground, rotors stopped
+  EXPECT_DOUBLE_EQ(w.time(), 2.0);
+}
+
+TEST(Vehicle, ARefusedStepRestartsFromTheInitialStateOrStaysAtTheLastGoodOne) {
+  for (const bool restart : {true, false}) {
+    qs::World w(quiet());
+    qs::VehicleOptions vo = in_the_air(Vector3d(0, 0, 5));
+    vo.restart_on_failure = restart;
+    qs::Vehicle& v = w.add_vehicle(shipped("hummingbird_x"), vo);
+    run(w, 0.05);
+    const qs::State before = v.state();
+    // A finite force so large that the step overflows to Inf.
+    ASSERT_TRUE(v.apply_wrench(Vector3d(1e308, 0, 0), Vector3d(1e308, 1e308, 1e308), 1.0).accepted);
+    w.step();
+    EXPECT_TRUE(v.last_step().failed);
+    EXPECT_NE(v.last_step().error.find("last good state"), std::string::npos);
+    EXPECT_TRUE(v.state().all_finite());
+    if (restart) {
+      EXPECT_EQ(v.counters().non_finite_resets, 1u);
+      EXPECT_EQ(v.state().position, Vector3d(0, 0, 5));
+      w.step();  // the wrench went with the restart
+      EXPECT_FALSE(v.last_step().failed);
+    } else {
+      EXPECT_EQ(v.counters().non_finite_resets, 0u);
+      EXPECT_EQ(v.state().position, before.position);
+    }
+  }
+}
+
+TEST(World, VehiclesFlyingAtEachOtherCollideAndCountIt) {
+  qs::WorldOptions o = quiet();
+  o.collisions = true;
+  qs::World w(o);
+  const qs::Airframe a = shipped("hummingbird_x");
+  qs::Vehicle& left = w.add_vehicle(a, in_the_air(Vector3d(0, 0, 50)));
+  qs::Vehicle& right = w.add_vehicle(a, in_the_air(Vector3d(1.5, 0, 50)));
+  qs::State x = left.state();
+  x.velocity = Vector3d(2, 0, 0);
+  left.place(x);
+  x = right.state();
+  x.velocity = Vector3d(-2, 0, 0);
+  right.place(x);
+  int touching_steps = 0;
+  for (int k = 0; k < 500; ++k) {
+    w.step();
+    touching_steps += !w.collisions().empty();
+    // Never closer than two radii after a step.
+    ASSERT_GE((right.state().position - left.state().position).norm(), 2 * o.spheres.radius - 1e-9);
+  }
+  EXPECT_GE(touching_steps, 1);
+  EXPECT_EQ(left.counters().collisions, static_cast<unsigned long>(touching_steps));
+  EXPECT_EQ(right.counters().collisions, left.counters().collisions);
+  EXPECT_LT(left.state().world_velocity().x(), 0.0);  // bounced back
+}
+
+TEST(World, VehiclesWithoutCollisionsDoNotInfluenceEachOther) {
+  const qs::Airframe a = shipped("hummingbird_x");
+  qs::World alone(quiet()), pair(quiet());
+  qs::Vehicle& solo = alone.add_vehicle(a, in_the_air(Vector3d(0, 0, 5)));
+  qs::Vehicle& first = pair.add_vehicle(a, in_the_air(Vector3d(0, 0, 5)));
+  pair.add_vehicle(a, in_the_air(Vector3d(0.1, 0, 5)));  // overlapping, but collisions are off
+  const std::vector<double> cmd = {450, 440, 450, 440};
+  solo.command(cmd);
+  first.command(cmd);
+  run(alone, 1.0);
+  run(pair, 1.0);
+  EXPECT_EQ(solo.state().position, first.state().position);
+  EXPECT_EQ(solo.state().attitude.coeffs(), first.state().attitude.coeffs());
+}
+
+TEST(VehicleList, ParsesEntriesAndNamesWhatIsWrong) {
+  const auto list = qs::parse_vehicle_list(
+      YAML::Load("[{ns: a, initial_yaw: 1, initial_position: [2, 0, 0]}, {ns: b, airframe: f.yaml}]"), "~vehicles");
+  ASSERT_EQ(list.size(), 2u);
+  EXPECT_EQ(list[0].ns, "a");
+  EXPECT_EQ(list[0].initial_yaw, 1.0);
+  EXPECT_EQ(*list[0].initial_position, Vector3d(2, 0, 0));
+  EXPECT_EQ(list[1].airframe, "f.yaml");
+  EXPECT_FALSE(list[1].initial_position);
+  auto error = [](const std::string& text) {
+    try {
+      qs::parse_vehicle_list(YAML::Load(text), "~vehicles");
+    } catch (const qs::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("[{ns: a, initial_yaw: north}]").find("~vehicles[0].initial_yaw must be a number"),
+            std::string::npos);
+  EXPECT_NE(error("[{ns: a}, {ns: b, initial_position: [1, 2]}]").find("~vehicles[1].initial_position"),
+            std::string::npos);
+  EXPECT_NE(error("[{ns: a, inital_yaw: 1}]").find("~vehicles[0].inital_yaw: unknown key"), std::string::npos);
+  EXPECT_NE(error("[]").find("non-empty list"), std::string::npos);
+  const auto grid = qs::swarm_grid(5, 2.0);
+  ASSERT_EQ(grid.size(), 5u);
+  EXPECT_EQ(grid[4].ns, "uav5");
+  EXPECT_EQ(*grid[4].initial_position, Vector3d(2.0, 2.0, 0.0));  // 3 per row
+}
