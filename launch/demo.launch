@@ -1,6 +1,8 @@
 <!-- The demo: take off, fly a square facing the way it flies, land, and exit
      with a one-line summary. rviz:=false runs it headless; with
-     real_time_factor:=0 it takes a few seconds of wall time. -->
+     real_time_factor:=0 it takes a few seconds of wall time. When the mission
+     is done, demo_mission ends the launch as Ctrl-C does (exit code 0); it is
+     required, so a mission that fails ends the launch as well. -->
 <launch>
   <arg name="rviz" default="true"/>
   <arg name="mission" default="square"/>

@@ -12,8 +12,16 @@ at any real-time factor. The summary: sim time from take-off to touch-down,
 and the largest tracking error, the distance of the drone from the straight
 leg it was flying. ~csv writes the flight (the offline runner's columns plus
 x_ref, y_ref, z_ref, yaw_ref) for plot_flight.py.
+
+Started by roslaunch (demo.launch), it ends the launch when the mission is
+done the way Ctrl-C does: it sends SIGINT to that roslaunch, which stops every
+node and exits 0. Otherwise (rostest, rosrun) it simply exits. A mission that
+fails exits non-zero, and demo.launch, where the node is required, ends with
+roslaunch's "REQUIRED process [demo_mission] has died!".
 """
 import math
+import os
+import signal
 import sys
 import threading
 import time
@@ -173,9 +181,35 @@ class Mission(object):
         rospy.loginfo("demo_mission: flight written to %s", self.csv_path)
 
 
+def parent_roslaunch():
+    """The pid of the roslaunch that started this process, or None (rosrun,
+    rostest, a shell)."""
+    ppid = os.getppid()
+    try:
+        with open("/proc/%d/cmdline" % ppid, "rb") as f:
+            argv = [a.decode("utf-8", "replace") for a in f.read().split(b"\0") if a]
+    except OSError:
+        return None
+    # "/usr/bin/python3 /usr/bin/roslaunch ...", or roslaunch itself
+    return ppid if "roslaunch" in (os.path.basename(a) for a in argv[:2]) else None
+
+
+def end_the_launch(wall_timeout=20.0):
+    """Asks the roslaunch that started the demo to shut down, as Ctrl-C
+    does, and waits until it stops this node too."""
+    launcher = parent_roslaunch()
+    if launcher is None:
+        return
+    os.kill(launcher, signal.SIGINT)
+    deadline = time.monotonic() + wall_timeout
+    while not rospy.is_shutdown() and time.monotonic() < deadline:
+        time.sleep(0.01)
+
+
 def main():
     rospy.init_node("demo_mission")
     Mission().run()
+    end_the_launch()
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """launch/demo.launch headless and unpaced: it flies its square, lands,
-exits by itself with code 0 and one summary line, in seconds of wall time."""
+exits by itself with code 0 and one summary line, in seconds of wall time,
+without a node reported dead."""
 import math
 import os
 import re
@@ -25,10 +26,11 @@ class Demo(unittest.TestCase):
         wall = time.monotonic() - start
         self.assertEqual(run.returncode, 0, run.stdout[-3000:] + run.stderr[-3000:])
         lines = [l for l in run.stdout.splitlines() if l.startswith("demo finished:")]
-        # roslaunch exits 0 when the required demo node dies: its traceback
-        # is on stderr.
         self.assertEqual(len(lines), 1, "no summary line. stdout:\n" + run.stdout[-1500:] +
                          "\nstderr:\n" + run.stderr[-3000:])
+        # The mission ends the launch as Ctrl-C does: no node died on the way.
+        self.assertNotIn("REQUIRED process", run.stdout + run.stderr,
+                         "stdout:\n" + run.stdout[-1500:] + "\nstderr:\n" + run.stderr[-3000:])
         m = re.search(r"flight time ([0-9.]+) s \(sim\), largest tracking error ([0-9.]+) m", lines[0])
         self.assertIsNotNone(m, lines[0])
         flight_time, error = float(m.group(1)), float(m.group(2))
