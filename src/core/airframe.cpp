@@ -14,6 +14,7 @@ namespace quadrotor_sim {
 Airframe parse_airframe(const std::string& yaml_text, const std::string& source) {
   const YamlReader<AirframeError> in(source);
   const YAML::Node root = load_yaml_mapping<AirframeError>(yaml_text, source, "airframe keys");
+  in.check_keys(root, "", {"mass", "inertia", "gravity", "drag", "ground", "rotors"});
 
   Airframe a;
   a.source = source;
@@ -34,18 +35,22 @@ Airframe parse_airframe(const std::string& yaml_text, const std::string& source)
 
   if (const YAML::Node drag = in.child(root, "drag", "drag", false)) {
     if (!drag.IsMap()) in.fail("drag", "expected a mapping {linear: [..], quadratic: [..]}");
+    in.check_keys(drag, "drag", {"linear", "quadratic"});
     if (const YAML::Node lin = drag["linear"]) a.drag_linear = in.vector3(lin, "drag.linear");
     if (const YAML::Node quad = drag["quadratic"]) a.drag_quadratic = in.vector3(quad, "drag.quadratic");
   }
 
   if (const YAML::Node ground = in.child(root, "ground", "ground", false)) {
     if (!ground.IsMap()) in.fail("ground", "expected a mapping {enabled: .., height: ..}");
+    in.check_keys(ground, "ground", {"enabled", "height"});
     if (const YAML::Node en = ground["enabled"]) a.ground_enabled = in.boolean(en, "ground.enabled");
     if (const YAML::Node h = ground["height"]) a.ground_height = in.number(h, "ground.height");
   }
 
   const YAML::Node rotors = in.child(root, "rotors", "rotors", true);
-  if (!rotors.IsMap()) in.fail("rotors", "expected a mapping");
+  in.check_keys(rotors, "rotors",
+                {"thrust_coefficient", "torque_coefficient", "time_constant", "min_speed", "max_speed",
+                 "inertia", "layout"});
   a.thrust_coefficient = in.number(rotors, "thrust_coefficient", "rotors.thrust_coefficient");
   a.torque_coefficient = in.number(rotors, "torque_coefficient", "rotors.torque_coefficient");
   a.time_constant = in.number(rotors, "time_constant", "rotors.time_constant");
@@ -57,6 +62,7 @@ Airframe parse_airframe(const std::string& yaml_text, const std::string& source)
   if (!layout.IsSequence()) in.fail("rotors.layout", "expected a list of {position, spin}");
   for (std::size_t i = 0; i < layout.size(); ++i) {
     const std::string key = "rotors.layout[" + std::to_string(i) + "]";
+    in.check_keys(layout[i], key, {"position", "spin"});
     RotorGeometry g;
     g.position = in.vector3(in.child(layout[i], "position", key + ".position", true),
                             key + ".position");

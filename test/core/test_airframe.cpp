@@ -153,8 +153,8 @@ rotors:
     - {position: [-0.2, 0.0, 0.0], spin: ccw}
 )";
   EXPECT_NE(error_of(on_a_line).find("rank 3 < 4"), std::string::npos) << error_of(on_a_line);
-  EXPECT_NE(error_of(replaced("layout:", "layout: []\n  unused:")).find("'rotors.layout': is empty"),
-            std::string::npos);
+  const std::string no_rotors = kGood.substr(0, kGood.find("  layout:")) + "  layout: []\n";
+  EXPECT_NE(error_of(no_rotors).find("'rotors.layout': is empty"), std::string::npos) << error_of(no_rotors);
 }
 
 TEST(Airframe, UnreadableFilesAreReported) {
@@ -166,4 +166,52 @@ TEST(Airframe, UnreadableFilesAreReported) {
   }
   EXPECT_NE(error_of("mass: [1, 2").find("test.yaml: not valid YAML"), std::string::npos);
   EXPECT_NE(error_of("- 1\n- 2\n").find("test.yaml: expected a YAML mapping"), std::string::npos);
+}
+
+TEST(Airframe, MisspeltKeysAreRefusedWithTheKeyMeant) {
+  // Each of these once loaded, silently without the physics it meant.
+  const BadCase cases[] = {
+      {"gravity: 9.81", "gravity: 9.81\ndrag: {lineer: [0.1, 0.1, 0.1]}",
+       "test.yaml: key 'drag.lineer': unknown key; did you mean 'linear'?"},
+      {"gravity: 9.81", "gravity: 9.81\nground: {enabeld: false}",
+       "test.yaml: key 'ground.enabeld': unknown key; did you mean 'enabled'?"},
+      {"time_constant: 0.02", "time_constant: 0.02\n  intertia: 1.0e-6",
+       "test.yaml: key 'rotors.intertia': unknown key; did you mean 'inertia'?"},
+      {"gravity: 9.81", "gravity: 9.81\ndarg: {linear: [0.1, 0.1, 0.1]}",
+       "test.yaml: key 'darg': unknown key; did you mean 'drag'?"},
+      {"{position: [-0.1,  0.1, 0.0], spin: cw}", "{position: [-0.1,  0.1, 0.0], spinn: cw}",
+       "test.yaml: key 'rotors.layout[2].spinn': unknown key; did you mean 'spin'?"},
+      {"gravity: 9.81", "gravity: 9.81\ndrag: {linear: [0.1, 0.1, 0.1], quadratic: [0, 0, 0], lienar: [1, 1, 1]}",
+       "test.yaml: key 'drag.lienar': unknown key; did you mean 'linear'?"},
+  };
+  for (const BadCase& c : cases) {
+    const std::string message = error_of(replaced(c.from, c.to));
+    EXPECT_NE(message.find(c.key), std::string::npos) << c.to << " -> " << message;
+  }
+  // Nothing near: no guess, the keys that would do.
+  const std::string far = error_of(kGood + "colour: red\n");
+  EXPECT_NE(far.find("test.yaml: key 'colour': unknown key (known here: mass, inertia, gravity, drag, ground, rotors)"),
+            std::string::npos)
+      << far;
+  EXPECT_EQ(far.find("did you mean"), std::string::npos) << far;
+}
+
+TEST(Airframe, KeysGivenTwiceAreRefused) {
+  const BadCase cases[] = {
+      {"mass: 1.0", "mass: 1.0\nmass: 2.0", "test.yaml: key 'mass': given twice (lines 2 and 3)"},
+      {"max_speed: 1000.0", "max_speed: 1000.0\n  max_speed: 900.0", "test.yaml: key 'rotors.max_speed': given twice"},
+      {"{position: [ 0.1,  0.1, 0.0], spin: ccw}", "{position: [ 0.1,  0.1, 0.0], spin: ccw, spin: cw}",
+       "test.yaml: key 'rotors.layout[1].spin': given twice"},
+      {"gravity: 9.81", "gravity: 9.81\nground: {height: 0.0, enabled: true, height: 1.0}",
+       "test.yaml: key 'ground.height': given twice"},
+  };
+  for (const BadCase& c : cases) {
+    const std::string message = error_of(replaced(c.from, c.to));
+    EXPECT_NE(message.find(c.key), std::string::npos) << c.to << " -> " << message;
+  }
+}
+
+TEST(Airframe, TestAirframeFilesLoad) {
+  const qs::Airframe a = qs::load_airframe(std::string(QS_AIRFRAME_DIR) + "/../../test/config/drag_airframe.yaml");
+  EXPECT_EQ(a.drag_linear, Eigen::Vector3d(0.3, 0.3, 0.3));
 }
