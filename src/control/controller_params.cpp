@@ -1,5 +1,6 @@
 #include "quadrotor_sim/control/controller_params.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "quadrotor_sim/core/attitude.hpp"
@@ -10,55 +11,126 @@ namespace {
 
 using Reader = YamlReader<ControllerParamsError>;
 
-PidGains pid(const Reader& in, const YAML::Node& root, const std::string& name) {
-  const YAML::Node m = in.child(root, name, name, true);
-  PidGains g;
-  g.kp = in.vector3(m, "p", name + ".p");
-  g.ki = in.vector3(m, "i", name + ".i");
-  g.kd = in.vector3(m, "d", name + ".d");
-  g.integral_limit = in.vector3(m, "i_limit", name + ".i_limit");
-  return g;
+double* first(Eigen::Vector3d& v) { return v.data(); }
+double* first(double& x) { return &x; }
+
+std::vector<ControllerKey> make_keys() {
+  using Axes = ControllerKey::Axes;
+  using Bounds = ControllerKey::Bounds;
+  std::vector<ControllerKey> keys;
+#define QS_NUMBERS(key, axes, unit, lo, hi, bounds, scale, field, what)                            \
+  keys.push_back({key, Axes::axes, unit, lo, hi, Bounds::bounds, scale,                          \
+                  [](ControllerParams& p) { return first(p.field); }, nullptr, what});
+#define QS_FLAG(key, field, what)                                                                  \
+  keys.push_back({key, Axes::FLAG, "", 0.0, 0.0, Bounds::CLOSED, 1.0, nullptr,                   \
+                  [](ControllerParams& p) { return &p.field; }, what});
+#include "quadrotor_sim/control/controller_keys.def"
+#undef QS_NUMBERS
+#undef QS_FLAG
+  return keys;
+}
+
+/// The section of a dotted key ("" at the top) and its name in the section.
+std::pair<std::string, std::string> split_key(const std::string& key) {
+  const std::size_t dot = key.find('.');
+  if (dot == std::string::npos) return {"", key};
+  return {key.substr(0, dot), key.substr(dot + 1)};
+}
+
+void check_range(const Reader& in, const ControllerKey& k, double value) {
+  const std::string error = k.range_error(value);
+  if (!error.empty()) in.fail(k.key, error);
 }
 
 }  // namespace
 
+const std::vector<ControllerKey>& controller_keys() {
+  static const std::vector<ControllerKey> keys = make_keys();
+  return keys;
+}
+
+std::string ControllerKey::axis(int i) const {
+  static const char* const xyz[] = {"x", "y", "z"};
+  static const char* const rpy[] = {"roll", "pitch", "yaw"};
+  if (axes == Axes::XYZ) return xyz[i];
+  if (axes == Axes::RPY) return rpy[i];
+  return "";
+}
+
+std::string ControllerKey::parameter_name(int i) const {
+  std::string name = key;
+  for (char& c : name) {
+    if (c == '.') c = '_';
+  }
+  return size() == 1 ? name : name + "_" + axis(i);
+}
+
+std::string ControllerKey::range_error(double value) const {
+  if (axes == Axes::FLAG) return "";
+  if (bounds == Bounds::CLOSED ? !(value >= lo) : !(value > lo)) {
+    return std::string(bounds == Bounds::CLOSED ? "must be >= " : "must be > ") + format_number(lo) +
+           ", got " + format_number(value);
+  }
+  if (bounds == Bounds::OPEN ? !(value < hi) : !(value <= hi)) {
+    return std::string(bounds == Bounds::OPEN ? "must be below " : "must be <= ") + format_number(hi) +
+           ", got " + format_number(value);
+  }
+  return "";
+}
+
 ControllerParams parse_controller_params(const std::string& yaml_text, const std::string& source) {
   const Reader in(source);
   const YAML::Node root = load_yaml_mapping<ControllerParamsError>(yaml_text, source, "controller keys");
+
+  // The mappings and keys the table lists; `flight` belongs to the flight
+  // manager, which reads it with its own parser.
+  std::vector<std::string> top{"flight"};
+  std::vector<std::pair<std::string, std::vector<std::string>>> sections;
+  for (const ControllerKey& k : controller_keys()) {
+    const auto [section, name] = split_key(k.key);
+    const std::string& first_name = section.empty() ? name : section;
+    if (std::find(top.begin(), top.end(), first_name) == top.end()) top.push_back(first_name);
+    if (section.empty()) continue;
+    if (sections.empty() || sections.back().first != section) sections.push_back({section, {}});
+    sections.back().second.push_back(name);
+  }
+  in.check_keys(root, "", top);
+  for (const auto& [section, names] : sections) {
+    const YAML::Node m = in.child(root, section, section, true);
+    if (!m.IsNull()) in.check_keys(m, section, names);
+  }
+
   ControllerParams p;
-  p.position_p = in.vector3(in.child(root, "position", "position", true), "p", "position.p");
-  p.velocity = pid(in, root, "velocity");
-  p.attitude_p = in.vector3(in.child(root, "attitude", "attitude", true), "p", "attitude.p");
-  p.rate = pid(in, root, "rate");
-  const YAML::Node limits = in.child(root, "limits", "limits", true);
-  p.max_tilt = in.number(limits, "max_tilt_deg", "limits.max_tilt_deg") * kRadPerDeg;
-  p.max_speed_xy = in.number(limits, "max_speed_xy", "limits.max_speed_xy");
-  p.max_speed_z = in.number(limits, "max_speed_z", "limits.max_speed_z");
-  p.max_acceleration = in.number(limits, "max_acceleration", "limits.max_acceleration");
-  p.max_rate = in.vector3(limits, "max_rate_deg", "limits.max_rate_deg") * kRadPerDeg;
-  p.gravity_feedforward =
-      in.boolean(in.child(root, "gravity_feedforward", "gravity_feedforward", true), "gravity_feedforward");
-  validate_controller_params(p, source);
+  for (const ControllerKey& k : controller_keys()) {
+    const auto [section, name] = split_key(k.key);
+    const YAML::Node parent = section.empty() ? root : root[section];
+    const YAML::Node node = in.child(parent, name, k.key, true);
+    if (k.axes == ControllerKey::Axes::FLAG) {
+      *k.flag(p) = in.boolean(node, k.key);
+      continue;
+    }
+    double* out = k.numbers(p);
+    if (k.size() == 3) {
+      const Eigen::Vector3d v = in.vector3(node, k.key);
+      for (int i = 0; i < 3; ++i) check_range(in, k, v(i));
+      for (int i = 0; i < 3; ++i) out[i] = k.scale * v(i);
+    } else {
+      const double x = in.number(node, k.key);
+      check_range(in, k, x);
+      *out = k.scale * x;
+    }
+  }
   return p;
 }
 
-void validate_controller_params(const ControllerParams& p, const std::string& source) {
+void validate_controller_params(const ControllerParams& params, const std::string& source) {
   const Reader in(source);
-  in.non_negative(p.position_p, "position.p");
-  for (const auto& [g, name] : {std::pair<const PidGains&, std::string>{p.velocity, "velocity"},
-                                std::pair<const PidGains&, std::string>{p.rate, "rate"}}) {
-    in.non_negative(g.kp, name + ".p");
-    in.non_negative(g.ki, name + ".i");
-    in.non_negative(g.kd, name + ".d");
-    in.non_negative(g.integral_limit, name + ".i_limit");
+  ControllerParams p = params;  // the table reads through non-const accessors
+  for (const ControllerKey& k : controller_keys()) {
+    if (k.axes == ControllerKey::Axes::FLAG) continue;
+    const double* values = k.numbers(p);
+    for (int i = 0; i < k.size(); ++i) check_range(in, k, values[i] / k.scale);
   }
-  in.non_negative(p.attitude_p, "attitude.p");
-  in.positive(p.max_tilt, "limits.max_tilt_deg");
-  if (p.max_tilt >= M_PI / 2) in.fail("limits.max_tilt_deg", "must be below 90");
-  in.positive(p.max_speed_xy, "limits.max_speed_xy");
-  in.positive(p.max_speed_z, "limits.max_speed_z");
-  in.positive(p.max_acceleration, "limits.max_acceleration");
-  in.positive(p.max_rate, "limits.max_rate_deg");
 }
 
 ControllerParams load_controller_params(const std::string& path) {

@@ -1,6 +1,7 @@
 // Walks every key of the airframe and controller files: each one missing,
-// of the wrong type, NaN, and (where it must be positive) negative, gives one
-// error that names the file and that key; nothing loads half-configured.
+// of the wrong type, NaN, (where it must be positive) negative, misspelt or
+// given twice, gives one error that names the file and that key; nothing
+// loads half-configured.
 #include <gtest/gtest.h>
 
 #include <regex>
@@ -159,4 +160,78 @@ TEST(ConfigWalk, EveryAirframeKey) {
 TEST(ConfigWalk, EveryControllerKey) {
   walk<qs::ControllerParamsError>(kController, {}, {},
                                   [](const std::string& t) { return qs::parse_controller_params(t, "walk.yaml"); });
+}
+
+namespace {
+
+// Each key misspelt (its last letter doubled) and each key given twice: one
+// error naming the full key, the misspelt one with the key meant.
+template <typename Error, typename Parse>
+void walk_names(const std::string& text, Parse parse) {
+  const std::vector<std::string> lines = lines_of(text);
+  int checked = 0;
+  for (const Leaf& leaf : leaves(text)) {
+    const std::string& line = lines[leaf.line];
+    const std::size_t colon = line.find(':');
+    const std::size_t dot = leaf.key.rfind('.');
+    const std::string name = leaf.key.substr(dot == std::string::npos ? 0 : dot + 1);
+    const std::string parent = dot == std::string::npos ? "" : leaf.key.substr(0, dot + 1);
+    const std::string misspelt = line.substr(0, colon) + name.back() + line.substr(colon);
+    const std::vector<std::pair<std::string, std::string>> variants = {
+        {misspelt, "walk.yaml: key '" + parent + name + name.back() + "': unknown key; did you mean '" + name + "'?"},
+        {line + "\n" + line, "walk.yaml: key '" + leaf.key + "': given twice (lines " + std::to_string(leaf.line + 1) +
+                                 " and " + std::to_string(leaf.line + 2) + ")"},
+    };
+    for (const auto& [replacement, expected] : variants) {
+      std::string message;
+      try {
+        parse(with_line(text, leaf.line, replacement));
+      } catch (const Error& e) {
+        message = e.what();
+      }
+      EXPECT_NE(message.find(expected), std::string::npos) << "expected '" << expected << "', got '" << message << "'";
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 20);
+}
+
+}  // namespace
+
+TEST(ConfigWalk, EveryAirframeKeyMisspeltOrRepeated) {
+  walk_names<qs::AirframeError>(kAirframe, [](const std::string& t) { return qs::parse_airframe(t, "walk.yaml"); });
+}
+
+TEST(ConfigWalk, EveryControllerKeyMisspeltOrRepeated) {
+  walk_names<qs::ControllerParamsError>(kController,
+                                        [](const std::string& t) { return qs::parse_controller_params(t, "walk.yaml"); });
+}
+
+TEST(ConfigWalk, ControllerFileMisspellingsAndRepeats) {
+  auto error = [](const std::string& from, const std::string& to) {
+    std::string s = kController;
+    s.replace(s.find(from), from.size(), to);
+    try {
+      qs::parse_controller_params(s, "walk.yaml");
+    } catch (const qs::ControllerParamsError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("  max_tilt_deg:", "  max_tilt:").find("walk.yaml: key 'limits.max_tilt': unknown key; did you "
+                                                         "mean 'max_tilt_deg'?"),
+            std::string::npos);
+  EXPECT_NE(error("gravity_feedforward:", "gravity_feed_forward:")
+                .find("walk.yaml: key 'gravity_feed_forward': unknown key; did you mean 'gravity_feedforward'?"),
+            std::string::npos);
+  EXPECT_NE(error("velocity:", "velocty:").find("walk.yaml: key 'velocty': unknown key; did you mean 'velocity'?"),
+            std::string::npos);
+  EXPECT_NE(error("rate:\n  p: [20.0, 20.0, 8.0]", "rate:\n  p: [20.0, 20.0, 8.0]\n  kp: [1, 1, 1]")
+                .find("walk.yaml: key 'rate.kp': unknown key; did you mean 'p'?"),
+            std::string::npos);
+  EXPECT_NE(error("attitude:", "position:\n  p: [1, 1, 1]\nattitude:")
+                .find("walk.yaml: key 'position': given twice (lines 1 and 8)"),
+            std::string::npos);
+  // The flight manager's section is its own parser's to read.
+  EXPECT_EQ(error("gravity_feedforward:", "flight: {any_key: 1}\ngravity_feedforward:"), "");
 }

@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "quadrotor_sim/control/pid.hpp"
 
@@ -26,8 +27,38 @@ class ControllerParamsError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// One key of controller.yaml (the table is controller_keys.def).
+struct ControllerKey {
+  enum class Axes { XYZ, RPY, ONE, FLAG };
+  enum class Bounds { CLOSED, OPEN_LO, OPEN };  ///< [lo, hi], (lo, hi], (lo, hi)
+
+  const char* key;   ///< dotted key in controller.yaml
+  Axes axes;
+  const char* unit;  ///< of the file's values
+  double lo, hi;     ///< range of every value, in the file's unit
+  Bounds bounds;
+  double scale;      ///< ControllerParams value = scale * file value
+  double* (*numbers)(ControllerParams&);  ///< the first of size() values; null for a flag
+  bool* (*flag)(ControllerParams&);       ///< null unless axes is FLAG
+  const char* what;
+
+  /// How many values the key holds: 3 for a list, else 1.
+  int size() const { return axes == Axes::XYZ || axes == Axes::RPY ? 3 : 1; }
+  /// "x", "pitch", ...; "" for a single value.
+  std::string axis(int i) const;
+  /// The dynamic_reconfigure and parameter server name of value i.
+  std::string parameter_name(int i) const;
+  /// "" if `value` (in the file's unit) is in range, else what it must be.
+  std::string range_error(double value) const;
+};
+
+/// Every key of controller.yaml, in file order.
+const std::vector<ControllerKey>& controller_keys();
+
 /// Reads config/controller.yaml-style files; every key is required and
-/// checked, and an error names the file and the key.
+/// checked, an unknown or repeated key is refused, and an error names the
+/// file and the key. The top-level mapping `flight` is left to its own
+/// parser.
 ControllerParams load_controller_params(const std::string& path);
 ControllerParams parse_controller_params(const std::string& yaml_text, const std::string& source);
 void validate_controller_params(const ControllerParams& p, const std::string& source);
