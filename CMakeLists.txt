@@ -43,6 +43,9 @@ add_service_files(FILES
 )
 generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 generate_dynamic_reconfigure_options(cfg/Controller.cfg)
+# Controller.cfg reads the table of controller keys and the shipped values.
+add_custom_command(OUTPUT ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_INCLUDE_DESTINATION}/ControllerConfig.h APPEND
+  DEPENDS include/quadrotor_sim/control/controller_keys.def config/controller.yaml)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -96,7 +99,7 @@ target_compile_options(quadrotor_sim_nodes PRIVATE -Wall -Wextra)
 add_executable(simulator_node src/nodes/simulator_main.cpp)
 target_link_libraries(simulator_node quadrotor_sim_nodes)
 
-add_library(quadrotor_sim_controller_node src/nodes/controller_node.cpp)
+add_library(quadrotor_sim_controller_node src/nodes/controller_node.cpp src/nodes/gain_config.cpp)
 target_include_directories(quadrotor_sim_controller_node PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(quadrotor_sim_controller_node quadrotor_sim_control ${catkin_LIBRARIES})
 add_dependencies(quadrotor_sim_controller_node ${PROJECT_NAME}_gencfg
@@ -168,6 +171,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_control test/control/test_controller.cpp)
   target_link_libraries(test_control quadrotor_sim_control gtest_main)
   target_compile_definitions(test_control PRIVATE ${QS_TEST_DEFS})
+  catkin_add_gtest(test_gain_config test/nodes/test_gain_config.cpp)
+  target_link_libraries(test_gain_config quadrotor_sim_controller_node gtest_main)
+  target_compile_definitions(test_gain_config PRIVATE ${QS_TEST_DEFS})
   catkin_add_gtest(test_offline_runner test/core/test_offline_runner.cpp)
   target_link_libraries(test_offline_runner quadrotor_sim_core gtest_main)
   target_compile_definitions(test_offline_runner PRIVATE ${QS_TEST_DEFS}
@@ -180,7 +186,7 @@ if(CATKIN_ENABLE_TESTING)
   foreach(t basics lockstep timeout processes swarm)
     add_rostest(test/simulator/sim_${t}.test DEPENDENCIES simulator_node)
   endforeach()
-  foreach(t flight takeoff_airframes demo)
+  foreach(t flight takeoff_airframes demo gains)
     add_rostest(test/controller/${t}.test DEPENDENCIES simulator_node controller_node)
   endforeach()
   add_rostest(test/rviz/rviz.test DEPENDENCIES simulator_node controller_node visualizer_node)

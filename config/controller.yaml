@@ -1,7 +1,12 @@
 # Gains and limits of the cascade controller (controller_node, and the control
-# library's tests). x, y, z are the world axes for position and velocity, the
-# body axes (roll, pitch, yaw) for attitude and rates. Every key is required.
-# The node can retune them at run time through dynamic_reconfigure.
+# library's tests). Lists are [x, y, z] in world axes for position and
+# velocity, [roll, pitch, yaw] in body axes for attitude and rates. Every key
+# is required, an unknown or repeated key is an error, and every value must
+# lie in its range; names, units and ranges are those of the table
+# include/quadrotor_sim/control/controller_keys.def. The node can retune each
+# value at run time through dynamic_reconfigure, as the key with '_' for '.'
+# and the axis appended: velocity.p [x, y, z] is velocity_p_x, velocity_p_y,
+# velocity_p_z; limits.max_tilt_deg is limits_max_tilt_deg.
 
 position:
   p: [1.2, 1.2, 1.5]          # 1/s: position error -> velocity command
@@ -18,7 +23,7 @@ rate:
   d: [0.0, 0.0, 0.0]          # s
   i_limit: [10.0, 10.0, 5.0]  # rad/s^2
 limits:
-  max_tilt_deg: 35.0
+  max_tilt_deg: 35.0          # deg, below 90
   max_speed_xy: 3.0           # m/s
   max_speed_z: 1.5            # m/s
   max_acceleration: 6.0       # m/s^2

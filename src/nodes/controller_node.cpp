@@ -6,11 +6,10 @@
 #include "quadrotor_sim/RotorSpeeds.h"
 #include "quadrotor_sim/core/attitude.hpp"
 #include "quadrotor_sim/nodes/conversions.hpp"
+#include "quadrotor_sim/nodes/gain_config.hpp"
 
 namespace quadrotor_sim {
 namespace {
-
-Eigen::Vector3d xy_z(double xy, double z) { return {xy, xy, z}; }
 
 /// Orientations in odometry and poses must be unit quaternions to this.
 bool is_unit(const Eigen::Quaterniond& q) { return std::abs(q.norm() - 1.0) <= 1e-3; }
@@ -26,59 +25,6 @@ const char* mode_name(ControllerNode::Mode m) {
 }
 
 }  // namespace
-
-ControllerParams params_from_config(const ControllerConfig& c, const ControllerParams& base) {
-  ControllerParams p = base;
-  p.position_p = xy_z(c.position_p_xy, c.position_p_z);
-  p.velocity.kp = xy_z(c.velocity_p_xy, c.velocity_p_z);
-  p.velocity.ki = xy_z(c.velocity_i_xy, c.velocity_i_z);
-  p.velocity.kd = xy_z(c.velocity_d_xy, c.velocity_d_z);
-  p.velocity.integral_limit = xy_z(c.velocity_i_limit_xy, c.velocity_i_limit_z);
-  p.attitude_p = xy_z(c.attitude_p_rp, c.attitude_p_yaw);
-  p.rate.kp = xy_z(c.rate_p_rp, c.rate_p_yaw);
-  p.rate.ki = xy_z(c.rate_i_rp, c.rate_i_yaw);
-  p.rate.kd = xy_z(c.rate_d_rp, c.rate_d_yaw);
-  p.rate.integral_limit = xy_z(c.rate_i_limit_rp, c.rate_i_limit_yaw);
-  p.max_tilt = c.max_tilt_deg * kRadPerDeg;
-  p.max_speed_xy = c.max_speed_xy;
-  p.max_speed_z = c.max_speed_z;
-  p.max_acceleration = c.max_acceleration;
-  p.max_rate = xy_z(c.max_rate_rp_deg, c.max_rate_yaw_deg) * kRadPerDeg;
-  p.gravity_feedforward = c.gravity_feedforward;
-  return p;
-}
-
-ControllerConfig config_from_params(const ControllerParams& p) {
-  ControllerConfig c;
-  c.position_p_xy = p.position_p.x();
-  c.position_p_z = p.position_p.z();
-  c.velocity_p_xy = p.velocity.kp.x();
-  c.velocity_p_z = p.velocity.kp.z();
-  c.velocity_i_xy = p.velocity.ki.x();
-  c.velocity_i_z = p.velocity.ki.z();
-  c.velocity_d_xy = p.velocity.kd.x();
-  c.velocity_d_z = p.velocity.kd.z();
-  c.velocity_i_limit_xy = p.velocity.integral_limit.x();
-  c.velocity_i_limit_z = p.velocity.integral_limit.z();
-  c.attitude_p_rp = p.attitude_p.x();
-  c.attitude_p_yaw = p.attitude_p.z();
-  c.rate_p_rp = p.rate.kp.x();
-  c.rate_p_yaw = p.rate.kp.z();
-  c.rate_i_rp = p.rate.ki.x();
-  c.rate_i_yaw = p.rate.ki.z();
-  c.rate_d_rp = p.rate.kd.x();
-  c.rate_d_yaw = p.rate.kd.z();
-  c.rate_i_limit_rp = p.rate.integral_limit.x();
-  c.rate_i_limit_yaw = p.rate.integral_limit.z();
-  c.max_tilt_deg = p.max_tilt / kRadPerDeg;
-  c.max_speed_xy = p.max_speed_xy;
-  c.max_speed_z = p.max_speed_z;
-  c.max_acceleration = p.max_acceleration;
-  c.max_rate_rp_deg = p.max_rate.x() / kRadPerDeg;
-  c.max_rate_yaw_deg = p.max_rate.z() / kRadPerDeg;
-  c.gravity_feedforward = p.gravity_feedforward;
-  return c;
-}
 
 ControllerNode::ControllerNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
   std::string airframe_path, config_path;

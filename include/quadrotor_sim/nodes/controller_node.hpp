@@ -22,10 +22,6 @@
 
 namespace quadrotor_sim {
 
-/// The gains of a dynamic_reconfigure config, and back (xy and rp pairs).
-ControllerParams params_from_config(const ControllerConfig& c, const ControllerParams& base);
-ControllerConfig config_from_params(const ControllerParams& p);
-
 /// A callback queue that runs each callback at once, in the thread that
 /// delivers the message. In lockstep the controller answers odometry this
 /// way, without waking a spinner thread: one thread switch less per period.
