@@ -1,8 +1,10 @@
 #include "quadrotor_sim/core/vehicle_list.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "quadrotor_sim/core/world.hpp"
+#include "quadrotor_sim/core/yaml_reader.hpp"
 
 namespace quadrotor_sim {
 namespace {
@@ -31,11 +33,11 @@ std::vector<VehicleEntry> parse_vehicle_list(const YAML::Node& list, const std::
     if (!v.IsMap() || !v["ns"] || !v["ns"].IsScalar()) throw ConfigError(where + " must be a mapping with a string 'ns'");
     for (const auto& kv : v) {
       const std::string key = kv.first.Scalar();
-      bool ok = false;
-      for (const std::string& k : known) ok = ok || k == key;
-      if (!ok) {
-        throw ConfigError(where + "." + key + ": unknown key (known: ns, airframe, initial_position, initial_yaw)");
-      }
+      if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+      const std::string near = nearest_key(key, known);
+      throw ConfigError(where + "." + key + ": unknown key" +
+                        (near.empty() ? std::string(" (known: ns, airframe, initial_position, initial_yaw)")
+                                      : "; did you mean '" + near + "'?"));
     }
     VehicleEntry e;
     e.ns = v["ns"].Scalar();

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "quadrotor_sim/nodes/controller_node.hpp"
+#include "quadrotor_sim/nodes/param_reader.hpp"
 #include "quadrotor_sim/nodes/simulator_node.hpp"
 
 namespace quadrotor_sim {
@@ -39,9 +40,7 @@ class ControllerNodelet : public nodelet::Nodelet {
   void onInit() override {
     try {
       ros::NodeHandle nh = getNodeHandle(), pnh = getPrivateNodeHandle();
-      bool shared = false;
-      pnh.param("shared_queue", shared, false);
-      if (shared) {
+      if (ParamReader(pnh).boolean("shared_queue", false)) {
         // Served by the simulator nodelet's loop, in its thread.
         nh.setCallbackQueue(shared_callback_queue());
         pnh.setCallbackQueue(shared_callback_queue());

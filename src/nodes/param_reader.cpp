@@ -1,5 +1,7 @@
 #include "quadrotor_sim/nodes/param_reader.hpp"
 
+#include "quadrotor_sim/core/yaml_reader.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -39,35 +41,7 @@ bool as_number(const XmlRpc::XmlRpcValue& value, double& out) {
   return false;
 }
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
 }  // namespace
-
-std::string nearest_name(const std::string& name, const std::vector<std::string>& known) {
-  std::string best;
-  std::size_t best_d = std::max<std::size_t>(2, name.size() / 3) + 1;
-  for (const std::string& k : known) {
-    const std::size_t d = edit_distance(name, k);
-    if (d < best_d) {
-      best_d = d;
-      best = k;
-    }
-  }
-  return best;
-}
 
 bool ParamReader::get(const std::string& name, XmlRpc::XmlRpcValue& v) {
   read_.insert(name);
@@ -163,7 +137,7 @@ void ParamReader::reject_unknown() const {
       if (part.find('/') == std::string::npos) break;
     }
     if (is_read) continue;
-    const std::string near = nearest_name(rest, known);
+    const std::string near = nearest_key(rest, known);
     unknown += (unknown.empty() ? "" : "; ") + display(rest) + (near.empty() ? "" : " (did you mean " + display(near) + "?)");
   }
   if (!unknown.empty()) throw std::runtime_error("unknown parameter: " + unknown);

@@ -23,6 +23,7 @@
 #include "quadrotor_sim/core/allocation.hpp"
 #include "quadrotor_sim/nodes/conversions.hpp"
 #include "quadrotor_sim/nodes/node_util.hpp"
+#include "quadrotor_sim/nodes/param_reader.hpp"
 
 namespace quadrotor_sim {
 namespace {
@@ -49,17 +50,17 @@ std_msgs::ColorRGBA speed_colour(double Omega, double hover, double max) {
 class Visualizer {
  public:
   Visualizer(ros::NodeHandle nh, ros::NodeHandle pnh) {
-    std::string airframe_path;
-    pnh.param("airframe", airframe_path, default_airframe_path());
-    airframe_ = load_airframe(airframe_path);
+    ParamReader params(pnh);
+    airframe_ = load_airframe(params.text("airframe", default_airframe_path()));
     hover_ = Allocation(airframe_).hover_speeds(airframe_);
     const std::string ns = relative_namespace(nh);
     name_ = ns.empty() ? "quadrotor" : ns;
-    pnh.param("body_frame", body_frame_, body_frame_in(ns));
-    pnh.param("world_frame", world_frame_, std::string("world"));
-    pnh.param("trail_length", trail_length_, 600);
-    pnh.param("trail_marker", trail_marker_, false);
-    pnh.param("blade_slowdown", blade_slowdown_, 25.0);
+    body_frame_ = params.text("body_frame", body_frame_in(ns));
+    world_frame_ = params.text("world_frame", "world");
+    trail_length_ = params.integer("trail_length", 600, 0);
+    trail_marker_ = params.boolean("trail_marker", false);
+    blade_slowdown_ = params.positive("blade_slowdown", 25.0);
+    params.reject_unknown();
     // Rotor radius: not an airframe key; 45 % of the closest rotor spacing.
     double spacing = 1e9;
     for (int i = 0; i < airframe_.rotor_count(); ++i) {

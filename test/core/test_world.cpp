@@ -293,7 +293,7 @@ TEST(VehicleList, ParsesEntriesAndNamesWhatIsWrong) {
             std::string::npos);
   EXPECT_NE(error("[{ns: a}, {ns: b, initial_position: [1, 2]}]").find("~vehicles[1].initial_position"),
             std::string::npos);
-  EXPECT_NE(error("[{ns: a, inital_yaw: 1}]").find("~vehicles[0].inital_yaw: unknown key"), std::string::npos);
+  EXPECT_NE(error("[{ns: a, inital_yaw: 1}]").find("~vehicles[0].inital_yaw: unknown key; did you mean 'initial_yaw'?"), std::string::npos);
   EXPECT_NE(error("[]").find("non-empty list"), std::string::npos);
   const auto grid = qs::swarm_grid(5, 2.0);
   ASSERT_EQ(grid.size(), 5u);

@@ -1,12 +1,10 @@
 // Small pieces the nodes share: the package's default files, names in a
-// namespace, checked parameters, and a log throttle on the wall clock.
+// namespace, and a log throttle on the wall clock.
 #pragma once
 
 #include <ros/package.h>
 #include <ros/ros.h>
 
-#include <cmath>
-#include <stdexcept>
 #include <string>
 
 namespace quadrotor_sim {
@@ -28,16 +26,6 @@ inline std::string relative_namespace(const ros::NodeHandle& nh) {
 
 /// The body frame of a drone in namespace ns: base_link, or ns/base_link.
 inline std::string body_frame_in(const std::string& ns) { return ns.empty() ? "base_link" : ns + "/base_link"; }
-
-/// A private parameter that must be finite and > 0, or throws.
-inline double positive_param(const ros::NodeHandle& pnh, const std::string& name, double fallback) {
-  double value = fallback;
-  pnh.param(name, value, fallback);
-  if (!(std::isfinite(value) && value > 0.0)) {
-    throw std::runtime_error("parameter ~" + name + " must be > 0, got " + std::to_string(value));
-  }
-  return value;
-}
 
 /// Rate limit on the wall clock, so that a fast simulation does not flood the log.
 class WallThrottle {

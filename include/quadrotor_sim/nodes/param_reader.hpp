@@ -53,7 +53,4 @@ class ParamReader {
 /// strings, lists and mappings, at any depth.
 YAML::Node to_yaml(const XmlRpc::XmlRpcValue& v);
 
-/// The closest of `known` to `name` by edit distance, or "" if none is near.
-std::string nearest_name(const std::string& name, const std::vector<std::string>& known);
-
 }  // namespace quadrotor_sim
