@@ -208,6 +208,8 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   add_rostest(test/rviz/rviz.test DEPENDENCIES simulator_node controller_node visualizer_node)
   add_rostest(test/faults/faults.test DEPENDENCIES simulator_node controller_node)
+  add_rostest(test/integration/offline_equals_lockstep.test
+    DEPENDENCIES simulator_node controller_node quadrotor_sim_offline)
   add_executable(fuzz_commands test/faults/fuzz_commands.cpp)
   target_include_directories(fuzz_commands PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(fuzz_commands ${catkin_LIBRARIES})

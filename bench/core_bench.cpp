@@ -1,11 +1,11 @@
-// quadrotor_sim_bench: how fast the core steps the default airframe.
+// quadrotor_sim_bench: how fast the vehicle runtime steps the default airframe.
 // Prints one figure per line, `name value`. A benchmark, not a test.
 #include <chrono>
 #include <cstdio>
 #include <string>
 
 #include "quadrotor_sim/core/airframe.hpp"
-#include "quadrotor_sim/core/model.hpp"
+#include "quadrotor_sim/core/world.hpp"
 
 namespace qs = quadrotor_sim;
 
@@ -24,20 +24,28 @@ int main(int argc, char** argv) {
   const long steps = argc > 2 ? std::stol(argv[2]) : 5000000;
   const double dt = 0.001;
 
-  qs::Simulator sim(airframe);
-  qs::Input u;
-  // Slightly unequal rotors around hover: a climbing, turning flight that
-  // exercises every term (no ground contact after lift-off).
-  u.rotor_speed_commands = sim.model().allocation().hover_speeds(airframe) * 1.02;
-  u.rotor_speed_commands(0) *= 1.001;
+  qs::WorldOptions options;
+  options.dt = dt;
+  options.odom_rate = options.imu_rate = options.status_rate = 0.0;  // stepping alone
+  qs::VehicleOptions vehicle_options;
+  vehicle_options.initial_position = Eigen::Vector3d(0, 0, 1);
+  vehicle_options.command_timeout = 1e300;  // the command holds for the whole run
+  vehicle_options.restart_on_failure = false;
 
   double best = 0.0;
   for (int repeat = 0; repeat < 3; ++repeat) {
-    sim.reset(sim.rest_state(Eigen::Vector3d(0, 0, 1)));
+    qs::World world(options);
+    qs::Vehicle& vehicle = world.add_vehicle(airframe, vehicle_options);
+    // Slightly unequal rotors around hover: a climbing, turning flight that
+    // exercises every term (no ground contact after lift-off).
+    qs::RotorVector u = vehicle.model().allocation().hover_speeds(airframe) * 1.02;
+    u(0) *= 1.001;
+    vehicle.command(u);
     const auto start = std::chrono::steady_clock::now();
     for (long k = 0; k < steps; ++k) {
-      if (sim.step(u, dt) != qs::StepStatus::kOk) {
-        std::fprintf(stderr, "quadrotor_sim_bench: %s\n", sim.last_error().c_str());
+      world.step();
+      if (vehicle.last_step().failed) {
+        std::fprintf(stderr, "quadrotor_sim_bench: %s\n", vehicle.last_step().error.c_str());
         return 1;
       }
     }

@@ -140,7 +140,11 @@ Verdict Vehicle::set_pose(const Eigen::Vector3d& position, const Eigen::Quaterni
 }
 
 void Vehicle::step(long k, double dt) {
-  report_ = StepReport();
+  report_.timed_out = false;
+  if (report_.failed) {
+    report_.failed = false;
+    report_.error.clear();
+  }
   const double t = static_cast<double>(k) * dt;
   // No command for command_timeout: the rotors spin down (and up again on
   // the next command). There is no arming step.

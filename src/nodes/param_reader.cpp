@@ -104,6 +104,26 @@ Eigen::Vector3d ParamReader::vector3(const std::string& name, const Eigen::Vecto
   XmlRpc::XmlRpcValue v;
   if (!get(name, v)) return fallback;
   Eigen::Vector3d out;
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeString) {
+    // From the command line (_name:=[1,2,3]) a list arrives as text: read it as YAML.
+    YAML::Node n;
+    try {
+      n = YAML::Load(static_cast<std::string>(v));
+    } catch (const YAML::Exception&) {
+      fail(name, "a list of 3 finite numbers", v);
+    }
+    bool ok = n.IsSequence() && n.size() == 3;
+    for (int k = 0; ok && k < 3; ++k) {
+      try {
+        out(k) = n[k].as<double>();
+      } catch (const YAML::Exception&) {
+        ok = false;
+      }
+      ok = ok && std::isfinite(out(k));
+    }
+    if (!ok) fail(name, "a list of 3 finite numbers", v);
+    return out;
+  }
   if (v.getType() != XmlRpc::XmlRpcValue::TypeArray || v.size() != 3) fail(name, "a list of 3 finite numbers", v);
   for (int k = 0; k < 3; ++k) {
     if (!as_number(v[k], out(k))) fail(name, "a list of 3 finite numbers", v);
