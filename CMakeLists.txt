@@ -208,6 +208,7 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   add_rostest(test/rviz/rviz.test DEPENDENCIES simulator_node controller_node visualizer_node)
   add_rostest(test/faults/faults.test DEPENDENCIES simulator_node controller_node)
+  add_rostest(test/nodes/strict_params.test DEPENDENCIES simulator_node controller_node)
   add_rostest(test/integration/offline_equals_lockstep.test
     DEPENDENCIES simulator_node controller_node quadrotor_sim_offline)
   add_executable(fuzz_commands test/faults/fuzz_commands.cpp)

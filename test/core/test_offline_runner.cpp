@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -135,6 +136,70 @@ TEST(OfflineRunner, BadArgumentsExitTwoWithOneLine) {
     EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
     EXPECT_NE(r.err.find(says), std::string::npos) << args << ": " << r.err;
   }
+}
+
+std::string write_file(const std::string& name, const std::string& text) {
+  const std::string path = testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(OfflineRunner, AMisspeltOrRepeatedKeyOrAnOddRateIsRefusedNamingIt) {
+  std::ifstream shipped(airframe("hummingbird_x"));
+  std::stringstream text;
+  text << shipped.rdbuf();
+  const std::string good = text.str();
+  const std::string misspelt = write_file("misspelt.yaml", good + "darg: {linear: [0.1, 0.1, 0.1]}\n");
+  const std::string twice = write_file("twice.yaml", good + "mass: 0.7\n");
+  const std::string setpoints = write_file("sp.csv", "t,x,y,z,yaw\n0,0,0,1,0\n");
+  const std::string controller = std::string(QS_CONFIG_DIR) + "/controller.yaml";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--airframe " + misspelt + " --duration 1 --rotor-speeds 1,2,3,4",
+       "key 'darg': unknown key; did you mean 'drag'?"},
+      {"--airframe " + twice + " --duration 1 --rotor-speeds 1,2,3,4", "key 'mass': given twice"},
+      {"--airframe " + airframe("hummingbird_x") + " --duration 1 --controller " + controller + " --setpoints " +
+           setpoints + " --odom-rate 30",
+       "odom_rate: 30 Hz does not divide the physics rate 1000 Hz"},
+      {"--airframe " + airframe("hummingbird_x") + " --duration 1 --controller " + controller,
+       "--controller and --setpoints go together"},
+      {"--airframe " + airframe("hummingbird_x") + " --duration 1 --rotor-speeds-schedule " + setpoints,
+       "expected the header t,rotor1,rotor2,rotor3,rotor4"},
+  };
+  for (const auto& [args, says] : cases) {
+    const Result r = run(args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(says), std::string::npos) << args << ": " << r.err;
+  }
+}
+
+TEST(OfflineRunner, ARotorSpeedScheduleChangesTheCommandsAtItsTimes) {
+  // Hover speeds, then all rotors at 0 from t = 0.5 s: free fall from there.
+  const std::string schedule =
+      write_file("schedule.csv", "t,rotor1,rotor2,rotor3,rotor4\n0,441.74,441.74,441.74,441.74\n0.5,0,0,0,0\n");
+  const Result r = run("--airframe " + airframe("hummingbird_x") + " --duration 1 --every 100 --no-ground"
+                       " --initial-position 0,0,10 --initial-rotor-speeds 441.74,441.74,441.74,441.74"
+                       " --rotor-speeds-schedule " + schedule);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = csv(r.out);
+  ASSERT_EQ(rows.size(), 12u);
+  EXPECT_NEAR(std::stod(rows[6][3]), 10.0, 1e-3);    // t = 0.5: still hovering
+  EXPECT_EQ(std::stod(rows[6][17]), 441.74);
+  EXPECT_LT(std::stod(rows[11][17]), 441.74 * std::exp(-0.5 / 0.0125) + 1e-6);  // spun down with the lag
+  EXPECT_LT(std::stod(rows[11][3]), 10.0 - 0.9 * 9.81 * 0.5 * 0.5 / 2);         // falling
+}
+
+TEST(OfflineRunner, TheControllerFliesASetpointFile) {
+  const std::string setpoints = write_file("fly.csv", "t,x,y,z,yaw\n0,0,0,1,0\n3,1,0,1.5,0.5\n");
+  const Result r = run("--airframe " + airframe("hummingbird_x") + " --duration 10 --every 1000 --controller " +
+                       std::string(QS_CONFIG_DIR) + "/controller.yaml --setpoints " + setpoints);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = csv(r.out);
+  ASSERT_EQ(rows.size(), 12u);
+  EXPECT_NEAR(std::stod(rows[3][3]), 1.0, 0.05);   // t = 2: at the first setpoint
+  EXPECT_NEAR(std::stod(rows[11][1]), 1.0, 0.02);  // t = 10: at the second
+  EXPECT_NEAR(std::stod(rows[11][3]), 1.5, 0.02);
+  EXPECT_NEAR(std::stod(rows[11][10]), 0.5, 0.02);  // yaw
 }
 
 TEST(OfflineRunner, HelpExitsZero) {
