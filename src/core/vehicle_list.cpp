@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <map>
 
 #include "quadrotor_sim/core/world.hpp"
 #include "quadrotor_sim/core/yaml_reader.hpp"
@@ -69,6 +71,26 @@ std::vector<VehicleEntry> swarm_grid(int count, double spacing) {
   for (int i = 0; i < count; ++i) {
     out[i].ns = "uav" + std::to_string(i + 1);
     out[i].initial_position = Eigen::Vector3d(spacing * (i % side), spacing * (i / side), 0.0);
+  }
+  return out;
+}
+
+std::vector<Vehicle*> add_vehicles(World& world, const std::vector<VehicleEntry>& entries,
+                                   const std::string& default_airframe, const VehicleOptions& common,
+                                   bool seed_per_vehicle) {
+  std::map<std::string, Airframe> airframes;
+  std::vector<Vehicle*> out;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const VehicleEntry& e = entries[i];
+    const std::string path = e.airframe.empty() ? default_airframe : e.airframe;
+    if (!airframes.count(path)) airframes.emplace(path, load_airframe(path));
+    const Airframe& airframe = airframes.at(path);
+    VehicleOptions o = common;
+    o.name = e.ns;
+    o.initial_position = e.initial_position.value_or(Eigen::Vector3d(0.0, 0.0, airframe.ground_height));
+    o.initial_yaw = e.initial_yaw;
+    if (seed_per_vehicle) o.imu_noise.seed = common.imu_noise.seed + static_cast<std::uint32_t>(i);
+    out.push_back(&world.add_vehicle(airframe, o));
   }
   return out;
 }

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -47,10 +46,11 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
                       : use_sim_time ? TimeSource::kFollowClock
                                      : TimeSource::kWallClock;
   if (loop_.lockstep && loop_.time_source != TimeSource::kOwnClock) {
-    ROS_WARN("~lockstep needs the simulator to own sim time (/use_sim_time true and "
-             "~publish_clock true): running without lockstep");
+    ROS_WARN("~lockstep needs the simulator to own sim time (~publish_clock true, its default when "
+             "/use_sim_time is true): running without lockstep");
     loop_.lockstep = false;
   }
+  pacer_ = Pacer(loop_.time_source == TimeSource::kWallClock ? 1.0 : loop_.real_time_factor);
   try {
     world_ = std::make_unique<World>(world);
     clock_every_ = steps_per_event(std::min(loop_.clock_rate, 1.0 / world.dt), world.dt, "clock_rate");
@@ -66,14 +66,12 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
   pause_srv_ = nh.advertiseService("pause", &SimulatorNode::on_pause, this);
   unpause_srv_ = nh.advertiseService("unpause", &SimulatorNode::on_unpause, this);
   if (paused_) ROS_INFO("paused: call %s to start", unpause_srv_.getService().c_str());
-  std::string timing = "wall time, real time";
-  if (loop_.time_source == TimeSource::kFollowClock) timing = "following /clock";
-  if (loop_.time_source == TimeSource::kOwnClock) {
-    timing = loop_.lockstep ? "own /clock, lockstep"
-             : loop_.real_time_factor > 0.0
-                 ? "own /clock at " + std::to_string(loop_.real_time_factor) + " x real time"
-                 : "own /clock, as fast as possible";
-  }
+  const std::string timing =
+      loop_.time_source == TimeSource::kWallClock     ? "wall time, real time"
+      : loop_.time_source == TimeSource::kFollowClock ? "following /clock"
+      : loop_.lockstep                                ? "own /clock, lockstep"
+      : loop_.real_time_factor > 0.0 ? "own /clock at " + std::to_string(loop_.real_time_factor) + " x real time"
+                                     : "own /clock, as fast as possible";
   const std::string what = vehicles_.size() == 1 ? vehicles_[0]->frames().body
                                                  : std::to_string(vehicles_.size()) + " vehicles";
   ROS_INFO("simulating %s: dt %g s, odom %g Hz, imu %g Hz, %s", what.c_str(), world.dt, world.odom_rate,
@@ -102,11 +100,7 @@ void SimulatorNode::build_vehicles(ros::NodeHandle& nh, ParamReader& params) {
   if (const auto list = params.yaml("vehicles")) {
     // Several vehicles in this one process: each gets the topics, services
     // and frame (NS/base_link) a lone simulator would have in NS.
-    try {
-      entries = parse_vehicle_list(*list, "~vehicles");
-    } catch (const ConfigError& e) {
-      throw std::runtime_error(e.what());
-    }
+    entries = parse_vehicle_list(*list, "~vehicles");  // throws ConfigError
   } else if (swarm_count > 0) {
     entries = swarm_grid(swarm_count, swarm_spacing);  // uav1 ... uavN
   } else {
@@ -119,22 +113,13 @@ void SimulatorNode::build_vehicles(ros::NodeHandle& nh, ParamReader& params) {
   }
   const std::string lone_body = params.text("body_frame", body_frame_in(ns));
 
-  std::map<std::string, Airframe> airframes;
-  gate_ = std::make_unique<lockstep::Gate>(static_cast<int>(entries.size()));
-  for (int i = 0; i < static_cast<int>(entries.size()); ++i) {
-    const VehicleEntry& e = entries[i];
-    const std::string path = e.airframe.empty() ? airframe_path : e.airframe;
-    if (!airframes.count(path)) airframes.emplace(path, load_airframe(path));  // throws AirframeError
-    const Airframe& airframe = airframes.at(path);
-    VehicleOptions vo = common;
-    vo.name = e.ns;
-    vo.initial_position = e.initial_position.value_or(Eigen::Vector3d(0.0, 0.0, airframe.ground_height));
-    vo.initial_yaw = e.initial_yaw;
-    if (listed) vo.imu_noise.seed = common.imu_noise.seed + static_cast<std::uint32_t>(i);
-    Vehicle& v = world_->add_vehicle(airframe, vo);
-    const VehicleFrames frames{world_frame, listed ? body_frame_in(e.ns) : lone_body};
-    vehicles_.push_back(std::make_unique<VehicleInterface>(listed ? ros::NodeHandle(nh, e.ns) : nh, v, i, frames,
-                                                           queue_size, *gate_));
+  const std::vector<Vehicle*> added = add_vehicles(*world_, entries, airframe_path, common, listed);
+  gate_ = std::make_unique<lockstep::Gate>(static_cast<int>(added.size()));
+  for (int i = 0; i < static_cast<int>(added.size()); ++i) {
+    const std::string& vns = entries[i].ns;
+    const VehicleFrames frames{world_frame, listed ? body_frame_in(vns) : lone_body};
+    vehicles_.push_back(std::make_unique<VehicleInterface>(listed ? ros::NodeHandle(nh, vns) : nh, *added[i], i,
+                                                           frames, queue_size, *gate_));
   }
 }
 
@@ -151,19 +136,8 @@ ros::Time SimulatorNode::stamp_at(long steps) const {
 }
 
 void SimulatorNode::pace(long steps) {
-  double factor = loop_.real_time_factor;
-  if (loop_.time_source == TimeSource::kWallClock) factor = 1.0;
-  if (factor <= 0.0) return;
-  const double sim_elapsed = static_cast<double>(steps - paced_from_steps_) * world_->dt();
-  const ros::WallTime due = wall_origin_ + ros::WallDuration(sim_elapsed / factor);
-  const ros::WallDuration ahead = due - ros::WallTime::now();
-  if (ahead.toSec() > 0.0005) {
-    queue_->callAvailable(ahead);
-  } else if (ahead.toSec() < -1.0) {
-    // Far behind (a busy machine, a debugger): do not try to catch up.
-    wall_origin_ = ros::WallTime::now();
-    paced_from_steps_ = steps;
-  }
+  const double ahead = pacer_.wait(steps, world_->dt(), ros::WallTime::now().toSec());
+  if (ahead > 0.0005) queue_->callAvailable(ros::WallDuration(ahead));
 }
 
 void SimulatorNode::wait_for_commands(const ros::Time& stamp) {
@@ -228,10 +202,9 @@ void SimulatorNode::run() {
   } else {
     origin_ = ros::Time(0, 0);
   }
-  wall_origin_ = ros::WallTime::now();
-  ros::WallTime rtf_wall = wall_origin_;
-  long rtf_steps = 0;
-  double measured_rtf = 0.0;
+  pacer_.restart(world.step_count(), ros::WallTime::now().toSec());
+  RealTimeMeter rtf;
+  rtf.start(world.step_count(), ros::WallTime::now().toSec());
 
   while (running()) {
     queue->callAvailable();
@@ -239,8 +212,7 @@ void SimulatorNode::run() {
     if (paused_) {
       // Hold sim time; pacing starts again from here.
       queue->callAvailable(ros::WallDuration(0.01));
-      wall_origin_ = ros::WallTime::now();
-      paced_from_steps_ = k;
+      pacer_.restart(k, ros::WallTime::now().toSec());
       continue;
     }
     if (loop_.time_source == TimeSource::kFollowClock && stamp_at(k + 1) > ros::Time::now()) {
@@ -269,14 +241,8 @@ void SimulatorNode::run() {
       if (loop_.lockstep) wait_for_commands(stamp);
     }
     if (world.status_due()) {
-      const ros::WallTime now = ros::WallTime::now();
-      const double wall = (now - rtf_wall).toSec();
-      if (wall >= 1.0) {
-        measured_rtf = static_cast<double>(world.step_count() - rtf_steps) * world.dt() / wall;
-        rtf_wall = now;
-        rtf_steps = world.step_count();
-      }
-      for (auto& v : vehicles_) v->publish_status(stamp, world.time(), measured_rtf);
+      const double factor = rtf.update(world.step_count(), world.dt(), ros::WallTime::now().toSec());
+      for (auto& v : vehicles_) v->publish_status(stamp, world.time(), factor);
     }
     pace(world.step_count());
   }

@@ -25,4 +25,16 @@ std::vector<VehicleEntry> parse_vehicle_list(const YAML::Node& list, const std::
 /// uav1 ... uavN on a square grid `spacing` m apart, in rows along x.
 std::vector<VehicleEntry> swarm_grid(int count, double spacing);
 
+class World;
+class Vehicle;
+struct VehicleOptions;
+
+/// Adds the entries' vehicles to `world`, each with the `common` options but
+/// its own name, start pose and airframe (`default_airframe` for those that
+/// name none; each file loaded once, AirframeError if it does not load).
+/// With `seed_per_vehicle`, vehicle i's IMU seed is the common seed + i.
+std::vector<Vehicle*> add_vehicles(World& world, const std::vector<VehicleEntry>& entries,
+                                   const std::string& default_airframe, const VehicleOptions& common,
+                                   bool seed_per_vehicle);
+
 }  // namespace quadrotor_sim

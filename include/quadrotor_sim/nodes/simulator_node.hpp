@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "quadrotor_sim/core/lockstep.hpp"
+#include "quadrotor_sim/core/pacing.hpp"
 #include "quadrotor_sim/core/world.hpp"
 #include "quadrotor_sim/nodes/vehicle_interface.hpp"
 
@@ -77,8 +78,7 @@ class SimulatorNode {
   ros::ServiceServer pause_srv_, unpause_srv_;
   bool paused_ = false;
   ros::Time origin_;
-  ros::WallTime wall_origin_;
-  long paced_from_steps_ = 0;
+  Pacer pacer_;
   long clock_every_ = 1;
   WallThrottle lockstep_log_{5.0};
 };
