@@ -25,6 +25,7 @@ find_package(catkin REQUIRED COMPONENTS
   std_msgs
   std_srvs
   tf2_ros
+  trajectory_msgs
   visualization_msgs
 )
 find_package(Eigen3 REQUIRED)
@@ -33,6 +34,7 @@ find_package(yaml-cpp REQUIRED)
 catkin_python_setup()
 
 add_message_files(FILES
+  ControllerStatus.msg
   RotorSpeeds.msg
   SimulatorStatus.msg
 )
@@ -50,7 +52,7 @@ add_custom_command(OUTPUT ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_INCLUDE_DESTIN
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES quadrotor_sim_core quadrotor_sim_control
-  CATKIN_DEPENDS dynamic_reconfigure geometry_msgs message_runtime nav_msgs nodelet roscpp sensor_msgs std_msgs std_srvs tf2_ros visualization_msgs
+  CATKIN_DEPENDS dynamic_reconfigure geometry_msgs message_runtime nav_msgs nodelet roscpp sensor_msgs std_msgs std_srvs tf2_ros trajectory_msgs visualization_msgs
   DEPENDS EIGEN3
 )
 
@@ -83,6 +85,7 @@ add_library(quadrotor_sim_control
   src/control/cascade.cpp
   src/control/flight_params.cpp
   src/control/flight_manager.cpp
+  src/control/timed_trajectory.cpp
 )
 target_link_libraries(quadrotor_sim_control PUBLIC quadrotor_sim_core)
 target_compile_options(quadrotor_sim_control PRIVATE -Wall -Wextra)
@@ -111,7 +114,8 @@ target_compile_options(quadrotor_sim_nodes PRIVATE -Wall -Wextra)
 add_executable(simulator_node src/nodes/simulator_main.cpp)
 target_link_libraries(simulator_node quadrotor_sim_nodes)
 
-add_library(quadrotor_sim_controller_node src/nodes/controller_node.cpp src/nodes/gain_config.cpp)
+add_library(quadrotor_sim_controller_node src/nodes/controller_node.cpp src/nodes/controller_commands.cpp
+  src/nodes/gain_config.cpp)
 target_include_directories(quadrotor_sim_controller_node PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(quadrotor_sim_controller_node quadrotor_sim_control quadrotor_sim_params ${catkin_LIBRARIES})
 add_dependencies(quadrotor_sim_controller_node ${PROJECT_NAME}_gencfg

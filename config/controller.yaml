@@ -45,3 +45,7 @@ flight:
   ground_speed_margin: 0.05    # m/s of vertical speed that count as still
   odom_timeout: 0.5            # s (wall time) without odometry before commanding stops
   velocity_timeout: 0.5        # s without a velocity command before holding position
+  acceleration_timeout: 0.5    # s without an acceleration command before holding position
+  attitude_timeout: 0.5        # s without an attitude command before holding position
+  rates_timeout: 0.5           # s without a body-rate command before holding position
+  trajectory_timeout: 0.5      # s after a trajectory's last point before holding position

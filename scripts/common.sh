@@ -18,14 +18,14 @@ QS_DEBIAN_PACKAGES=(
   libroscpp-dev libroslib-dev libstd-msgs-dev libstd-srvs-dev libgeometry-msgs-dev
   libnav-msgs-dev libsensor-msgs-dev libros-rosgraph-msgs-dev libtf2-ros-dev
   libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
-  libvisualization-msgs-dev rviz python3-rosbag xvfb imagemagick
+  libvisualization-msgs-dev libtrajectory-msgs-dev rviz python3-rosbag xvfb imagemagick
   libnodeletlib-dev libnodeletlib-tools pluginlib-dev libtf2-msgs-dev
   libeigen3-dev libyaml-cpp-dev libgtest-dev
   python3-rostest python3-rospy python3-tf2-ros python3-matplotlib python3-numpy
   ros-core rosbash python3-setuptools
   # the Python side of the messages (the -dev packages bring only C++)
   python3-std-msgs python3-std-srvs python3-geometry-msgs python3-nav-msgs
-  python3-sensor-msgs python3-rosgraph-msgs python3-tf2-msgs python3-genpy
+  python3-sensor-msgs python3-rosgraph-msgs python3-tf2-msgs python3-trajectory-msgs python3-genpy
 )
 
 qs_log() { printf '[quadrotor_sim] %s\n' "$*"; }

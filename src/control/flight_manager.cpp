@@ -103,6 +103,8 @@ FlightManager::FlightManager(const Airframe& airframe, const ControllerParams& g
                              Log log)
     : cascade_(airframe, gains), params_(params), log_(std::move(log)) {
   validate_flight_params(params_, "flight parameters");
+  // T_max = sum_i k_f Omega_max^2 (the thrust row of the allocation at top speed).
+  max_thrust_ = cascade_.allocation().matrix().row(0).sum() * airframe.max_speed * airframe.max_speed;
 }
 
 double FlightManager::heading() const { return euler_from_quaternion(measurement_.attitude).psi; }
@@ -117,7 +119,7 @@ Outcome FlightManager::measured(double t, const Eigen::Vector3d& position, const
                                 const Eigen::Vector3d& body_velocity, const Eigen::Vector3d& body_rates) {
   if (!position.allFinite() || !orientation.coeffs().allFinite() || !is_unit(orientation) ||
       !body_velocity.allFinite() || !body_rates.allFinite() || !std::isfinite(t)) {
-    return refused("ignored odometry that is not finite or not unit");
+    return refused("odometry that is not finite or not unit");
   }
   Outcome out;
   if (have_measurement_ && t < measurement_.t) {
@@ -159,6 +161,7 @@ void FlightManager::simulator_reset() {
   // Back to the start, with nothing carried over (integrators, reference, take-off).
   cascade_.reset();
   reference_ = Reference();
+  command_ = Command::kPose;
   state_ = FlightState::kWaitingForOdometry;
   state_before_loss_ = FlightState::kIdle;
   ever_took_off_ = false;
@@ -173,6 +176,7 @@ void FlightManager::take_off() {
   reference_.position = measurement_.position + Eigen::Vector3d(0.0, 0.0, params_.takeoff_height);
   reference_.yaw = heading();
   cascade_.reset();
+  command_ = Command::kPose;
   state_ = FlightState::kTakingOff;
   takeoff_clock_started_ = false;
   ever_took_off_ = true;
@@ -183,18 +187,117 @@ void FlightManager::fly_to(const Eigen::Vector3d& position, double yaw) {
   reference_ = Reference();
   reference_.position = position;
   reference_.yaw = yaw;
+  command_ = Command::kPose;
   if (state_ != FlightState::kWaitingForOdometry) state_ = FlightState::kTracking;
   ever_took_off_ = true;
 }
 
+void FlightManager::commanded(Command kind, Level level, double t) {
+  if (command_ != kind || reference_.level != level) {
+    // A new kind of command starts from the current heading.
+    reference_ = Reference();
+    reference_.level = level;
+    reference_.yaw = heading();
+  }
+  command_ = kind;
+  command_t_ = t;
+  if (state_ != FlightState::kWaitingForOdometry) state_ = FlightState::kTracking;
+  ever_took_off_ = true;
+}
+
+double FlightManager::limit_thrust(double thrust, Outcome& out) {
+  const double T = std::clamp(thrust, 0.0, max_thrust_);
+  if (T != thrust) {
+    ++thrust_limited_;
+    out.message = "thrust " + fixed(thrust) + " N limited to [0, " + fixed(max_thrust_) + "] N, what the rotors give";
+  }
+  return T;
+}
+
+void FlightManager::hold_position(double yaw, const std::string& why) {
+  reference_ = Reference();
+  reference_.position = measurement_.position;
+  reference_.yaw = yaw;
+  command_ = Command::kPose;
+  say(Severity::kInfo, why + ": holding position");
+}
+
+double FlightManager::timeout() const {
+  switch (command_) {
+    case Command::kPose: return 0.0;
+    case Command::kVelocity: return params_.velocity_timeout;
+    case Command::kAcceleration: return params_.acceleration_timeout;
+    case Command::kAttitude:
+    case Command::kRollPitchYawrate: return params_.attitude_timeout;
+    case Command::kRates: return params_.rates_timeout;
+    case Command::kTrajectory: return params_.trajectory_timeout;
+  }
+  return 0.0;
+}
+
+Outcome FlightManager::acceleration(const Eigen::Vector3d& a_world, double t) {
+  if (!a_world.allFinite() || !std::isfinite(t)) return refused("an acceleration that is not finite");
+  commanded(Command::kAcceleration, Level::kAcceleration, t);
+  reference_.acceleration = a_world;
+  return {};
+}
+
+Outcome FlightManager::attitude(const Eigen::Quaterniond& q, double thrust, double t) {
+  if (!q.coeffs().allFinite() || !std::isfinite(thrust) || !std::isfinite(t)) {
+    return refused("an attitude or thrust that is not finite");
+  }
+  if (!is_unit(q)) return refused("an attitude that is not a unit quaternion (norm " + fixed(q.norm(), 3) + ")");
+  Outcome out;
+  const double T = limit_thrust(thrust, out);
+  commanded(Command::kAttitude, Level::kAttitude, t);
+  reference_.attitude = q.normalized();
+  reference_.thrust = T;
+  return out;
+}
+
+Outcome FlightManager::roll_pitch_yawrate(double roll, double pitch, double yaw_rate, double thrust, double t) {
+  if (!std::isfinite(roll) || !std::isfinite(pitch) || !std::isfinite(yaw_rate) || !std::isfinite(thrust) ||
+      !std::isfinite(t)) {
+    return refused("a roll, pitch, yaw rate or thrust that is not finite");
+  }
+  Outcome out;
+  const double T = limit_thrust(thrust, out);
+  commanded(Command::kRollPitchYawrate, Level::kAttitude, t);
+  roll_ = roll;
+  pitch_ = pitch;
+  yaw_rate_ = yaw_rate;
+  reference_.attitude = quaternion_from_euler({roll_, pitch_, reference_.yaw});
+  reference_.thrust = T;
+  return out;
+}
+
+Outcome FlightManager::rates(const Eigen::Vector3d& body_rates, double thrust, double t) {
+  if (!body_rates.allFinite() || !std::isfinite(thrust) || !std::isfinite(t)) {
+    return refused("body rates or a thrust that are not finite");
+  }
+  Outcome out;
+  const double T = limit_thrust(thrust, out);
+  commanded(Command::kRates, Level::kRates, t);
+  reference_.body_rates = body_rates;
+  reference_.thrust = T;
+  return out;
+}
+
+Outcome FlightManager::trajectory(TimedTrajectory trajectory) {
+  if (trajectory.empty()) return refused("an empty trajectory");
+  trajectory_ = std::move(trajectory);
+  commanded(Command::kTrajectory, Level::kPosition, trajectory_.end_time());
+  return {};
+}
+
 Outcome FlightManager::pose(const Eigen::Vector3d& position, double yaw) {
-  if (!position.allFinite() || !std::isfinite(yaw)) return refused("it is not finite");
+  if (!position.allFinite() || !std::isfinite(yaw)) return refused("a pose that is not finite");
   fly_to(position, yaw);
   return {};
 }
 
 Outcome FlightManager::goal(double x, double y, double yaw) {
-  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(yaw)) return refused("it is not finite");
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(yaw)) return refused("a goal that is not finite");
   double z = reference_.position.z();
   if (!flying() || reference_.level != Level::kPosition) {
     z = std::max(measurement_.position.z(), cascade_.airframe().ground_height + params_.takeoff_height);
@@ -208,16 +311,9 @@ Outcome FlightManager::velocity(const Eigen::Vector3d& v_world, double yaw_rate,
   if (!v_world.allFinite() || !std::isfinite(yaw_rate) || !std::isfinite(t)) {
     return refused("a velocity command that is not finite");
   }
-  if (reference_.level != Level::kVelocity) {
-    reference_ = Reference();
-    reference_.level = Level::kVelocity;
-    reference_.yaw = heading();
-  }
+  commanded(Command::kVelocity, Level::kVelocity, t);
   reference_.velocity = v_world;
   yaw_rate_ = yaw_rate;
-  velocity_t_ = t;
-  if (state_ != FlightState::kWaitingForOdometry) state_ = FlightState::kTracking;
-  ever_took_off_ = true;
   return {};
 }
 
@@ -234,6 +330,7 @@ Outcome FlightManager::land() {
   reference_ = Reference();
   reference_.position = measurement_.position;
   reference_.yaw = yaw;
+  command_ = Command::kPose;
   state_ = FlightState::kLanding;
   landed_clock_started_ = false;
   say(Severity::kInfo, "landing at (" + fixed(measurement_.position.x()) + ", " +
@@ -261,19 +358,36 @@ std::optional<RotorVector> FlightManager::update(double t) {
   }
 
   const Measurement& m = measurement_;
-  if (reference_.level == Level::kVelocity) {
-    if (t - velocity_t_ > params_.velocity_timeout) {
-      // Velocity commands stopped: hold where we are.
-      const double yaw = reference_.yaw;
-      reference_ = Reference();
-      reference_.position = m.position;
-      reference_.yaw = yaw;
-      say(Severity::kInfo, "no velocity command for " + fixed(params_.velocity_timeout) + " s: holding position");
-    } else {
-      reference_.yaw = wrap_angle(reference_.yaw + yaw_rate_ * dt);
-    }
+  if (command_ == Command::kTrajectory && t - command_t_ > timeout()) {
+    // The trajectory ended: hold its last point.
+    const TrajectoryPoint end = trajectory_.sample(trajectory_.end_time());
+    say(Severity::kInfo, "the trajectory ended " + fixed(timeout()) + " s ago: holding its last point");
+    fly_to(end.position, end.yaw);
+  } else if (command_ != Command::kPose && t - command_t_ > timeout()) {
+    // The commands stopped: hold where we are.
+    const double yaw = reference_.level <= Level::kAcceleration ? reference_.yaw : heading();
+    hold_position(yaw, std::string("no ") + (command_ == Command::kVelocity ? "velocity" : level_name(reference_.level)) +
+                           " command for " + fixed(timeout()) + " s");
   }
-  if (state_ == FlightState::kTakingOff) {
+  switch (command_) {
+    case Command::kVelocity:
+      reference_.yaw = wrap_angle(reference_.yaw + yaw_rate_ * dt);
+      break;
+    case Command::kRollPitchYawrate:
+      reference_.yaw = wrap_angle(reference_.yaw + yaw_rate_ * dt);
+      reference_.attitude = quaternion_from_euler({roll_, pitch_, reference_.yaw});
+      break;
+    case Command::kTrajectory: {
+      const TrajectoryPoint p = trajectory_.sample(t);
+      reference_.position = p.position;
+      reference_.velocity = p.velocity;
+      reference_.acceleration = p.acceleration;
+      reference_.yaw = p.yaw;
+      break;
+    }
+    default: break;
+  }
+  if (state_ == FlightState::kTakingOff && reference_.level == Level::kPosition) {
     if (!takeoff_clock_started_) {
       takeoff_t_ = t;
       takeoff_clock_started_ = true;

@@ -7,7 +7,7 @@
 
 namespace quadrotor_sim {
 
-const std::array<FlightNumber, 10> kFlightNumbers = {{
+const std::array<FlightNumber, 14> kFlightNumbers = {{
     {"takeoff_height", "m", &FlightParams::takeoff_height},
     {"takeoff_tolerance", "m", &FlightParams::takeoff_tolerance},
     {"takeoff_timeout", "s", &FlightParams::takeoff_timeout},
@@ -18,6 +18,10 @@ const std::array<FlightNumber, 10> kFlightNumbers = {{
     {"ground_speed_margin", "m/s", &FlightParams::ground_speed_margin},
     {"odom_timeout", "s", &FlightParams::odom_timeout},
     {"velocity_timeout", "s", &FlightParams::velocity_timeout},
+    {"acceleration_timeout", "s", &FlightParams::acceleration_timeout},
+    {"attitude_timeout", "s", &FlightParams::attitude_timeout},
+    {"rates_timeout", "s", &FlightParams::rates_timeout},
+    {"trajectory_timeout", "s", &FlightParams::trajectory_timeout},
 }};
 
 FlightParams parse_flight_params(const std::string& yaml_text, const std::string& source) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "quadrotor_sim/ControllerStatus.h"
 #include "quadrotor_sim/RotorSpeeds.h"
 #include "quadrotor_sim/core/attitude.hpp"
 #include "quadrotor_sim/core/lockstep.hpp"
@@ -16,6 +17,10 @@ ControllerNode::ControllerNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
   const std::string airframe_path = params.text("airframe", default_airframe_path());
   const std::string config_path = params.text("config", package_file("config/controller.yaml"));
   world_frame_ = params.text("world_frame", "world");
+  const std::string ns = relative_namespace(nh);
+  body_frame_ = params.text("body_frame", body_frame_in(ns));
+  heading_frame_ = params.text("heading_frame", ns.empty() ? "heading" : ns + "/heading");
+  const double status_rate = params.positive("status_rate", 10.0);
   rate_ = params.positive("rate", 250.0);
   lockstep_ = params.boolean("lockstep", false);
   const Airframe airframe = load_airframe(airframe_path);                    // throws AirframeError
@@ -50,16 +55,14 @@ ControllerNode::ControllerNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
   odom_options.transport_hints = ros::TransportHints().tcpNoDelay();
   if (lockstep_) odom_options.callback_queue = &immediate_;
   odom_sub_ = nh.subscribe(odom_options);
-  pose_sub_ = nh.subscribe<geometry_msgs::PoseStamped>(
-      "command/pose", 10, [this](const auto& m) { on_pose(m, pose_sub_.getTopic(), false); });
-  goal_sub_ = nh.subscribe<geometry_msgs::PoseStamped>(
-      "goal", 10, [this](const auto& m) { on_pose(m, goal_sub_.getTopic(), true); });
+  status_pub_ = nh.advertise<ControllerStatus>("controller_status", 10);
   reset_sub_ = nh.subscribe("reset_events", 10, &ControllerNode::on_simulator_reset, this);
-  velocity_sub_ = nh.subscribe("command/velocity", 10, &ControllerNode::on_velocity, this);
+  subscribe_commands(nh);
   takeoff_srv_ = nh.advertiseService("takeoff", &ControllerNode::on_takeoff, this);
   land_srv_ = nh.advertiseService("land", &ControllerNode::on_land, this);
   if (!lockstep_) timer_ = nh.createTimer(ros::Duration(1.0 / rate_), &ControllerNode::on_timer, this);
   watchdog_ = nh.createWallTimer(ros::WallDuration(0.05), &ControllerNode::on_watchdog, this);
+  status_timer_ = nh.createWallTimer(ros::WallDuration(1.0 / status_rate), &ControllerNode::on_status, this);
   ROS_INFO("controller for %s (%s) with %s: %s, waiting for odometry on %s", airframe_path.c_str(),
            flight.auto_takeoff ? "auto take-off" : "take-off on request", config_path.c_str(),
            lockstep_ ? "one command per odometry (lockstep)" : (std::to_string(rate_) + " Hz").c_str(),
@@ -79,16 +82,12 @@ void ControllerNode::on_reconfigure(ControllerConfig& config, uint32_t) {
   cascade.set_params(p);
 }
 
-void ControllerNode::reject(const std::string& topic, const std::string& why) {
-  if (reject_log_.ready()) ROS_WARN("%s: %s", topic.c_str(), why.c_str());
-}
-
 void ControllerNode::on_odometry(const nav_msgs::Odometry::ConstPtr& msg) {
   boost::recursive_mutex::scoped_lock lock(mutex_);
   const Outcome o = manager_->measured(msg->header.stamp.toSec(), from_msg(msg->pose.pose.position),
                                        from_msg(msg->pose.pose.orientation), from_msg(msg->twist.twist.linear),
                                        from_msg(msg->twist.twist.angular));
-  if (!o.ok) return reject(odom_sub_.getTopic(), o.message);
+  if (!answer(kOdometry, o)) return;
   odom_stamp_ = msg->header.stamp;
   odom_wall_ = ros::WallTime::now();
   // Lockstep: answer this odometry at once (quadrotor_sim/core/lockstep.hpp).
@@ -103,39 +102,6 @@ void ControllerNode::on_simulator_reset(const std_msgs::Header::ConstPtr&) {
 void ControllerNode::on_watchdog(const ros::WallTimerEvent&) {
   boost::recursive_mutex::scoped_lock lock(mutex_);
   manager_->check_odometry_age((ros::WallTime::now() - odom_wall_).toSec());
-}
-
-void ControllerNode::on_pose(const geometry_msgs::PoseStamped::ConstPtr& msg, const std::string& topic, bool goal) {
-  boost::recursive_mutex::scoped_lock lock(mutex_);
-  const Eigen::Vector3d p = from_msg(msg->pose.position);
-  const Eigen::Quaterniond q = from_msg(msg->pose.orientation);
-  std::string why;
-  if (!p.allFinite() || !q.coeffs().allFinite()) {
-    why = "it is not finite";
-  } else if (std::abs(q.norm() - 1.0) > 1e-3) {
-    why = "its orientation is not a unit quaternion (norm " + std::to_string(q.norm()) + ")";
-  } else if (!msg->header.frame_id.empty() && msg->header.frame_id != world_frame_) {
-    why = "it is in frame '" + msg->header.frame_id + "', not '" + world_frame_ + "'";
-  }
-  if (!why.empty()) return reject(topic, "rejected a pose command: " + why + "; the last good setpoint stays");
-  const double yaw = euler_from_quaternion(q.normalized()).psi;
-  // rviz's 2D Nav Goal gives x, y and heading; the altitude stays.
-  const Outcome o = goal ? manager_->goal(p.x(), p.y(), yaw) : manager_->pose(p, yaw);
-  if (goal && o.ok) ROS_INFO("%s", o.message.c_str());
-}
-
-void ControllerNode::on_velocity(const geometry_msgs::TwistStamped::ConstPtr& msg) {
-  boost::recursive_mutex::scoped_lock lock(mutex_);
-  Eigen::Vector3d v = from_msg(msg->twist.linear);
-  const std::string& frame = msg->header.frame_id;
-  if (!frame.empty() && frame != world_frame_) {
-    // Any other frame is taken as the body's heading frame: rotate by yaw.
-    v = Eigen::AngleAxisd(manager_->heading(), Eigen::Vector3d::UnitZ()) * v;
-  }
-  // On the odometry's clock: in lockstep /clock is coarse.
-  const double t = (lockstep_ ? odom_stamp_ : ros::Time::now()).toSec();
-  const Outcome o = manager_->velocity(v, msg->twist.angular.z, t);
-  if (!o.ok) reject(velocity_sub_.getTopic(), "rejected " + o.message);
 }
 
 bool ControllerNode::on_takeoff(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
@@ -171,6 +137,18 @@ void ControllerNode::control(const ros::Time& stamp) {
   if (s != FlightState::kIdle && s != FlightState::kLanded && ++ticks_ % std::max(1L, std::lround(rate_ / 50.0)) == 0) {
     publish_reference(stamp);
   }
+}
+
+void ControllerNode::on_status(const ros::WallTimerEvent&) {
+  boost::recursive_mutex::scoped_lock lock(mutex_);
+  const ControllerStatus::Ptr status = boost::make_shared<ControllerStatus>();
+  status->header.stamp = ros::Time::now();
+  status->state = flight_state_name(manager_->state());
+  status->level = level_name(manager_->level());
+  status->thrust_limited = manager_->thrust_limited();
+  status->topics = topics_;
+  status->rejected = rejected_;
+  status_pub_.publish(status);
 }
 
 void ControllerNode::publish_reference(const ros::Time& stamp) {

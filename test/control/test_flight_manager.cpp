@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -236,4 +237,140 @@ TEST(FlightParams, UnknownKeysAndBadValuesNameTheKey) {
   EXPECT_NE(error("flight: {land_speed: -1}").find("'flight.land_speed': must be > 0"), std::string::npos);
   EXPECT_NE(error("flight: {auto_takeoff: maybe}").find("flight.auto_takeoff"), std::string::npos);
   EXPECT_NE(error("flight: 3").find("'flight'"), std::string::npos);
+}
+
+TEST(FlightManager, ABodyRateCommandSpinsTheVehicleThenTimesOutIntoAHold) {
+  Flight f;
+  f.fly(6.0);
+  const double mg = f.vehicle.airframe().mass * f.vehicle.airframe().gravity;
+  const double t0 = f.world.time();
+  // Yaw at 1 rad/s, refreshed at 100 Hz for 2 s.
+  while (f.world.time() < t0 + 2.0) {
+    ASSERT_TRUE(f.manager.rates(Vector3d(0, 0, 1.0), mg, f.world.time()).ok);
+    f.fly(0.01);
+  }
+  EXPECT_EQ(f.manager.level(), qs::Level::kRates);
+  EXPECT_NEAR(f.vehicle.state().body_rates.z(), 1.0, 0.05);
+  f.fly(1.0);  // past rates_timeout
+  EXPECT_EQ(f.manager.level(), qs::Level::kPosition);
+  EXPECT_TRUE(f.logged("no rates command for 0.50 s: holding position"));
+  f.fly(4.0);
+  EXPECT_LT(f.vehicle.state().body_rates.norm(), 0.01);
+}
+
+TEST(FlightManager, AnAttitudeCommandSettlesWithinTwoDegrees) {
+  Flight f;
+  f.fly(6.0);
+  const double mg = f.vehicle.airframe().mass * f.vehicle.airframe().gravity;
+  const Eigen::Quaterniond q_d(Eigen::AngleAxisd(0.2, Vector3d::UnitX()));
+  const double t0 = f.world.time();
+  while (f.world.time() < t0 + 1.5) {
+    ASSERT_TRUE(f.manager.attitude(q_d, mg / std::cos(0.2), f.world.time()).ok);
+    f.fly(0.01);
+  }
+  const double angle = Eigen::AngleAxisd(q_d.conjugate() * f.vehicle.state().attitude).angle();
+  EXPECT_LT(angle, 2.0 * M_PI / 180.0);
+  EXPECT_FALSE(f.manager.attitude(Eigen::Quaterniond(0, 0, 0, 0), mg, f.world.time()).ok);
+  const qs::Outcome huge = f.manager.attitude(q_d, 1000.0, f.world.time());
+  EXPECT_TRUE(huge.ok);
+  EXPECT_NE(huge.message.find("limited"), std::string::npos);
+  EXPECT_EQ(f.manager.thrust_limited(), 1u);
+  EXPECT_LE(f.manager.reference().thrust, 4 * 8.54858e-6 * 838.0 * 838.0 + 1e-9);
+}
+
+TEST(FlightManager, AnAccelerationCommandIntegratesToTheVelocity) {
+  Flight f;
+  f.fly(6.0);
+  const double t0 = f.world.time();
+  double vx_start = 0.0;
+  while (f.world.time() < t0 + 2.0) {
+    ASSERT_TRUE(f.manager.acceleration(Vector3d(1.0, 0, 0), f.world.time()).ok);
+    f.fly(0.01);
+    // Once the body has tilted to it (0.5 s), the velocity grows at 1 m/s^2.
+    if (std::abs(f.world.time() - (t0 + 0.5)) < 0.005) vx_start = f.vehicle.state().world_velocity().x();
+  }
+  const double dv = f.vehicle.state().world_velocity().x() - vx_start;
+  std::printf("1 m/s^2 from 0.5 s to 2 s: %.3f m/s\n", dv);
+  EXPECT_NEAR(dv, 1.5, 0.05 * 1.5);
+  EXPECT_NEAR(f.vehicle.state().world_velocity().z(), 0.0, 0.05);
+}
+
+TEST(FlightManager, ATrajectoryIsFlownWithFeedForwardAndHeldAfterItsEnd) {
+  Flight f;
+  f.fly(6.0);
+  // A straight line at 1 m/s along x from the hover point, 3 s.
+  const double t0 = f.world.time() + 0.5;
+  std::vector<qs::TrajectoryPoint> points;
+  for (int i = 0; i <= 300; ++i) {
+    qs::TrajectoryPoint p;
+    p.t = t0 + 0.01 * i;
+    const double s = 0.01 * i;
+    // Smooth start and stop: x = 3 (10 u^3 - 15 u^4 + 6 u^5), u = s / 3.
+    const double u = s / 3.0;
+    p.position = Vector3d(3.0 * (10 * std::pow(u, 3) - 15 * std::pow(u, 4) + 6 * std::pow(u, 5)), 0, 1.0);
+    p.velocity = Vector3d((30 * u * u - 60 * std::pow(u, 3) + 30 * std::pow(u, 4)), 0, 0);
+    p.acceleration = Vector3d((60 * u - 180 * u * u + 120 * std::pow(u, 3)) / 3.0, 0, 0);
+    points.push_back(p);
+  }
+  // Flown with and without its velocity and acceleration feed-forward.
+  std::vector<qs::TrajectoryPoint> bare = points;
+  for (qs::TrajectoryPoint& p : bare) p.velocity = p.acceleration = Vector3d::Zero();
+  Flight g;
+  g.fly(6.0);
+  ASSERT_TRUE(f.manager.trajectory(qs::TimedTrajectory(points)).ok);
+  ASSERT_TRUE(g.manager.trajectory(qs::TimedTrajectory(bare)).ok);
+  double worst = 0.0, worst_bare = 0.0;
+  const qs::TimedTrajectory reference(points);
+  f.fly_until(t0 + 3.0, [&] {
+    g.fly(0.01);
+    const Vector3d want = reference.sample(f.world.time()).position;
+    worst = std::max(worst, (f.vehicle.state().position - want).norm());
+    worst_bare = std::max(worst_bare, (g.vehicle.state().position - want).norm());
+    return false;
+  });
+  std::printf("trajectory at up to 1.9 m/s: largest error %.4f m with feed-forward, %.4f m without\n", worst,
+              worst_bare);
+  EXPECT_LT(worst, 0.25 * worst_bare);
+  f.fly(0.4);
+  EXPECT_EQ(f.manager.active_trajectory() != nullptr, true);  // within trajectory_timeout of its end
+  f.fly(0.2);
+  EXPECT_EQ(f.manager.active_trajectory(), nullptr);
+  EXPECT_TRUE(f.logged("the trajectory ended 0.50 s ago: holding its last point"));
+  f.fly(3.0);
+  EXPECT_LT((f.vehicle.state().position - Vector3d(3, 0, 1)).norm(), 0.02);
+  EXPECT_THROW(qs::TimedTrajectory(std::vector<qs::TrajectoryPoint>()), std::invalid_argument);
+  std::vector<qs::TrajectoryPoint> unsorted = {points[1], points[0]};
+  EXPECT_THROW(qs::TimedTrajectory{unsorted}, std::invalid_argument);
+}
+
+TEST(FlightManager, SwitchingLevelsMidFlightNeverLeavesTheRotorLimits) {
+  Flight f;
+  f.fly(6.0);
+  const double mg = f.vehicle.airframe().mass * f.vehicle.airframe().gravity;
+  const double max = f.vehicle.airframe().max_speed, min = f.vehicle.airframe().min_speed;
+  auto check = [&] {
+    const qs::RotorVector& w = f.vehicle.rotor_commands();
+    return w.allFinite() && w.maxCoeff() <= max && w.minCoeff() >= min;
+  };
+  for (int round = 0; round < 3; ++round) {
+    f.manager.pose(Vector3d(1, 1, 2), 1.0);
+    for (int k = 0; k < 100; ++k) {
+      f.fly(0.01);
+      ASSERT_TRUE(check());
+    }
+    for (int k = 0; k < 100; ++k) {
+      f.manager.rates(Vector3d(2.0, -1.0, 3.0), 1.5 * mg, f.world.time());
+      f.fly(0.01);
+      ASSERT_TRUE(check());
+    }
+    f.manager.trajectory(qs::TimedTrajectory({{f.world.time(), Vector3d(0, 0, 1.5), Vector3d(3, 0, 0), Vector3d(9, 9, 9), 2.0},
+                                              {f.world.time() + 1.0, Vector3d(2, 0, 1.5), Vector3d::Zero(), Vector3d::Zero(), -2.0}}));
+    for (int k = 0; k < 100; ++k) {
+      f.fly(0.01);
+      ASSERT_TRUE(check());
+    }
+  }
+  f.manager.pose(Vector3d(0, 0, 2), 0.0);
+  f.fly(8.0);
+  EXPECT_LT((f.vehicle.state().position - Vector3d(0, 0, 2)).norm(), 0.05);
 }

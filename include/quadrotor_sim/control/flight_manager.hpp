@@ -13,6 +13,7 @@
 
 #include "quadrotor_sim/control/cascade.hpp"
 #include "quadrotor_sim/control/flight_params.hpp"
+#include "quadrotor_sim/control/timed_trajectory.hpp"
 
 namespace quadrotor_sim {
 
@@ -82,6 +83,20 @@ class FlightManager {
   /// Velocity (world, m/s) and yaw rate (rad/s) at time t; held for
   /// velocity_timeout, then the vehicle holds its position.
   Outcome velocity(const Eigen::Vector3d& v_world, double yaw_rate, double t);
+  /// Acceleration (world, m/s^2, without g) at time t; the heading stays.
+  Outcome acceleration(const Eigen::Vector3d& a_world, double t);
+  /// Attitude (body -> world, a unit quaternion) and collective thrust (N
+  /// along body z) at time t. Thrust beyond what the rotors give is limited
+  /// (the outcome says so, and thrust_limited() counts it).
+  Outcome attitude(const Eigen::Quaterniond& attitude, double thrust, double t);
+  /// Roll and pitch (rad, z-y-x Euler angles), a yaw rate (rad/s) and
+  /// collective thrust (N) at time t; the yaw integrates the rate.
+  Outcome roll_pitch_yawrate(double roll, double pitch, double yaw_rate, double thrust, double t);
+  /// Body rates (rad/s) and collective thrust (N) at time t.
+  Outcome rates(const Eigen::Vector3d& body_rates, double thrust, double t);
+  /// A trajectory to follow by time, with its velocity and acceleration as
+  /// feed-forward; held trajectory_timeout past its last point.
+  Outcome trajectory(TimedTrajectory trajectory);
   Outcome takeoff();
   Outcome land();
   /// Setpoints by time, applied in update() as their rows fall due.
@@ -93,6 +108,14 @@ class FlightManager {
   std::optional<RotorVector> update(double t);
 
   FlightState state() const { return state_; }
+  /// The level of the last command given (what the cascade is entered at).
+  Level level() const { return reference_.level; }
+  /// Commands whose thrust was beyond the rotors' and was limited.
+  unsigned long thrust_limited() const { return thrust_limited_; }
+  /// The trajectory being flown, if any.
+  const TimedTrajectory* active_trajectory() const {
+    return command_ == Command::kTrajectory ? &trajectory_ : nullptr;
+  }
   /// What the vehicle is asked to fly now.
   const Reference& reference() const { return reference_; }
   /// The measurement last accepted.
@@ -108,8 +131,18 @@ class FlightManager {
   void say(Severity s, const std::string& what) const {
     if (log_) log_(s, what);
   }
+  /// Which kind of command the reference came from, for its timeout.
+  enum class Command { kPose, kVelocity, kAcceleration, kAttitude, kRollPitchYawrate, kRates, kTrajectory };
   void take_off();
   void fly_to(const Eigen::Vector3d& position, double yaw);
+  /// A command of `kind` at time t: the reference is reset to `level` (when
+  /// another kind came before) and the vehicle is flying.
+  void commanded(Command kind, Level level, double t);
+  /// The collective thrust within [0, T_max]; counts and says when limited.
+  double limit_thrust(double thrust, Outcome& out);
+  void hold_position(double yaw, const std::string& why);
+  /// The timeout of the current command's kind (0: none).
+  double timeout() const;
   bool flying() const { return state_ == FlightState::kTakingOff || state_ == FlightState::kTracking; }
 
   Cascade cascade_;
@@ -123,8 +156,13 @@ class FlightManager {
   bool ever_took_off_ = false;  ///< a take-off or a setpoint was ever given
   bool have_control_time_ = false;
   double last_control_t_ = 0.0;
-  double velocity_t_ = 0.0;     ///< when the last velocity command came
-  double yaw_rate_ = 0.0;
+  Command command_ = Command::kPose;
+  double command_t_ = 0.0;      ///< when the last command came (a trajectory: its last point)
+  double yaw_rate_ = 0.0;       ///< velocity and roll-pitch-yawrate commands
+  double roll_ = 0.0, pitch_ = 0.0;
+  double max_thrust_ = 0.0;     ///< N, every rotor at its top speed
+  unsigned long thrust_limited_ = 0;
+  TimedTrajectory trajectory_;
   double takeoff_t_ = 0.0;      ///< when the take-off began (its first control step)
   bool takeoff_clock_started_ = false;
   bool landed_clock_started_ = false;

@@ -20,6 +20,10 @@ struct FlightParams {
   double ground_speed_margin = 0.05;   ///< m/s of vertical speed that count as still
   double odom_timeout = 0.5;           ///< s (wall) without odometry before commanding stops
   double velocity_timeout = 0.5;       ///< s without a velocity command before holding position
+  double acceleration_timeout = 0.5;   ///< s without an acceleration command before holding position
+  double attitude_timeout = 0.5;       ///< s without an attitude command before holding position
+  double rates_timeout = 0.5;          ///< s without a rate command before holding position
+  double trajectory_timeout = 0.5;     ///< s after a trajectory's last point before holding position
 };
 
 /// One numeric threshold: its key (also the ROS parameter's name), unit and field.
@@ -30,7 +34,7 @@ struct FlightNumber {
 };
 
 /// Every numeric threshold, each > 0. The boolean `auto_takeoff` is the only other key.
-extern const std::array<FlightNumber, 10> kFlightNumbers;
+extern const std::array<FlightNumber, 14> kFlightNumbers;
 
 /// Reads the `flight:` mapping of a controller file (every key optional,
 /// with the defaults above; an unknown key or a value out of range is an

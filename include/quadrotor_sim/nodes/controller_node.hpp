@@ -3,6 +3,7 @@
 #pragma once
 
 #include <dynamic_reconfigure/server.h>
+#include <geometry_msgs/AccelStamped.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TwistStamped.h>
 #include <nav_msgs/Odometry.h>
@@ -10,10 +11,13 @@
 #include <ros/ros.h>
 #include <std_msgs/Header.h>
 #include <std_srvs/Trigger.h>
+#include <trajectory_msgs/MultiDOFJointTrajectory.h>
 
 #include <boost/thread/recursive_mutex.hpp>
+#include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "quadrotor_sim/ControllerConfig.h"
 #include "quadrotor_sim/control/flight_manager.hpp"
@@ -40,15 +44,26 @@ class ControllerNode {
  private:
   void on_odometry(const nav_msgs::Odometry::ConstPtr& msg);
   void on_simulator_reset(const std_msgs::Header::ConstPtr& msg);
-  void on_pose(const geometry_msgs::PoseStamped::ConstPtr& msg, const std::string& topic, bool goal);
-  void on_velocity(const geometry_msgs::TwistStamped::ConstPtr& msg);
   bool on_takeoff(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
   bool on_land(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
   void on_reconfigure(ControllerConfig& config, uint32_t level);
   void on_timer(const ros::TimerEvent&);
   void on_watchdog(const ros::WallTimerEvent&);
-  /// Logs a refused input, rate-limited.
-  void reject(const std::string& topic, const std::string& why);
+  void on_status(const ros::WallTimerEvent&);
+
+  // The command topics (controller_commands.cpp).
+  enum Input { kOdometry, kPose, kGoal, kVelocity, kAcceleration, kTrajectory, kInputs };
+  void subscribe_commands(ros::NodeHandle& nh);
+  void on_pose(const geometry_msgs::PoseStamped::ConstPtr& msg, Input input);
+  void on_velocity(const geometry_msgs::TwistStamped::ConstPtr& msg);
+  void on_acceleration(const geometry_msgs::AccelStamped::ConstPtr& msg);
+  void on_trajectory(const trajectory_msgs::MultiDOFJointTrajectory::ConstPtr& msg);
+  /// Whether a command's frame is the world frame (or empty); refuses it otherwise.
+  bool in_world_frame(const std::string& frame, Input input);
+  /// Counts and logs (rate-limited) a refused input; logs a limited thrust.
+  bool answer(Input input, const Outcome& o);
+  /// Sim time of a command arriving now: in lockstep the odometry's clock (/clock is coarse).
+  double now() const;
 
   /// One control step at `stamp` with the latest odometry; publishes.
   void control(const ros::Time& stamp);
@@ -57,19 +72,23 @@ class ControllerNode {
   std::unique_ptr<FlightManager> manager_;
   ros::Time odom_stamp_;
   ros::WallTime odom_wall_;
-  std::string world_frame_;
+  std::string world_frame_, body_frame_, heading_frame_;
   double rate_ = 250.0;
   bool lockstep_ = false;
 
   boost::recursive_mutex mutex_;  // shared with the dynamic_reconfigure server
   ImmediateCallbackQueue immediate_;
-  ros::Subscriber odom_sub_, pose_sub_, goal_sub_, velocity_sub_, reset_sub_;
-  ros::Publisher command_pub_, reference_pub_;
+  ros::Subscriber odom_sub_, reset_sub_;
+  std::vector<ros::Subscriber> command_subs_;
+  std::vector<std::string> topics_;      ///< per Input
+  std::vector<std::uint64_t> rejected_;  ///< per Input
+  unsigned long thrust_limited_logged_ = 0;
+  ros::Publisher command_pub_, reference_pub_, status_pub_;
   ros::ServiceServer takeoff_srv_, land_srv_;
   ros::Timer timer_;
-  ros::WallTimer watchdog_;
+  ros::WallTimer watchdog_, status_timer_;
   std::unique_ptr<dynamic_reconfigure::Server<ControllerConfig>> reconfigure_;
-  WallThrottle reject_log_;
+  WallThrottle reject_log_, thrust_log_;
   long ticks_ = 0;
 };
 
