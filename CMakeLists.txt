@@ -83,6 +83,7 @@ add_library(quadrotor_sim_control
   src/control/cascade.cpp
   src/control/flight_params.cpp
   src/control/flight_manager.cpp
+  src/control/min_snap.cpp
 )
 target_link_libraries(quadrotor_sim_control PUBLIC quadrotor_sim_core)
 target_compile_options(quadrotor_sim_control PRIVATE -Wall -Wextra)
@@ -188,6 +189,8 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_control_${t} quadrotor_sim_control gtest_main)
     target_compile_definitions(test_control_${t} PRIVATE ${QS_TEST_DEFS})
   endforeach()
+  catkin_add_gtest(test_control_min_snap test/control/test_min_snap.cpp)
+  target_link_libraries(test_control_min_snap quadrotor_sim_control gtest_main)
   catkin_add_gtest(test_gain_config test/nodes/test_gain_config.cpp)
   target_link_libraries(test_gain_config quadrotor_sim_controller_node gtest_main)
   target_compile_definitions(test_gain_config PRIVATE ${QS_TEST_DEFS})
