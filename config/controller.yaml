@@ -49,3 +49,5 @@ flight:
   attitude_timeout: 0.5        # s without an attitude command before holding position
   rates_timeout: 0.5           # s without a body-rate command before holding position
   trajectory_timeout: 0.5      # s after a trajectory's last point before holding position
+  waypoint_speed: 1.0          # m/s: the most a path planned through waypoints flies
+  waypoint_acceleration: 1.0   # m/s^2: the most a path planned through waypoints accelerates

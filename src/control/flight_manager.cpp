@@ -283,6 +283,34 @@ Outcome FlightManager::rates(const Eigen::Vector3d& body_rates, double thrust, d
   return out;
 }
 
+Outcome FlightManager::waypoints(const std::vector<Waypoint>& waypoints, double t) {
+  if (!have_measurement_) return refused("waypoints before any odometry");
+  if (waypoints.empty()) return refused("an empty path");
+  MinSnapProblem problem;
+  problem.waypoints.push_back({measurement_.position, heading()});
+  problem.waypoints.insert(problem.waypoints.end(), waypoints.begin(), waypoints.end());
+  problem.limits = KinematicLimits{params_.waypoint_speed, params_.waypoint_acceleration};
+  Trajectory planned;
+  try {
+    planned = plan_min_snap(problem);
+  } catch (const std::invalid_argument& e) {
+    return refused(std::string("a path: ") + e.what());
+  }
+  // Sampled every 10 ms: the trajectory the manager flies (linear between samples).
+  constexpr double kSample = 0.01;
+  std::vector<TrajectoryPoint> points;
+  const long n = static_cast<long>(std::ceil(planned.duration() / kSample));
+  for (long k = 0; k <= n; ++k) {
+    const TrajectorySample s = planned.sample(std::min(planned.duration(), k * kSample));
+    if (!points.empty() && !(t + s.t > points.back().t)) continue;
+    points.push_back({t + s.t, s.position, s.velocity, s.acceleration, s.yaw});
+  }
+  Outcome out = trajectory(TimedTrajectory(std::move(points)));
+  if (out.ok) out.message = "a path through " + std::to_string(waypoints.size()) + " waypoints in " +
+                            fixed(planned.duration(), 1) + " s";
+  return out;
+}
+
 Outcome FlightManager::trajectory(TimedTrajectory trajectory) {
   if (trajectory.empty()) return refused("an empty trajectory");
   trajectory_ = std::move(trajectory);

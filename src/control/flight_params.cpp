@@ -7,7 +7,7 @@
 
 namespace quadrotor_sim {
 
-const std::array<FlightNumber, 14> kFlightNumbers = {{
+const std::array<FlightNumber, 16> kFlightNumbers = {{
     {"takeoff_height", "m", &FlightParams::takeoff_height},
     {"takeoff_tolerance", "m", &FlightParams::takeoff_tolerance},
     {"takeoff_timeout", "s", &FlightParams::takeoff_timeout},
@@ -22,6 +22,8 @@ const std::array<FlightNumber, 14> kFlightNumbers = {{
     {"attitude_timeout", "s", &FlightParams::attitude_timeout},
     {"rates_timeout", "s", &FlightParams::rates_timeout},
     {"trajectory_timeout", "s", &FlightParams::trajectory_timeout},
+    {"waypoint_speed", "m/s", &FlightParams::waypoint_speed},
+    {"waypoint_acceleration", "m/s^2", &FlightParams::waypoint_acceleration},
 }};
 
 FlightParams parse_flight_params(const std::string& yaml_text, const std::string& source) {

@@ -25,6 +25,8 @@ void ControllerNode::subscribe_commands(ros::NodeHandle& nh) {
   add(kVelocity, nh.subscribe("command/velocity", 10, &ControllerNode::on_velocity, this));
   add(kAcceleration, nh.subscribe("command/acceleration", 10, &ControllerNode::on_acceleration, this));
   add(kTrajectory, nh.subscribe("command/trajectory", 10, &ControllerNode::on_trajectory, this));
+  add(kWaypoints, nh.subscribe("command/waypoints", 10, &ControllerNode::on_waypoints, this));
+  path_pub_ = nh.advertise<nav_msgs::Path>("planned_path", 1, true);
 }
 
 double ControllerNode::now() const { return (lockstep_ ? odom_stamp_ : ros::Time::now()).toSec(); }
@@ -114,10 +116,49 @@ void ControllerNode::on_trajectory(const trajectory_msgs::MultiDOFJointTrajector
     points.push_back(p);
   }
   try {
-    answer(kTrajectory, manager_->trajectory(TimedTrajectory(std::move(points))));
+    if (answer(kTrajectory, manager_->trajectory(TimedTrajectory(std::move(points))))) publish_planned_path();
   } catch (const std::invalid_argument& e) {
     answer(kTrajectory, {false, std::string("a trajectory: ") + e.what()});
   }
+}
+
+void ControllerNode::on_waypoints(const nav_msgs::Path::ConstPtr& msg) {
+  boost::recursive_mutex::scoped_lock lock(mutex_);
+  if (!in_world_frame(msg->header.frame_id, kWaypoints)) return;
+  std::vector<Waypoint> waypoints;
+  for (std::size_t i = 0; i < msg->poses.size(); ++i) {
+    const Eigen::Quaterniond q = from_msg(msg->poses[i].pose.orientation);
+    if (!q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > 1e-3) {
+      return (void)answer(kWaypoints, {false, "a path whose pose " + std::to_string(i) +
+                                                  " has an orientation that is not a unit quaternion"});
+    }
+    waypoints.push_back({from_msg(msg->poses[i].pose.position), euler_from_quaternion(q.normalized()).psi});
+  }
+  const Outcome o = manager_->waypoints(waypoints, now());
+  if (!answer(kWaypoints, o)) return;
+  ROS_INFO("%s: %s", topics_[kWaypoints].c_str(), o.message.c_str());
+  publish_planned_path();
+}
+
+void ControllerNode::publish_planned_path() {
+  const TimedTrajectory* planned = manager_->active_trajectory();
+  if (!planned) return;
+  nav_msgs::Path path;
+  path.header.stamp = ros::Time(planned->start_time());
+  path.header.frame_id = world_frame_;
+  // Every 0.1 s of it is enough for a line in rviz.
+  double next = planned->start_time();
+  for (const TrajectoryPoint& p : planned->points()) {
+    if (p.t < next && &p != &planned->points().back()) continue;
+    next = p.t + 0.1;
+    geometry_msgs::PoseStamped pose;
+    pose.header.stamp = ros::Time(p.t);
+    pose.header.frame_id = world_frame_;
+    pose.pose.position = to_point_msg(p.position);
+    pose.pose.orientation = to_quaternion_msg(quaternion_from_euler({0.0, 0.0, p.yaw}));
+    path.poses.push_back(pose);
+  }
+  path_pub_.publish(path);
 }
 
 }  // namespace quadrotor_sim

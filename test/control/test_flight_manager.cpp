@@ -374,3 +374,22 @@ TEST(FlightManager, SwitchingLevelsMidFlightNeverLeavesTheRotorLimits) {
   f.fly(8.0);
   EXPECT_LT((f.vehicle.state().position - Vector3d(0, 0, 2)).norm(), 0.05);
 }
+
+TEST(FlightManager, WaypointsAreFlownAlongAMinimumSnapPathWithinTheLimits) {
+  Flight f;
+  f.fly(6.0);
+  const std::vector<qs::Waypoint> path = {{Vector3d(2, 0, 1.5), std::nullopt}, {Vector3d(2, 2, 1.0), 1.0}};
+  const qs::Outcome o = f.manager.waypoints(path, f.world.time());
+  ASSERT_TRUE(o.ok) << o.message;
+  ASSERT_NE(f.manager.active_trajectory(), nullptr);
+  const qs::TimedTrajectory planned = *f.manager.active_trajectory();
+  double v_max = 0.0;
+  for (const qs::TrajectoryPoint& p : planned.points()) v_max = std::max(v_max, p.velocity.norm());
+  EXPECT_LE(v_max, f.manager.params().waypoint_speed + 1e-6);
+  EXPECT_LT((planned.points().back().position - Vector3d(2, 2, 1.0)).norm(), 1e-9);
+  f.fly(planned.end_time() - f.world.time() + 3.0);
+  EXPECT_LT((f.vehicle.state().position - Vector3d(2, 2, 1.0)).norm(), 0.02);
+  EXPECT_NEAR(qs::euler_from_quaternion(f.vehicle.state().attitude).psi, 1.0, 0.02);
+  EXPECT_FALSE(f.manager.waypoints({}, f.world.time()).ok);
+  EXPECT_FALSE(f.manager.waypoints({{Vector3d(std::nan(""), 0, 0), std::nullopt}}, f.world.time()).ok);
+}

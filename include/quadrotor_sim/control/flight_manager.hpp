@@ -13,6 +13,7 @@
 
 #include "quadrotor_sim/control/cascade.hpp"
 #include "quadrotor_sim/control/flight_params.hpp"
+#include "quadrotor_sim/control/min_snap.hpp"
 #include "quadrotor_sim/control/timed_trajectory.hpp"
 
 namespace quadrotor_sim {
@@ -97,6 +98,9 @@ class FlightManager {
   /// A trajectory to follow by time, with its velocity and acceleration as
   /// feed-forward; held trajectory_timeout past its last point.
   Outcome trajectory(TimedTrajectory trajectory);
+  /// A minimum-snap path from where the vehicle is through the waypoints
+  /// (waypoint_speed, waypoint_acceleration), flown as a trajectory from t.
+  Outcome waypoints(const std::vector<Waypoint>& waypoints, double t);
   Outcome takeoff();
   Outcome land();
   /// Setpoints by time, applied in update() as their rows fall due.

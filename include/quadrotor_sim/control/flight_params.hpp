@@ -24,6 +24,8 @@ struct FlightParams {
   double attitude_timeout = 0.5;       ///< s without an attitude command before holding position
   double rates_timeout = 0.5;          ///< s without a rate command before holding position
   double trajectory_timeout = 0.5;     ///< s after a trajectory's last point before holding position
+  double waypoint_speed = 1.0;         ///< m/s, the most a planned path through waypoints flies
+  double waypoint_acceleration = 1.0;  ///< m/s^2, the most a planned path through waypoints accelerates
 };
 
 /// One numeric threshold: its key (also the ROS parameter's name), unit and field.
@@ -34,7 +36,7 @@ struct FlightNumber {
 };
 
 /// Every numeric threshold, each > 0. The boolean `auto_takeoff` is the only other key.
-extern const std::array<FlightNumber, 14> kFlightNumbers;
+extern const std::array<FlightNumber, 16> kFlightNumbers;
 
 /// Reads the `flight:` mapping of a controller file (every key optional,
 /// with the defaults above; an unknown key or a value out of range is an

@@ -7,6 +7,7 @@
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TwistStamped.h>
 #include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
 #include <ros/callback_queue_interface.h>
 #include <ros/ros.h>
 #include <std_msgs/Header.h>
@@ -52,12 +53,15 @@ class ControllerNode {
   void on_status(const ros::WallTimerEvent&);
 
   // The command topics (controller_commands.cpp).
-  enum Input { kOdometry, kPose, kGoal, kVelocity, kAcceleration, kTrajectory, kInputs };
+  enum Input { kOdometry, kPose, kGoal, kVelocity, kAcceleration, kTrajectory, kWaypoints, kInputs };
   void subscribe_commands(ros::NodeHandle& nh);
   void on_pose(const geometry_msgs::PoseStamped::ConstPtr& msg, Input input);
   void on_velocity(const geometry_msgs::TwistStamped::ConstPtr& msg);
   void on_acceleration(const geometry_msgs::AccelStamped::ConstPtr& msg);
   void on_trajectory(const trajectory_msgs::MultiDOFJointTrajectory::ConstPtr& msg);
+  void on_waypoints(const nav_msgs::Path::ConstPtr& msg);
+  /// The trajectory being flown, for rviz (latched).
+  void publish_planned_path();
   /// Whether a command's frame is the world frame (or empty); refuses it otherwise.
   bool in_world_frame(const std::string& frame, Input input);
   /// Counts and logs (rate-limited) a refused input; logs a limited thrust.
@@ -83,7 +87,7 @@ class ControllerNode {
   std::vector<std::string> topics_;      ///< per Input
   std::vector<std::uint64_t> rejected_;  ///< per Input
   unsigned long thrust_limited_logged_ = 0;
-  ros::Publisher command_pub_, reference_pub_, status_pub_;
+  ros::Publisher command_pub_, reference_pub_, status_pub_, path_pub_;
   ros::ServiceServer takeoff_srv_, land_srv_;
   ros::Timer timer_;
   ros::WallTimer watchdog_, status_timer_;
