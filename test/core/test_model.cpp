@@ -297,7 +297,7 @@ TEST(Model, DropsOntoTheGroundWithoutBouncing) {
   for (int k = 0; k < 3000; ++k) {
     ASSERT_EQ(sim.step(idle, 0.001), qs::StepStatus::kOk);
     ASSERT_GE(sim.state().position.z(), 0.5);
-    if (landed) ASSERT_EQ(sim.state().position.z(), 0.5) << "bounced";
+    if (landed) { ASSERT_EQ(sim.state().position.z(), 0.5) << "bounced"; }
     landed = landed || sim.on_ground();
   }
   ASSERT_TRUE(landed);

@@ -89,7 +89,7 @@ TEST(OfflineRunner, SquaredSpeedsAndAttitudeOnlyReproduceSeed001Section5) {
   double last = 1.0;
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const double pitch = std::stod(rows[i][9]);
-    if (i > 1) EXPECT_LT(pitch, last);
+    if (i > 1) { EXPECT_LT(pitch, last); }
     EXPECT_NEAR(std::stod(rows[i][8]), 0.0, 1e-12);   // roll
     EXPECT_NEAR(std::stod(rows[i][10]), 0.0, 1e-12);  // yaw
     EXPECT_NEAR(std::stod(rows[i][3]), 0.0, 1e-12);   // z frozen
