@@ -1,16 +1,6 @@
 cmake_minimum_required(VERSION 3.16)
 project(quadrotor_sim)
 
-# catkin leaves the build type empty, which means unoptimised code. The
-# simulator is meant to run thousands of flights: default to Release.
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type (default Release)" FORCE)
-endif()
-
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-
 find_package(catkin REQUIRED COMPONENTS
   dynamic_reconfigure
   geometry_msgs
@@ -27,8 +17,12 @@ find_package(catkin REQUIRED COMPONENTS
   tf2_ros
   visualization_msgs
 )
-find_package(Eigen3 REQUIRED)
-find_package(yaml-cpp REQUIRED)
+# Core and control, their warnings (every target here gets them) and their
+# gtests: defined once, for this build and for the plain CMake one.
+include(cmake/quadrotor_sim_libraries.cmake)
+# For catkin_package(DEPENDS): yaml-cpp's config gives a target only.
+get_target_property(YAML_CPP_INCLUDE_DIRS yaml-cpp INTERFACE_INCLUDE_DIRECTORIES)
+set(YAML_CPP_LIBRARIES yaml-cpp)
 
 catkin_python_setup()
 
@@ -44,43 +38,19 @@ add_service_files(FILES
 generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 generate_dynamic_reconfigure_options(cfg/Controller.cfg)
 
+# What the installed headers need: core and control include Eigen and
+# yaml-cpp, the nodes' headers the ROS packages below.
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES quadrotor_sim_core quadrotor_sim_control
-  CATKIN_DEPENDS dynamic_reconfigure geometry_msgs message_runtime nav_msgs nodelet roscpp sensor_msgs std_msgs std_srvs tf2_ros visualization_msgs
-  DEPENDS EIGEN3
+  LIBRARIES quadrotor_sim_core quadrotor_sim_control quadrotor_sim_nodes quadrotor_sim_controller_node
+  CATKIN_DEPENDS dynamic_reconfigure geometry_msgs message_runtime nav_msgs nodelet roscpp roslib sensor_msgs std_msgs std_srvs tf2_ros visualization_msgs
+  DEPENDS EIGEN3 YAML_CPP
 )
 
 # ---------------------------------------------------------------------------
-# Core: the physics, with no ROS in it (Eigen and yaml-cpp only).
-add_library(quadrotor_sim_core
-  src/core/attitude.cpp
-  src/core/frames.cpp
-  src/core/airframe.cpp
-  src/core/allocation.cpp
-  src/core/model.cpp
-  src/core/imu.cpp
-  src/core/collisions.cpp
-)
-target_include_directories(quadrotor_sim_core PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>
-  ${EIGEN3_INCLUDE_DIRS}
-)
-target_link_libraries(quadrotor_sim_core PUBLIC yaml-cpp)
-target_compile_options(quadrotor_sim_core PRIVATE -Wall -Wextra)
-
-# Control law, beside the core and as free of ROS.
-add_library(quadrotor_sim_control
-  src/control/controller_params.cpp
-  src/control/position_controller.cpp
-)
-target_link_libraries(quadrotor_sim_control PUBLIC quadrotor_sim_core)
-target_compile_options(quadrotor_sim_control PRIVATE -Wall -Wextra)
-
-# Offline runner: no ROS master needed.
-add_executable(quadrotor_sim_offline src/tools/offline_runner_main.cpp)
-target_link_libraries(quadrotor_sim_offline quadrotor_sim_core)
+# Core (the physics), control (the control law) and the offline runner: no
+# ROS in them. Their sources: cmake/quadrotor_sim_libraries.cmake.
+qs_add_library_targets()
 
 # ---------------------------------------------------------------------------
 # Nodes: thin ROS glue over the core.
@@ -91,7 +61,6 @@ add_library(quadrotor_sim_nodes
 target_include_directories(quadrotor_sim_nodes PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(quadrotor_sim_nodes quadrotor_sim_core ${catkin_LIBRARIES})
 add_dependencies(quadrotor_sim_nodes ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
-target_compile_options(quadrotor_sim_nodes PRIVATE -Wall -Wextra)
 
 add_executable(simulator_node src/nodes/simulator_main.cpp)
 target_link_libraries(simulator_node quadrotor_sim_nodes)
@@ -101,7 +70,6 @@ target_include_directories(quadrotor_sim_controller_node PUBLIC ${catkin_INCLUDE
 target_link_libraries(quadrotor_sim_controller_node quadrotor_sim_control ${catkin_LIBRARIES})
 add_dependencies(quadrotor_sim_controller_node ${PROJECT_NAME}_gencfg
   ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
-target_compile_options(quadrotor_sim_controller_node PRIVATE -Wall -Wextra)
 add_executable(controller_node src/nodes/controller_main.cpp)
 target_link_libraries(controller_node quadrotor_sim_controller_node)
 
@@ -154,25 +122,14 @@ catkin_install_python(PROGRAMS
 # ---------------------------------------------------------------------------
 # Tests
 if(CATKIN_ENABLE_TESTING)
-  set(QS_TEST_DEFS
-    QS_AIRFRAME_DIR="${PROJECT_SOURCE_DIR}/config/airframes"
-    QS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
-  )
-  foreach(t attitude airframe allocation model integrator imu collisions)
-    catkin_add_gtest(test_core_${t} test/core/test_${t}.cpp)
-    target_link_libraries(test_core_${t} quadrotor_sim_core gtest_main)
-    target_compile_definitions(test_core_${t} PRIVATE ${QS_TEST_DEFS})
+  # The gtests of core and control (the list: QS_LIBRARY_TESTS in
+  # cmake/quadrotor_sim_libraries.cmake; the plain build runs them too).
+  foreach(path ${QS_LIBRARY_TESTS})
+    qs_library_test_name(${path} name)
+    catkin_add_gtest(${name} ${path})
+    target_link_libraries(${name} GTest::gtest_main)
+    qs_library_test_setup(${name})
   endforeach()
-  catkin_add_gtest(test_config_walk test/core/test_config_walk.cpp)
-  target_link_libraries(test_config_walk quadrotor_sim_control gtest_main)
-  catkin_add_gtest(test_control test/control/test_controller.cpp)
-  target_link_libraries(test_control quadrotor_sim_control gtest_main)
-  target_compile_definitions(test_control PRIVATE ${QS_TEST_DEFS})
-  catkin_add_gtest(test_offline_runner test/core/test_offline_runner.cpp)
-  target_link_libraries(test_offline_runner quadrotor_sim_core gtest_main)
-  target_compile_definitions(test_offline_runner PRIVATE ${QS_TEST_DEFS}
-    QS_OFFLINE_RUNNER="$<TARGET_FILE:quadrotor_sim_offline>")
-  add_dependencies(test_offline_runner quadrotor_sim_offline)
 
   find_package(rostest REQUIRED)
   # The set-up scripts' package list brings every module and program used.

@@ -1,0 +1,111 @@
+# The ROS-free part of the package, defined once for both builds: the
+# catkin build (../CMakeLists.txt) and the plain CMake build of only these
+# (libraries/CMakeLists.txt, which scripts/run_tests.sh runs). Nothing here
+# may find or link a ROS package: scripts/check_layers.py fails the tests
+# when a file of core or control includes a ROS header or a binary of the
+# plain build links a ROS library.
+#
+# Include it before any target is defined (it sets the warnings for every
+# target of the including directory), then call qs_add_library_targets()
+# (for catkin, after catkin_package(), which sets where targets go).
+#
+# To add a source or a gtest, add a line to QS_CORE_SOURCES,
+# QS_CONTROL_SOURCES or QS_LIBRARY_TESTS below; both builds pick it up.
+
+set(QS_ROOT "${CMAKE_CURRENT_LIST_DIR}/..")
+get_filename_component(QS_ROOT "${QS_ROOT}" ABSOLUTE)
+
+# catkin leaves the build type empty, which means unoptimised code. The
+# simulator is meant to run thousands of flights: default to Release.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type (default Release)" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+# One set of warnings for every target, nodes and tests included, and a
+# warning fails the build.
+set(QS_WARNING_FLAGS -Wall -Wextra -Werror)
+add_compile_options(${QS_WARNING_FLAGS})
+
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+# (The sensors will add find_package(GeographicLib REQUIRED) here.)
+
+# Core: the physics (Eigen and yaml-cpp only).
+set(QS_CORE_SOURCES
+  src/core/attitude.cpp
+  src/core/frames.cpp
+  src/core/airframe.cpp
+  src/core/allocation.cpp
+  src/core/model.cpp
+  src/core/imu.cpp
+  src/core/collisions.cpp
+)
+
+# Control law, beside the core and as free of ROS.
+set(QS_CONTROL_SOURCES
+  src/control/controller_params.cpp
+  src/control/position_controller.cpp
+)
+
+# The gtests of core and control. Each links quadrotor_sim_control (and so
+# the core) and GTest's main, and gets QS_AIRFRAME_DIR, QS_CONFIG_DIR and
+# QS_OFFLINE_RUNNER; its target is named from its path:
+# test/core/test_model.cpp is test_core_model.
+set(QS_LIBRARY_TESTS
+  test/core/test_attitude.cpp
+  test/core/test_airframe.cpp
+  test/core/test_allocation.cpp
+  test/core/test_model.cpp
+  test/core/test_integrator.cpp
+  test/core/test_imu.cpp
+  test/core/test_collisions.cpp
+  test/core/test_config_walk.cpp
+  test/core/test_offline_runner.cpp
+  test/control/test_controller.cpp
+)
+
+list(TRANSFORM QS_CORE_SOURCES PREPEND "${QS_ROOT}/")
+list(TRANSFORM QS_CONTROL_SOURCES PREPEND "${QS_ROOT}/")
+list(TRANSFORM QS_LIBRARY_TESTS PREPEND "${QS_ROOT}/")
+
+# The libraries quadrotor_sim_core and quadrotor_sim_control and the offline
+# runner quadrotor_sim_offline (it flies the core without ROS).
+macro(qs_add_library_targets)
+  add_library(quadrotor_sim_core ${QS_CORE_SOURCES})
+  target_include_directories(quadrotor_sim_core PUBLIC
+    $<BUILD_INTERFACE:${QS_ROOT}/include>
+    $<INSTALL_INTERFACE:include>
+  )
+  target_link_libraries(quadrotor_sim_core PUBLIC Eigen3::Eigen yaml-cpp)
+
+  add_library(quadrotor_sim_control ${QS_CONTROL_SOURCES})
+  target_link_libraries(quadrotor_sim_control PUBLIC quadrotor_sim_core)
+
+  add_executable(quadrotor_sim_offline ${QS_ROOT}/src/tools/offline_runner_main.cpp)
+  target_link_libraries(quadrotor_sim_offline quadrotor_sim_core)
+endmacro()
+
+# The target name of a gtest in QS_LIBRARY_TESTS.
+function(qs_library_test_name path out)
+  get_filename_component(dir "${path}" DIRECTORY)
+  get_filename_component(dir "${dir}" NAME)
+  get_filename_component(stem "${path}" NAME_WE)
+  string(REGEX REPLACE "^test_" "" stem "${stem}")
+  set(${out} "test_${dir}_${stem}" PARENT_SCOPE)
+endfunction()
+
+# What a gtest target of QS_LIBRARY_TESTS needs besides GTest, once it has
+# been created (by catkin_add_gtest or add_executable).
+function(qs_library_test_setup target)
+  target_link_libraries(${target} quadrotor_sim_control)
+  target_compile_definitions(${target} PRIVATE
+    QS_AIRFRAME_DIR="${QS_ROOT}/config/airframes"
+    QS_CONFIG_DIR="${QS_ROOT}/config"
+    QS_OFFLINE_RUNNER="$<TARGET_FILE:quadrotor_sim_offline>"
+  )
+  add_dependencies(${target} quadrotor_sim_offline)
+endfunction()
