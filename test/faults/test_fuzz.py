@@ -41,8 +41,7 @@ class Fuzz(unittest.TestCase):
             rec.wait_connected()
             wait_until(lambda: rec.status, 30.0, "a status")
             time.sleep(1.0)
-            pid = int(subprocess.run(["pgrep", "-f", "simulator_node __name:=simulator"], capture_output=True,
-                                     text=True).stdout.split()[0])
+            pid = sim.pid  # rosrun execs the node: this very simulator, not another run's
             rss_before = rss_kib(pid)
             out = subprocess.run(["rosrun", "quadrotor_sim", "fuzz_commands", str(COUNT), "4", "7"],
                                  capture_output=True, text=True, timeout=300).stdout
