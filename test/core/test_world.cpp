@@ -78,7 +78,9 @@ TEST(World, EventsFallDueOnStepDivisors) {
     odom += w.odometry_due();
     imu += w.imu_due();
     status += w.status_due();
-    if (w.odometry_due()) EXPECT_EQ(k % 10, 0);
+    if (w.odometry_due()) {
+      EXPECT_EQ(k % 10, 0);
+    }
   }
   EXPECT_EQ(odom, 100);
   EXPECT_EQ(imu, 250);
