@@ -2,6 +2,8 @@
 // without ROS: take-off, tracking, landing, timeouts, lost odometry, reset.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -204,7 +206,7 @@ TEST(FlightManager, ASetpointScheduleAppliesEachRowAtItsTime) {
 }
 
 TEST(FlightManager, ASetpointFileIsReadStrictly) {
-  const std::string path = testing::TempDir() + "setpoints.csv";
+  const std::string path = testing::TempDir() + std::to_string(getpid()) + "_setpoints.csv";  // cases run in parallel
   auto write = [&](const std::string& text) {
     std::ofstream(path) << text;
     try {

@@ -2,6 +2,7 @@
 // bad arguments ending with one line on stderr and exit code 2.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -19,12 +20,17 @@ struct Result {
   std::string err;
 };
 
+/// A file of this test process alone: ctest runs the cases in parallel.
+std::string scratch(const std::string& name) {
+  return testing::TempDir() + std::to_string(getpid()) + "_" + name;
+}
+
 std::string airframe(const std::string& name) {
   return std::string(QS_AIRFRAME_DIR) + "/" + name + ".yaml";
 }
 
 Result run(const std::string& args) {
-  const std::string err_file = testing::TempDir() + "offline_runner_stderr.txt";
+  const std::string err_file = scratch("offline_runner_stderr.txt");
   const std::string cmd = std::string(QS_OFFLINE_RUNNER) + " " + args + " 2>" + err_file;
   Result r;
   FILE* pipe = popen(cmd.c_str(), "r");
@@ -100,7 +106,7 @@ TEST(OfflineRunner, SquaredSpeedsAndAttitudeOnlyReproduceSeed001Section5) {
 }
 
 TEST(OfflineRunner, EulerModelAndOutputFile) {
-  const std::string out = testing::TempDir() + "offline_runner_euler.csv";
+  const std::string out = scratch("offline_runner_euler.csv");
   const Result r = run("--airframe " + airframe("seed001") +
                        " --duration 1 --dt 0.01 --attitude-only --attitude-model euler"
                        " --rotor-speeds 0,0,0,0 --initial-rpy 0.1,0.7853981634,0 --initial-rates 0,1,0"
@@ -139,7 +145,7 @@ TEST(OfflineRunner, BadArgumentsExitTwoWithOneLine) {
 }
 
 std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = testing::TempDir() + name;
+  const std::string path = scratch(name);
   std::ofstream(path) << text;
   return path;
 }
