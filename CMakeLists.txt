@@ -81,6 +81,7 @@ add_library(quadrotor_sim_control
   src/control/controller_params.cpp
   src/control/stages.cpp
   src/control/cascade.cpp
+  src/control/geometric.cpp
   src/control/flight_params.cpp
   src/control/flight_manager.cpp
 )

@@ -29,6 +29,18 @@ limits:
   max_speed_z: 1.5            # m/s
   max_acceleration: 6.0       # m/s^2
   max_rate_deg: [220.0, 220.0, 120.0]   # deg/s, roll pitch yaw
+# The geometric tracking law on SE(3) (Lee, Leok and McClamroch 2010), the
+# alternative to the cascade above for position and velocity references;
+# the mixer is shared, lower references fly the shared stages. Gains per kg
+# of mass and per kg m^2 of inertia about each axis.
+geometric:
+  k_x: [3.6, 3.6, 6.0]        # 1/s^2 (N/m per kg): position error e_x -> force
+  k_v: [3.0, 3.0, 4.0]        # 1/s (N s/m per kg): velocity error e_v -> force
+  k_i: [2.0, 2.0, 2.0]        # 1/s^2 (N/m per kg): integral of e_v + (k_x / k_v) e_x
+  i_limit: [5.0, 5.0, 5.0]    # m/s^2: most the integral may add
+  k_R: [160.0, 160.0, 24.0]   # 1/s^2 (N m/rad per kg m^2): attitude error e_R -> moment
+  k_Omega: [20.0, 20.0, 8.0]  # 1/s (N m s/rad per kg m^2): body-rate error e_Omega -> moment
+geometric_law: false          # true: position and velocity references fly the geometric law
 gravity_feedforward: true
 
 # The flight manager's thresholds. controller_node's private parameters of

@@ -36,6 +36,8 @@ void Cascade::set_params(const ControllerParams& p) {
   acceleration_params_ = {airframe_.mass, airframe_.gravity, p.max_tilt, p.gravity_feedforward};
   attitude_params_ = {p.attitude_p, p.max_rate};
   rate_params_ = {p.rate, airframe_.inertia};
+  geometric_params_ = {airframe_.mass,  airframe_.gravity, airframe_.inertia,    p.geometric,          p.max_tilt,
+                       p.max_speed_xy, p.max_speed_z,     p.max_acceleration, p.gravity_feedforward};
 }
 
 RotorVector Cascade::idle_speeds() const {
@@ -45,6 +47,7 @@ RotorVector Cascade::idle_speeds() const {
 void Cascade::reset() {
   velocity_.reset();
   rate_.reset();
+  geometric_.reset();
   mixer_.reset();
   out_.roll_pitch_kept = out_.yaw_kept = 1.0;
 }
@@ -67,8 +70,36 @@ const ControlOutput& Cascade::update(const Measurement& m, const Reference& r, d
     last_level_ = r.level;
   }
   const Level L = r.level;
+  const bool geometric = params_.geometric_law && L <= Level::kVelocity;
+  // The law that did not fly last time starts afresh.
+  if (geometric != last_geometric_) {
+    velocity_.reset();
+    rate_.reset();
+    geometric_.reset();
+    last_geometric_ = geometric;
+  }
+  out_.attitude_error.setZero();
+  out_.rate_error.setZero();
   Wrench w;
-  if (L == Level::kWrench) {
+  if (geometric) {
+    // x_d, x_dot_d and x_ddot_d from the reference (a velocity reference:
+    // e_x = 0), b_1d from its yaw, Omega_d = Omega_dot_d = 0.
+    GeometricStage::Desired d;
+    d.x_d = r.position;
+    d.x_dot_d = L == Level::kPosition ? r.velocity : PositionStage::limit(position_params_, r.velocity);
+    d.x_ddot_d = r.acceleration;
+    d.psi_d = r.yaw;
+    d.track_position = L == Level::kPosition;
+    // The integral stops while the rotors saturate in roll/pitch (anti-windup).
+    const bool integrate_outer = integrate && mixer_.roll_pitch_kept() >= 1.0;
+    w = geometric_.update(geometric_params_, m, d, dt, integrate_outer);
+    out_.velocity_command = geometric_.velocity_command();
+    out_.acceleration_command = geometric_.acceleration();
+    out_.attitude_command = Eigen::Quaterniond(geometric_.R_d());
+    out_.rate_command = m.body_rates - geometric_.e_Omega();  // R^T R_d Omega_d
+    out_.attitude_error = geometric_.e_R();
+    out_.rate_error = geometric_.e_Omega();
+  } else if (L == Level::kWrench) {
     w = r.wrench;
   } else {
     Eigen::Vector3d omega_cmd = r.body_rates;

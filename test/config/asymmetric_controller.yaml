@@ -20,4 +20,12 @@ limits:
   max_speed_z: 1.25
   max_acceleration: 5.5
   max_rate_deg: [220.0, 200.0, 120.0]
+geometric:
+  k_x: [3.6, 3.9, 6.0]
+  k_v: [3.0, 3.5, 4.0]
+  k_i: [2.0, 2.2, 2.4]
+  i_limit: [5.0, 5.5, 6.0]
+  k_R: [160.0, 180.0, 24.0]
+  k_Omega: [20.0, 22.0, 8.0]
+geometric_law: false
 gravity_feedforward: false

@@ -1,6 +1,7 @@
 // The control law in closed loop with the physics core (no ROS): take-off,
 // steps, disturbance rejection, the seed 002 P-only offset and its removal,
-// yaw wrap-around, recovery from any attitude, desaturation.
+// yaw wrap-around, recovery from any attitude, desaturation. Every flight
+// runs under both laws: the PID cascade and the geometric law on SE(3).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -93,7 +94,24 @@ double yaw_of(const qs::State& x) { return qs::euler_from_quaternion(x.attitude)
 
 }  // namespace
 
-TEST(Controller, TakesOffToOneMetreForEveryShippedAirframe) {
+/// Each flight under each law: the parameter is geometric_law.
+class Controller : public ::testing::TestWithParam<bool> {
+ protected:
+  bool geometric() const { return GetParam(); }
+  /// The shipped gains, flying the law under test.
+  qs::ControllerParams shipped_params() const {
+    qs::ControllerParams p = ::shipped_params();
+    p.geometric_law = geometric();
+    return p;
+  }
+};
+
+INSTANTIATE_TEST_SUITE_P(Laws, Controller, ::testing::Values(false, true),
+                         [](const ::testing::TestParamInfo<bool>& info) {
+                           return std::string(info.param ? "geometric" : "pid");
+                         });
+
+TEST_P(Controller, TakesOffToOneMetreForEveryShippedAirframe) {
   for (const char* name : qs::test::kShippedAirframes) {
     ClosedLoop loop(shipped(name), shipped_params());
     double z_max = 0.0;
@@ -106,7 +124,7 @@ TEST(Controller, TakesOffToOneMetreForEveryShippedAirframe) {
   }
 }
 
-TEST(Controller, StepToAPoseWithYawSettlesWithoutOffset) {
+TEST_P(Controller, StepToAPoseWithYawSettlesWithoutOffset) {
   ClosedLoop loop(shipped("hummingbird_x"), shipped_params());
   loop.start_hovering(Vector3d(0, 0, 1));
   const Vector3d target(2, 1, 3);
@@ -118,19 +136,22 @@ TEST(Controller, StepToAPoseWithYawSettlesWithoutOffset) {
   EXPECT_LT((loop.sim.state().position - target).norm(), 0.01);
 }
 
-TEST(Controller, Seed002POnlyOffsetAndItsRemoval) {
+TEST_P(Controller, Seed002POnlyOffsetAndItsRemoval) {
   // Seed 002 "feedback (closed loop)": with P only, z'' = K (z_d - z) - g
   // settles at z_d - g / K. Our cascade with P-only position and velocity
   // loops and no gravity feed-forward asks T/m = K_v (K_p (z_d - z) - w),
   // which settles where K_v K_p (z_d - z) = g: the same offset, K = K_p K_v.
+  // The geometric law without its integral and m g e_3 asks for
+  // f / m = k_x (z_d - z) - k_v w (gains per kg), the seed's law itself: K = k_x.
   qs::ControllerParams p_only = shipped_params();
   p_only.gravity_feedforward = false;
   p_only.velocity.ki.setZero();
+  p_only.geometric.k_i.setZero();
   // Lift the limits so that only the loop gains act, as in the seed: without
   // feed-forward the loops must ask for all of g.
   p_only.max_acceleration = 30.0;
   p_only.max_speed_z = 10.0;
-  const double K = p_only.position_p.z() * p_only.velocity.kp.z();
+  const double K = geometric() ? p_only.geometric.k_x.z() : p_only.position_p.z() * p_only.velocity.kp.z();
   const double z_d = 3.0;
   ClosedLoop loop(shipped("hummingbird_x"), p_only);
   loop.start_hovering(Vector3d(0, 0, z_d));
@@ -157,7 +178,7 @@ TEST(Controller, Seed002POnlyOffsetAndItsRemoval) {
   EXPECT_NEAR(full.sim.state().position.z(), z_d, 1e-3);
 }
 
-TEST(Controller, RejectsAConstantSideForce) {
+TEST_P(Controller, RejectsAConstantSideForce) {
   ClosedLoop loop(shipped("hummingbird_x"), shipped_params());
   loop.start_hovering(Vector3d(0, 0, 2));
   loop.push(Vector3d(2.0, 0.0, 0.0));
@@ -169,7 +190,7 @@ TEST(Controller, RejectsAConstantSideForce) {
   EXPECT_LT((loop.sim.state().position - Vector3d(0, 0, 2)).norm(), 0.01);
 }
 
-TEST(Controller, ALegWithAQuarterTurnHoldsTheAltitude) {
+TEST_P(Controller, ALegWithAQuarterTurnHoldsTheAltitude) {
   // The demo's second leg: 2 m sideways while turning 90 deg. Tilt comes
   // first in the attitude loop, so the large yaw error does not pull the
   // thrust axis off the direction asked for, and the altitude holds.
@@ -190,7 +211,7 @@ TEST(Controller, ALegWithAQuarterTurnHoldsTheAltitude) {
   EXPECT_NEAR(qs::wrap_angle(yaw_of(loop.sim.state()) - M_PI / 2), 0.0, 1.0 * M_PI / 180.0);
 }
 
-TEST(Controller, YawTakesTheShortWayRound) {
+TEST_P(Controller, YawTakesTheShortWayRound) {
   const double from = 170.0 * M_PI / 180.0, to = -170.0 * M_PI / 180.0;
   ClosedLoop loop(shipped("hummingbird_x"), shipped_params());
   loop.start_hovering(Vector3d(0, 0, 2), from);
@@ -203,9 +224,10 @@ TEST(Controller, YawTakesTheShortWayRound) {
   EXPECT_NEAR(qs::wrap_angle(yaw_of(loop.sim.state()) - to), 0.0, 0.5 * M_PI / 180.0);
 }
 
-TEST(Controller, RecoversFromAnyAttitude) {
+TEST_P(Controller, RecoversFromAnyAttitude) {
   // Upside down, on its side, nose down: the quaternion error has no
-  // singularity, so each recovers to level hover.
+  // singularity, and the geometric law's e_R is held at full size beyond
+  // 90 deg (so not 0 at 180 deg), so each recovers to level hover.
   for (const qs::Euler& start : {qs::Euler{M_PI, 0.0, 0.0}, qs::Euler{M_PI / 2, 0.0, 1.0},
                                  qs::Euler{0.0, M_PI / 2 - 1e-9, 0.0}, qs::Euler{2.5, -1.2, -2.0}}) {
     ClosedLoop loop(shipped("hummingbird_x"), shipped_params());
@@ -230,7 +252,7 @@ TEST(Controller, RecoversFromAnyAttitude) {
   }
 }
 
-TEST(Controller, DesaturationKeepsThrustRollPitchAndGivesUpYaw) {
+TEST(Mixer, DesaturationKeepsThrustRollPitchAndGivesUpYaw) {
   const qs::Airframe a = shipped("hummingbird_x");
   const qs::Allocation alloc(a);
   const double lo = 0.0, hi = a.max_speed * a.max_speed;
@@ -256,7 +278,7 @@ TEST(Controller, DesaturationKeepsThrustRollPitchAndGivesUpYaw) {
   EXPECT_DOUBLE_EQ(yaw, 1.0);
 }
 
-TEST(Controller, NeverOutputsNaN) {
+TEST_P(Controller, NeverOutputsNaN) {
   qs::Cascade ctrl(shipped("hummingbird_x"), shipped_params());
   qs::State x;
   x.position = Vector3d(std::nan(""), 0, 1);
@@ -278,6 +300,8 @@ velocity: {p: [1, 1, 1], i: [0, 0, 0], d: [0, 0, 0], i_limit: [1, 1, 1]}
 attitude: {p: [1, 1, 1]}
 rate: {p: [1, 1, 1], i: [0, 0, 0], d: [0, 0, 0], i_limit: [1, 1, 1]}
 limits: {max_tilt_deg: 30, max_speed_xy: 1, max_speed_z: 1, max_acceleration: 1, max_rate_deg: [90, 90, 90]}
+geometric: {k_x: [1, 1, 1], k_v: [1, 1, 1], k_i: [0, 0, 0], i_limit: [1, 1, 1], k_R: [1, 1, 1], k_Omega: [1, 1, 1]}
+geometric_law: false
 gravity_feedforward: true
 )";
   EXPECT_NO_THROW(qs::parse_controller_params(good, "c.yaml"));
@@ -302,7 +326,7 @@ gravity_feedforward: true
             std::string::npos);
 }
 
-TEST(Controller, AFailingRotorGivesNoNaNAndTheDroneHolds) {
+TEST_P(Controller, AFailingRotorGivesNoNaNAndTheDroneHolds) {
   // Rotor 1 at 70 %: the controller does not know, its integrators take the
   // loss up; the output stays finite and within the rotors' range.
   ClosedLoop loop(shipped("hummingbird_x"), shipped_params());

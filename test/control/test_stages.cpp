@@ -1,11 +1,16 @@
 // Each stage of the cascade on its own, against its closed form, and the
-// cascade entered below the position loop.
+// cascade entered below the position loop; the geometric law's stage.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "quadrotor_sim/control/cascade.hpp"
+#include "quadrotor_sim/control/geometric.hpp"
 #include "quadrotor_sim/control/stages.hpp"
 #include "quadrotor_sim/core/attitude.hpp"
 #include "quadrotor_sim/core/world.hpp"
@@ -211,4 +216,151 @@ TEST(Cascade, EnteredAtTheAttitudeLevelSkipsTheOuterLoops) {
   EXPECT_NEAR(cascade.allocation().wrench(direct.rotor_speeds.cwiseAbs2()).thrust, 6.0, 1e-9);
   r.thrust = std::nan("");
   EXPECT_EQ(cascade.update(level_at_rest(), r, 0.004).rotor_speeds, cascade.idle_speeds());
+}
+
+// The geometric law on SE(3) (geometric.hpp).
+
+TEST(GeometricStage, AtHoverTheThrustIsTheWeightAndTheMomentZero) {
+  const qs::Airframe a = shipped("hummingbird_x");
+  const qs::ControllerParams p = shipped_params();
+  const qs::GeometricStage::Params P{a.mass,         a.gravity,     a.inertia,          p.geometric,          p.max_tilt,
+                                     p.max_speed_xy, p.max_speed_z, p.max_acceleration, p.gravity_feedforward};
+  qs::GeometricStage stage;
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(0.7, Vector3d::UnitZ()));
+  const qs::Measurement m = qs::measure(0.0, Vector3d(1, 2, 3), q, Vector3d::Zero(), Vector3d::Zero());
+  qs::GeometricStage::Desired d;
+  d.x_d = Vector3d(1, 2, 3);
+  d.psi_d = 0.7;
+  for (int k = 0; k < 10; ++k) {
+    const qs::Wrench w = stage.update(P, m, d, 0.004, true);
+    EXPECT_NEAR(w.thrust, a.mass * a.gravity, 1e-9);
+    EXPECT_NEAR(w.torque.norm(), 0.0, 1e-12);
+  }
+  EXPECT_NEAR((stage.R_d() - m.R).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(stage.e_R().norm(), 0.0, 1e-15);
+  EXPECT_EQ(stage.e_i().norm(), 0.0);
+}
+
+TEST(GeometricStage, TheDesiredAttitudeAndThrustAreThoseOfTheAccelerationStage) {
+  // The paper's b_3d, R_d and f = F_d . R e_3, with z up, against the
+  // cascade's acceleration stage: with only the feed-forward x_ddot_d they
+  // ask for the same attitude and thrust, tilt limit and floor included.
+  const qs::Airframe a = shipped("hummingbird_x");
+  const qs::ControllerParams p = shipped_params();
+  qs::GeometricStage::Params P{a.mass,         a.gravity,     a.inertia,          qs::GeometricGains{}, p.max_tilt,
+                               p.max_speed_xy, p.max_speed_z, 50.0,               true};
+  const qs::AccelerationStage::Params A{a.mass, a.gravity, p.max_tilt, true};
+  // Tilted 0.3 rad from heading 0.5 rad; psi_d within the heading step.
+  const Eigen::Quaterniond q = Eigen::AngleAxisd(0.3, Vector3d(1, -2, 0).normalized()) *
+                               Eigen::AngleAxisd(0.5, Vector3d::UnitZ());
+  const qs::Measurement m = qs::measure(0.0, Vector3d::Zero(), q, Vector3d::Zero(), Vector3d::Zero());
+  const double psi = 0.5 + 0.2;
+  for (const Vector3d& acc : {Vector3d(0, 0, 0), Vector3d(2, -1, 0.5), Vector3d(30, 0, 0), Vector3d(0, 0, -20)}) {
+    qs::GeometricStage stage;
+    qs::GeometricStage::Desired d;
+    d.x_ddot_d = acc;
+    d.psi_d = psi;
+    const qs::Wrench w = stage.update(P, m, d, 0.004, true);
+    const qs::AttitudeThrust at = qs::AccelerationStage().update(A, m, acc, psi);
+    EXPECT_NEAR(w.thrust, at.thrust, 1e-12) << acc.transpose();
+    EXPECT_NEAR((stage.R_d() - at.attitude.toRotationMatrix()).norm(), 0.0, 1e-12) << acc.transpose();
+  }
+}
+
+TEST(GeometricStage, TheAttitudeErrorIsSinThetaAndHeldBeyondNinetyDegrees) {
+  const Eigen::Matrix3d R_d = Eigen::AngleAxisd(0.4, Vector3d::UnitZ()).toRotationMatrix();
+  const Vector3d n = Vector3d(1, 2, -0.5).normalized();
+  for (double deg : {1.0, 30.0, 89.0, 90.0, 120.0, 170.0, 180.0}) {
+    const double theta = deg * M_PI / 180.0;
+    // R = R_d exp(theta hat(n)): e_R = sin(theta) n (body), up to 90 deg.
+    const Eigen::Matrix3d R = R_d * Eigen::AngleAxisd(theta, n).toRotationMatrix();
+    const Vector3d e_R = qs::GeometricStage::attitude_error(R, R_d);
+    const Vector3d expected = (deg <= 90.0 ? std::sin(theta) : 1.0) * n;
+    EXPECT_NEAR((e_R - expected).norm(), 0.0, 1e-9) << deg;
+    // The paper's own form below 90 deg.
+    if (deg <= 90.0) {
+      EXPECT_NEAR((e_R - 0.5 * qs::vee(R_d.transpose() * R - R.transpose() * R_d)).norm(), 0.0, 1e-15) << deg;
+    }
+  }
+}
+
+TEST(GeometricStage, TheAttitudeErrorConvergesExponentiallyFrom170DegreesOfTilt) {
+  // Lee et al. 2010: the attitude's error converges exponentially from
+  // almost any attitude. The rigid body alone (J Omega_dot = M - Omega x J
+  // Omega, R_dot = R hat(Omega), integrated in small steps), held at x_d so
+  // that R_d is level: from 170 deg of roll or of pitch it turns back, and once
+  // within 90 deg (where e_R is the paper's) |e_R| falls at least as fast as
+  // exp(-lambda t), lambda = k_Omega / 2 - margin, the decay of the linearised
+  // theta'' + k_Omega theta' + k_R theta = 0.
+  const qs::Airframe a = shipped("hummingbird_x");
+  const qs::ControllerParams p = shipped_params();
+  const qs::GeometricStage::Params P{a.mass,         a.gravity,     a.inertia,          p.geometric,          p.max_tilt,
+                                     p.max_speed_xy, p.max_speed_z, p.max_acceleration, p.gravity_feedforward};
+  const Eigen::Matrix3d& J = a.inertia;
+  const double h = 1e-4;
+  for (int i = 0; i < 2; ++i) {
+    const Vector3d axis = Vector3d::Unit(i);  // roll, then pitch
+    qs::GeometricStage stage;
+    const qs::GeometricStage::Desired d;  // x_d = 0, psi_d = 0
+    Eigen::Matrix3d R = Eigen::AngleAxisd(170.0 * M_PI / 180.0, axis).toRotationMatrix();
+    Vector3d Omega = Vector3d::Zero();
+    double t_90 = -1.0, e_90 = 0.0, theta_previous = M_PI;
+    double C = 0.0;  // the least C with |e_R(t)| <= C |e_R(t_90)| exp(-lambda (t - t_90))
+    const double lambda = 0.5 * p.geometric.k_Omega.dot(axis) - 1.0;
+    for (int k = 0; k <= 30000; ++k) {
+      const double t = k * h;
+      const qs::Measurement m = qs::measure(t, Vector3d::Zero(), Eigen::Quaterniond(R), Vector3d::Zero(), Omega);
+      const qs::Wrench w = stage.update(P, m, d, h, true);
+      const double theta = Eigen::AngleAxisd(stage.R_d().transpose() * R).angle();
+      // Straight back (the small overshoot of the damped turn aside).
+      if (theta_previous > 5.0 * M_PI / 180.0) {
+        ASSERT_LE(theta, theta_previous + 1e-12) << t;
+      }
+      theta_previous = theta;
+      const double e_R = stage.e_R().norm();
+      if (t_90 < 0.0 && theta < M_PI / 2) {
+        t_90 = t;
+        e_90 = e_R;
+      }
+      if (t_90 >= 0.0 && e_R > 1e-9) C = std::max(C, e_R / (e_90 * std::exp(-lambda * (t - t_90))));
+      const Vector3d Omega_dot = J.inverse() * (w.torque - Omega.cross(J * Omega));
+      R = R * Eigen::AngleAxisd(Omega.norm() * h, Omega.norm() > 0.0 ? Vector3d(Omega.normalized()) : axis)
+                  .toRotationMatrix();
+      Omega += h * Omega_dot;
+    }
+    std::printf("from 170 deg: within 90 deg at %.3f s, then |e_R| <= %.2f |e_R(t_90)| exp(-%.0f (t - t_90))\n", t_90, C,
+                lambda);
+    EXPECT_GT(t_90, 0.0);
+    EXPECT_LT(t_90, 0.5);
+    EXPECT_LT(C, 2.0);
+    EXPECT_LT(theta_previous, 1e-6);  // after 3 s
+  }
+}
+
+TEST(Cascade, UnderTheGeometricLawAReferenceBelowVelocityFliesTheSharedStages) {
+  const qs::Airframe a = shipped("hummingbird_x");
+  qs::ControllerParams p = shipped_params();
+  qs::Cascade pid(a, p);
+  p.geometric_law = true;
+  qs::Cascade geometric(a, p);
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(0.2, Vector3d(1, 1, 0).normalized()));
+  const qs::Measurement m = qs::measure(0.0, Vector3d(0, 0, 1), q, Vector3d(0.1, 0, 0), Vector3d(0.1, -0.2, 0.3));
+  qs::Reference r;
+  r.thrust = 6.0;
+  r.acceleration = Vector3d(1, 0, 0);
+  r.body_rates = Vector3d(0.5, 0, 0);
+  r.wrench.thrust = 6.0;
+  for (qs::Level level : {qs::Level::kAcceleration, qs::Level::kAttitude, qs::Level::kRates, qs::Level::kWrench}) {
+    r.level = level;
+    const qs::ControlOutput by_pid = pid.update(m, r, 0.004);
+    const qs::ControlOutput& by_geometric = geometric.update(m, r, 0.004);
+    EXPECT_EQ(by_geometric.rotor_speeds, by_pid.rotor_speeds) << qs::level_name(level);
+    EXPECT_EQ(by_geometric.attitude_error, Vector3d::Zero()) << qs::level_name(level);
+  }
+  // A position reference: the geometric law, whose e_R is the attitude's error.
+  r.level = qs::Level::kPosition;
+  r.position = Vector3d(0, 0, 1);
+  const qs::ControlOutput& out = geometric.update(m, r, 0.004);
+  EXPECT_GT(out.attitude_error.norm(), 0.1);
+  EXPECT_NE(out.rotor_speeds, pid.update(m, r, 0.004).rotor_speeds);
 }

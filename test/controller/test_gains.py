@@ -9,8 +9,9 @@ import rostest
 import yaml
 from dynamic_reconfigure.client import Client
 
-AXES = {"position": "xyz", "velocity": "xyz", "attitude": ("roll", "pitch", "yaw"),
-        "rate": ("roll", "pitch", "yaw"), "limits": ("roll", "pitch", "yaw")}
+RPY = ("roll", "pitch", "yaw")
+AXES = {"position": "xyz", "velocity": "xyz", "attitude": RPY, "rate": RPY, "limits": RPY, "geometric": "xyz",
+        "geometric.k_R": RPY, "geometric.k_Omega": RPY}
 
 
 def expected_values(path):
@@ -25,7 +26,7 @@ def expected_values(path):
         for key, v in value.items():
             name = section + "_" + key
             if isinstance(v, list):
-                for axis, x in zip(AXES[section], v):
+                for axis, x in zip(AXES.get(section + "." + key, AXES[section]), v):
                     out[name + "_" + axis] = x
             else:
                 out[name] = v
@@ -41,7 +42,7 @@ class Gains(unittest.TestCase):
 
     def test_1_parameter_server_and_reconfigure_hold_the_file(self):
         config = self.client.get_configuration(timeout=10)
-        self.assertEqual(len(self.expected), 38)
+        self.assertEqual(len(self.expected), 57)
         for name, value in self.expected.items():
             self.assertAlmostEqual(rospy.get_param("/controller/" + name), value, places=9, msg=name)
             self.assertAlmostEqual(config[name], value, places=9, msg=name)

@@ -60,6 +60,14 @@ limits:
   max_speed_z: 1.5
   max_acceleration: 6.0
   max_rate_deg: [220.0, 220.0, 120.0]
+geometric:
+  k_x: [3.6, 3.6, 6.0]
+  k_v: [3.0, 3.0, 4.0]
+  k_i: [2.0, 2.0, 2.0]
+  i_limit: [5.0, 5.0, 5.0]
+  k_R: [160.0, 160.0, 24.0]
+  k_Omega: [20.0, 20.0, 8.0]
+geometric_law: false
 gravity_feedforward: true
 )";
 

@@ -5,12 +5,17 @@
 //   -> the airframe's allocation (the simulator's own, from the same
 //      geometry), desaturated -> rotor speeds.
 // A reference can enter at any stage; the stages below it run.
+// With geometric_law set, a position or velocity reference is flown by the
+// geometric law on SE(3) instead (geometric.hpp), which gives the wrench
+// directly; the mixer below it is shared. Lower references (acceleration,
+// attitude, rates, wrench) use the shared stages under either law.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
 #include "quadrotor_sim/control/controller_params.hpp"
+#include "quadrotor_sim/control/geometric.hpp"
 #include "quadrotor_sim/control/stages.hpp"
 
 namespace quadrotor_sim {
@@ -49,6 +54,9 @@ struct ControlOutput {
   Eigen::Quaterniond attitude_command = Eigen::Quaterniond::Identity();
   Eigen::Vector3d rate_command = Eigen::Vector3d::Zero();          ///< body, rad/s
   Wrench wrench;                            ///< asked of the rotors
+  /// The geometric law's e_R and e_Omega (body); zero while it does not fly.
+  Eigen::Vector3d attitude_error = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rate_error = Eigen::Vector3d::Zero();
   double yaw_kept = 1.0;                    ///< share of the yaw torque kept by desaturation
   double roll_pitch_kept = 1.0;             ///< share of the roll/pitch torque kept
 };
@@ -82,13 +90,16 @@ class Cascade {
   AccelerationStage::Params acceleration_params_;
   AttitudeStage::Params attitude_params_;
   RateStage::Params rate_params_;
+  GeometricStage::Params geometric_params_;
   PositionStage position_;
   VelocityStage velocity_;
   AccelerationStage acceleration_;
   AttitudeStage attitude_;
   RateStage rate_;
+  GeometricStage geometric_;
   MixerStage mixer_;
   Level last_level_ = Level::kPosition;
+  bool last_geometric_ = false;  ///< the last update flew the geometric law
   ControlOutput out_;
 };
 

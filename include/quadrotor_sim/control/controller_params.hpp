@@ -1,4 +1,5 @@
-// Gains and limits of the cascade controller, and their YAML file (no ROS).
+// Gains and limits of the cascade controller and of the geometric law, and
+// their YAML file (no ROS).
 #pragma once
 
 #include <stdexcept>
@@ -8,6 +9,17 @@
 #include "quadrotor_sim/control/pid.hpp"
 
 namespace quadrotor_sim {
+
+/// Gains of the geometric tracking law on SE(3) (geometric.hpp), per unit
+/// of mass (position) and of inertia (attitude).
+struct GeometricGains {
+  Eigen::Vector3d k_x = Eigen::Vector3d::Zero();      ///< 1/s^2: N/m per kg, position error
+  Eigen::Vector3d k_v = Eigen::Vector3d::Zero();      ///< 1/s: N s/m per kg, velocity error
+  Eigen::Vector3d k_i = Eigen::Vector3d::Zero();      ///< 1/s^2: N/m per kg, integral of e_v + (k_x / k_v) e_x
+  Eigen::Vector3d i_limit = Eigen::Vector3d::Zero();  ///< m/s^2: most |k_i e_i| may add, per axis
+  Eigen::Vector3d k_R = Eigen::Vector3d::Zero();      ///< 1/s^2: N m/rad per kg m^2 (roll, pitch, yaw)
+  Eigen::Vector3d k_Omega = Eigen::Vector3d::Zero();  ///< 1/s: N m s/rad per kg m^2
+};
 
 struct ControllerParams {
   Eigen::Vector3d position_p = Eigen::Vector3d::Zero();  ///< 1/s: position error -> velocity
@@ -19,6 +31,10 @@ struct ControllerParams {
   double max_speed_z = 0.0;       ///< m/s
   double max_acceleration = 0.0;  ///< m/s^2, norm of the commanded acceleration
   Eigen::Vector3d max_rate = Eigen::Vector3d::Zero();  ///< rad/s per body axis
+  GeometricGains geometric;       ///< the geometric law's gains
+  /// Position and velocity references flown by the geometric law on SE(3)
+  /// instead of the PID cascade (lower references: the shared stages).
+  bool geometric_law = false;
   bool gravity_feedforward = true;  ///< add g to the commanded acceleration
 };
 
