@@ -53,6 +53,7 @@ set(QS_CONTROL_SOURCES
   src/control/controller_params.cpp
   src/control/stages.cpp
   src/control/cascade.cpp
+  src/control/geometric.cpp
   src/control/flight_params.cpp
   src/control/flight_manager.cpp
   src/control/timed_trajectory.cpp
