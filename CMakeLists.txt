@@ -35,6 +35,11 @@ catkin_python_setup()
 add_message_files(FILES
   RotorSpeeds.msg
   SimulatorStatus.msg
+  # wire-identical to mav_msgs (RotorS), which quadrotor_sim does not depend on
+  Actuators.msg
+  AttitudeThrust.msg
+  RateThrust.msg
+  RollPitchYawrateThrust.msg
 )
 add_service_files(FILES
   ApplyWrench.srv
@@ -200,7 +205,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   # The set-up scripts' package list brings every module and program used.
   add_rostest(test/packaging/dependencies.test)
-  foreach(t basics lockstep timeout processes swarm)
+  foreach(t basics lockstep timeout processes swarm rotors)
     add_rostest(test/simulator/sim_${t}.test DEPENDENCIES simulator_node)
   endforeach()
   foreach(t flight takeoff_airframes demo gains)

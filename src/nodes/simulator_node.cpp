@@ -82,7 +82,8 @@ void SimulatorNode::build_vehicles(ros::NodeHandle& nh, ParamReader& params) {
   // What every vehicle shares unless its entry in ~vehicles says otherwise.
   const std::string airframe_path = params.text("airframe", default_airframe_path());
   const std::string world_frame = params.text("world_frame", "world");
-  const int queue_size = params.integer("command_queue_size", 10, 1);
+  const InterfaceOptions interface{params.integer("command_queue_size", 10, 1),
+                                   params.boolean("rotors_topics", false)};  // also `odometry`
   VehicleOptions common;
   common.command_timeout = loop_.command_timeout;
   common.start_at_hover = params.boolean("start_at_hover", false);
@@ -119,7 +120,7 @@ void SimulatorNode::build_vehicles(ros::NodeHandle& nh, ParamReader& params) {
     const std::string& vns = entries[i].ns;
     const VehicleFrames frames{world_frame, listed ? body_frame_in(vns) : lone_body};
     vehicles_.push_back(std::make_unique<VehicleInterface>(listed ? ros::NodeHandle(nh, vns) : nh, *added[i], i,
-                                                           frames, queue_size, *gate_));
+                                                           frames, interface, *gate_));
   }
 }
 

@@ -11,18 +11,24 @@
 namespace quadrotor_sim {
 
 VehicleInterface::VehicleInterface(ros::NodeHandle nh, Vehicle& vehicle, int index, VehicleFrames frames,
-                                   int command_queue_size, lockstep::Gate& gate)
+                                   const InterfaceOptions& options, lockstep::Gate& gate)
     : vehicle_(vehicle), index_(index), frames_(std::move(frames)), gate_(gate) {
   status_.vehicle = vehicle_.options().name;
   // Relative names: a namespace gives a second vehicle.
   odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 10);
+  if (options.rotors_topics) rotors_odom_pub_ = nh.advertise<nav_msgs::Odometry>("odometry", 10);
   imu_pub_ = nh.advertise<sensor_msgs::Imu>("imu", 10);
   rotor_pub_ = nh.advertise<RotorSpeeds>("rotor_speeds", 10);
   status_pub_ = nh.advertise<SimulatorStatus>("status", 10);
   // Tells controllers that the vehicle went back to its initial state.
   reset_pub_ = nh.advertise<std_msgs::Header>("reset_events", 10);
-  command_sub_ = nh.subscribe("command/rotor_speeds", command_queue_size, &VehicleInterface::on_command, this,
+  const int queue = options.command_queue_size;
+  command_sub_ = nh.subscribe("command/rotor_speeds", queue, &VehicleInterface::on_rotor_speeds, this,
                               ros::TransportHints().tcpNoDelay());
+  // RotorS's name and message: a publisher declaring mav_msgs/Actuators
+  // connects, as the MD5 sums are equal (see msg/Actuators.msg).
+  motor_speed_sub_ = nh.subscribe("command/motor_speed", queue, &VehicleInterface::on_motor_speed, this,
+                                  ros::TransportHints().tcpNoDelay());
   wind_sub_ = nh.subscribe("wind", 10, &VehicleInterface::on_wind, this);
   reset_srv_ = nh.advertiseService("reset", &VehicleInterface::on_reset, this);
   set_pose_srv_ = nh.advertiseService("set_pose", &VehicleInterface::on_set_pose, this);
@@ -30,9 +36,25 @@ VehicleInterface::VehicleInterface(ros::NodeHandle nh, Vehicle& vehicle, int ind
   efficiency_srv_ = nh.advertiseService("set_rotor_efficiency", &VehicleInterface::on_set_rotor_efficiency, this);
 }
 
-void VehicleInterface::on_command(const RotorSpeeds::ConstPtr& msg) {
-  const Verdict v = vehicle_.command(msg->angular_velocities);
-  const char* topic = command_sub_.getTopic().c_str();
+void VehicleInterface::on_rotor_speeds(const ros::MessageEvent<const RotorSpeeds>& event) {
+  const RotorSpeeds& msg = *event.getConstMessage();
+  command(msg.angular_velocities, msg.header.stamp, command_sub_, event.getPublisherName());
+}
+
+void VehicleInterface::on_motor_speed(const ros::MessageEvent<const Actuators>& event) {
+  const Actuators& msg = *event.getConstMessage();
+  command(msg.angular_velocities, msg.header.stamp, motor_speed_sub_, event.getPublisherName());
+}
+
+void VehicleInterface::command(const std::vector<double>& speeds, const ros::Time& stamp, const ros::Subscriber& sub,
+                               const std::string& sender) {
+  const char* topic = sub.getTopic().c_str();
+  // Two nodes commanding one vehicle replace each other's commands.
+  if (sources_.heard(sender, sub.getTopic(), ros::WallTime::now().toSec()) > 1 && sources_log_.ready()) {
+    ROS_WARN("%s: rotor commands from %d nodes mix: %s; only one should command the vehicle",
+             name().empty() ? "vehicle" : name().c_str(), sources_.count(), sources_.describe().c_str());
+  }
+  const Verdict v = vehicle_.command(speeds);
   if (!v) {
     if (reject_log_.ready()) {
       ROS_WARN("%s: %s (%lu rejected so far; the last good command stays)", topic, v.why.c_str(),
@@ -44,7 +66,7 @@ void VehicleInterface::on_command(const RotorSpeeds::ConstPtr& msg) {
     ROS_WARN("%s: %s (%lu commands so far)", topic, v.why.c_str(), vehicle_.counters().commands_clamped);
   }
   if (v.resumed) ROS_INFO("%s: commands again: rotors spinning up", topic);
-  gate_.commanded(index_, static_cast<std::int64_t>(msg->header.stamp.toNSec()));
+  gate_.commanded(index_, static_cast<std::int64_t>(stamp.toNSec()));
 }
 
 bool VehicleInterface::answer(const Verdict& v, const std::string& where) {
@@ -123,6 +145,7 @@ geometry_msgs::TransformStamped VehicleInterface::publish_odometry(const ros::Ti
   odom->twist.twist.linear = to_vector3_msg(x.velocity);
   odom->twist.twist.angular = to_vector3_msg(x.body_rates);
   odom_pub_.publish(odom);
+  if (rotors_odom_pub_) rotors_odom_pub_.publish(odom);
 
   const RotorSpeeds::Ptr speeds = boost::make_shared<RotorSpeeds>();
   speeds->header.stamp = stamp;

@@ -67,6 +67,24 @@ TEST(Allocation, Seed003LayoutReproducesItsMixingMatrix) {
   EXPECT_LT((alloc.matrix() - T * b_p).cwiseAbs().maxCoeff(), b_p * 1e-4);
 }
 
+TEST(Allocation, HummingbirdPlusIsTheMatrixRotorSsControllersAssume) {
+  // RotorS's controllers build their allocation from hummingbird.yaml's
+  // rotor_configuration: rotor i at `angle` on an arm l, `direction` +1 ccw
+  // and -1 cw; rows roll sin(angle) l k_f, pitch -cos(angle) l k_f, yaw
+  // -direction k_f c_m (c_m = 0.016 m), thrust k_f. Ours: thrust, roll,
+  // pitch, yaw.
+  const qs::Airframe a = shipped("hummingbird_plus");
+  const qs::Allocation alloc(a);
+  const double kf = 8.54858e-6, cm = 0.016, l = 0.17;
+  const double angle[] = {0.0, M_PI / 2, M_PI, -M_PI / 2}, direction[] = {-1.0, 1.0, -1.0, 1.0};
+  Eigen::Matrix4d expected;
+  for (int i = 0; i < 4; ++i) {
+    expected.col(i) << kf, std::sin(angle[i]) * l * kf, -std::cos(angle[i]) * l * kf, -direction[i] * kf * cm;
+  }
+  EXPECT_LT((alloc.matrix() - expected).cwiseAbs().maxCoeff(), kf * 1e-9);
+  EXPECT_DOUBLE_EQ(a.mass, 0.716);  // RotorS's 0.68 kg body and four 0.009 kg rotors
+}
+
 TEST(Allocation, InverseIsARightInverseAndRoundTripsWrenches) {
   for (const char* name : qs::test::kShippedAirframes) {
     const qs::Allocation alloc(shipped(name));

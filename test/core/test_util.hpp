@@ -15,7 +15,7 @@ inline Airframe shipped(const std::string& name) {
   return load_airframe(std::string(QS_AIRFRAME_DIR) + "/" + name + ".yaml");
 }
 
-inline const char* const kShippedAirframes[] = {"hummingbird_x", "seed001", "seed003"};
+inline const char* const kShippedAirframes[] = {"hummingbird_x", "hummingbird_plus", "seed001", "seed003"};
 
 /// Runs the simulator for `duration` seconds with constant input.
 inline void run_for(Simulator& sim, const Input& u, double duration, double h) {

@@ -11,12 +11,15 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
+#include "quadrotor_sim/Actuators.h"
 #include "quadrotor_sim/ApplyWrench.h"
 #include "quadrotor_sim/RotorSpeeds.h"
 #include "quadrotor_sim/SetPose.h"
 #include "quadrotor_sim/SetRotorEfficiency.h"
 #include "quadrotor_sim/SimulatorStatus.h"
+#include "quadrotor_sim/core/command_sources.hpp"
 #include "quadrotor_sim/core/lockstep.hpp"
 #include "quadrotor_sim/core/vehicle.hpp"
 #include "quadrotor_sim/nodes/node_util.hpp"
@@ -28,12 +31,18 @@ struct VehicleFrames {
   std::string body = "base_link";
 };
 
+struct InterfaceOptions {
+  int command_queue_size = 10;
+  /// The odometry also on `odometry`, RotorS's name for it (nav_msgs/Odometry).
+  bool rotors_topics = false;
+};
+
 class VehicleInterface {
  public:
   /// `nh` is the namespace of the vehicle's topics and services; `index`
   /// its place in the world and in the lockstep gate.
-  VehicleInterface(ros::NodeHandle nh, Vehicle& vehicle, int index, VehicleFrames frames, int command_queue_size,
-                   lockstep::Gate& gate);
+  VehicleInterface(ros::NodeHandle nh, Vehicle& vehicle, int index, VehicleFrames frames,
+                   const InterfaceOptions& options, lockstep::Gate& gate);
 
   /// Publishes odometry and rotor speeds; returns the world -> body
   /// transform for the caller to broadcast (with the other vehicles').
@@ -47,7 +56,12 @@ class VehicleInterface {
   const VehicleFrames& frames() const { return frames_; }
 
  private:
-  void on_command(const RotorSpeeds::ConstPtr& msg);
+  // Rotor speeds come on command/rotor_speeds (RotorSpeeds) and on RotorS's
+  // command/motor_speed (Actuators, as mav_msgs/Actuators); both are one command.
+  void on_rotor_speeds(const ros::MessageEvent<const RotorSpeeds>& event);
+  void on_motor_speed(const ros::MessageEvent<const Actuators>& event);
+  void command(const std::vector<double>& speeds, const ros::Time& stamp, const ros::Subscriber& sub,
+               const std::string& sender);
   void on_wind(const geometry_msgs::Vector3Stamped::ConstPtr& msg);
   bool on_reset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   bool on_set_pose(SetPose::Request& req, SetPose::Response& res);
@@ -69,9 +83,10 @@ class VehicleInterface {
   VehicleFrames frames_;
   lockstep::Gate& gate_;
   SimulatorStatus status_;
-  WallThrottle reject_log_, clamp_log_, input_log_;
-  ros::Subscriber command_sub_, wind_sub_;
-  ros::Publisher odom_pub_, imu_pub_, rotor_pub_, status_pub_, reset_pub_;
+  CommandSources sources_;
+  WallThrottle reject_log_, clamp_log_, input_log_, sources_log_;
+  ros::Subscriber command_sub_, motor_speed_sub_, wind_sub_;
+  ros::Publisher odom_pub_, rotors_odom_pub_, imu_pub_, rotor_pub_, status_pub_, reset_pub_;
   ros::ServiceServer reset_srv_, set_pose_srv_, wrench_srv_, efficiency_srv_;
 };
 
