@@ -3,7 +3,9 @@
 # Source of the figures: the Hummingbird model of the RotorS simulator
 # (ethz-asl/rotors_simulator, rotors_description/urdf/hummingbird.xacro,
 # which takes them from J. Wang et al., "Novel Dynamic Inversion
-# Architecture Design for Quadrocopter Control"): mass 0.68 kg, arm 0.17 m,
+# Architecture Design for Quadrocopter Control"): mass 0.716 kg (RotorS's
+# body of 0.68 kg and its four rotors of 0.009 kg, the mass RotorS's
+# controllers assume), arm 0.17 m,
 # inertia diag(0.007, 0.007, 0.012) kg m^2, motor constant 8.54858e-6
 # N/(rad/s)^2, moment constant 0.016 m (k_m = 0.016 k_f), time constant
 # 0.0125 s (spin-up; the 0.025 s spin-down constant is not modelled), max
@@ -12,10 +14,11 @@
 # RotorS places the four arms on the body axes ("+"). Here the body frame is
 # turned 45 deg about z so that forward lies between two arms (X): the same
 # machine, the same (axisymmetric) inertia, rotors at 0.17/sqrt(2) = 0.1202 m
-# along x and y, each keeping its RotorS spin.
+# along x and y, each keeping its RotorS spin. hummingbird_plus.yaml is the
+# "+" itself, in RotorS's rotor order.
 #
-# Hover: Omega = sqrt(m g / (4 k_f)) = 441.7 rad/s, 53 % of the maximum.
-mass: 0.68
+# Hover: Omega = sqrt(m g / (4 k_f)) = 453.2 rad/s, 54 % of the maximum.
+mass: 0.716
 inertia: [0.007, 0.007, 0.012]
 gravity: 9.81
 ground: {enabled: true, height: 0.0}

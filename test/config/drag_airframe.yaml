@@ -1,5 +1,7 @@
 # The default airframe (config/airframes/hummingbird_x.yaml) with linear drag,
-# for tests where the air matters (wind, drag against a disturbance).
+# for tests where the air matters (wind, drag against a disturbance). Its
+# mass stays 0.68 kg (RotorS's body without its rotors; the default is now
+# 0.716 kg): the tests' closed forms use this figure.
 mass: 0.68
 inertia: [0.007, 0.007, 0.012]
 gravity: 9.81

@@ -56,7 +56,7 @@ TEST(Airframe, ShippedFilesLoad) {
     EXPECT_EQ(a.rotor_count(), 4) << name;
   }
   const qs::Airframe h = qs::test::shipped("hummingbird_x");
-  EXPECT_DOUBLE_EQ(h.mass, 0.68);
+  EXPECT_DOUBLE_EQ(h.mass, 0.716);
   EXPECT_DOUBLE_EQ(h.inertia(2, 2), 0.012);
   EXPECT_DOUBLE_EQ(h.rotor_inertia, 7.67e-6);
   EXPECT_EQ(h.rotors[0].spin, qs::Spin::kCw);

@@ -176,16 +176,16 @@ TEST(OfflineRunner, AMisspeltOrRepeatedKeyOrAnOddRateIsRefusedNamingIt) {
 TEST(OfflineRunner, ARotorSpeedScheduleChangesTheCommandsAtItsTimes) {
   // Hover speeds, then all rotors at 0 from t = 0.5 s: free fall from there.
   const std::string schedule =
-      write_file("schedule.csv", "t,rotor1,rotor2,rotor3,rotor4\n0,441.74,441.74,441.74,441.74\n0.5,0,0,0,0\n");
+      write_file("schedule.csv", "t,rotor1,rotor2,rotor3,rotor4\n0,453.23,453.23,453.23,453.23\n0.5,0,0,0,0\n");
   const Result r = run("--airframe " + airframe("hummingbird_x") + " --duration 1 --every 100 --no-ground"
-                       " --initial-position 0,0,10 --initial-rotor-speeds 441.74,441.74,441.74,441.74"
+                       " --initial-position 0,0,10 --initial-rotor-speeds 453.23,453.23,453.23,453.23"
                        " --rotor-speeds-schedule " + schedule);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = csv(r.out);
   ASSERT_EQ(rows.size(), 12u);
   EXPECT_NEAR(std::stod(rows[6][3]), 10.0, 1e-3);    // t = 0.5: still hovering
-  EXPECT_EQ(std::stod(rows[6][17]), 441.74);
-  EXPECT_LT(std::stod(rows[11][17]), 441.74 * std::exp(-0.5 / 0.0125) + 1e-6);  // spun down with the lag
+  EXPECT_EQ(std::stod(rows[6][17]), 453.23);
+  EXPECT_LT(std::stod(rows[11][17]), 453.23 * std::exp(-0.5 / 0.0125) + 1e-6);  // spun down with the lag
   EXPECT_LT(std::stod(rows[11][3]), 10.0 - 0.9 * 9.81 * 0.5 * 0.5 / 2);         // falling
 }
 

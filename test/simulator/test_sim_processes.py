@@ -28,7 +28,7 @@ def law(odom):
     roll and a yaw perturbation, so every axis moves."""
     z, w = odom.pose.pose.position.z, odom.twist.twist.linear.z
     t = odom.header.stamp.to_sec()
-    base = 441.7 + 60.0 * (1.5 - z) - 30.0 * w
+    base = 453.2 + 60.0 * (1.5 - z) - 30.0 * w
     roll = 8.0 if int(t * 2) % 2 == 0 else -8.0
     return [base - roll + 3.0, base + roll - 3.0, base + roll + 3.0, base - roll - 3.0]
 
