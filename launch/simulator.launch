@@ -20,6 +20,8 @@
   <!-- own sim time and publish /clock (default: with sim time) -->
   <arg name="publish_clock" default="$(arg use_sim_time)"/>
   <arg name="output" default="screen"/>
+  <!-- true: odometry also on RotorS's `odometry` (RotorS's controllers run unchanged) -->
+  <arg name="rotors_topics" default="false"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
 

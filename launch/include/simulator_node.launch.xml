@@ -18,6 +18,8 @@
   <arg name="paused"/>
   <arg name="publish_clock"/>
   <arg name="output"/>
+  <!-- Optional: RotorS's topic names too (`odometry` out; `command/motor_speed` is always in). -->
+  <arg name="rotors_topics" default="false"/>
 
   <node pkg="quadrotor_sim" type="simulator_node" name="simulator" output="$(arg output)" required="true">
     <param name="airframe" value="$(arg airframe)"/>
@@ -31,5 +33,6 @@
     <param name="command_timeout" value="$(arg command_timeout)"/>
     <param name="start_paused" value="$(arg paused)"/>
     <param name="publish_clock" value="$(arg publish_clock)"/>
+    <param name="rotors_topics" value="$(arg rotors_topics)"/>
   </node>
 </launch>

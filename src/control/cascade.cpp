@@ -105,7 +105,7 @@ const ControlOutput& Cascade::update(const Measurement& m, const Reference& r, d
     Eigen::Vector3d omega_cmd = r.body_rates;
     double T = r.thrust;
     if (L <= Level::kAttitude) {
-      AttitudeThrust at{r.attitude, r.thrust};
+      AttitudeCommand at{r.attitude, r.thrust};
       if (L <= Level::kAcceleration) {
         Eigen::Vector3d a_cmd = r.acceleration;
         if (L <= Level::kVelocity) {

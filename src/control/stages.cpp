@@ -75,7 +75,7 @@ Eigen::Vector3d VelocityStage::update(const Params& P, const Measurement& m, con
   return a_cmd;
 }
 
-AttitudeThrust AccelerationStage::update(const Params& P, const Measurement& m, const Eigen::Vector3d& a_cmd,
+AttitudeCommand AccelerationStage::update(const Params& P, const Measurement& m, const Eigen::Vector3d& a_cmd,
                                          double psi_d) const {
   // Thrust vector F = m (a_cmd + g e_up): gravity feed-forward, so no
   // steady-state offset is left for an integrator to remove (with P alone
@@ -95,7 +95,7 @@ AttitudeThrust AccelerationStage::update(const Params& P, const Measurement& m, 
   const Eigen::Vector3d x_b = y_b.cross(z_b);
   Eigen::Matrix3d R_d;
   R_d << x_b, y_b, z_b;
-  AttitudeThrust out;
+  AttitudeCommand out;
   out.attitude = Eigen::Quaterniond(R_d);
   // Collective thrust: F along the current body z, but never below a floor:
   // without collective thrust the rotors cannot make torque, and a body on

@@ -13,6 +13,7 @@ namespace quadrotor_sim {
 void ControllerNode::subscribe_commands(ros::NodeHandle& nh) {
   topics_.assign(kInputs, "");
   rejected_.assign(kInputs, 0);
+  reject_log_.assign(kInputs, WallThrottle());
   topics_[kOdometry] = odom_sub_.getTopic();
   auto add = [&](Input input, ros::Subscriber sub) {
     topics_[input] = sub.getTopic();
@@ -24,6 +25,11 @@ void ControllerNode::subscribe_commands(ros::NodeHandle& nh) {
   add(kGoal, nh.subscribe<geometry_msgs::PoseStamped>("goal", 10, [this](const auto& m) { on_pose(m, kGoal); }));
   add(kVelocity, nh.subscribe("command/velocity", 10, &ControllerNode::on_velocity, this));
   add(kAcceleration, nh.subscribe("command/acceleration", 10, &ControllerNode::on_acceleration, this));
+  // The levels below: RotorS's messages (collective thrust in N along body z).
+  add(kAttitudeThrust, nh.subscribe("command/attitude_thrust", 10, &ControllerNode::on_attitude_thrust, this));
+  add(kRollPitchYawrateThrust, nh.subscribe("command/roll_pitch_yawrate_thrust", 10,
+                                            &ControllerNode::on_roll_pitch_yawrate_thrust, this));
+  add(kRateThrust, nh.subscribe("command/rate_thrust", 10, &ControllerNode::on_rate_thrust, this));
   add(kTrajectory, nh.subscribe("command/trajectory", 10, &ControllerNode::on_trajectory, this));
   add(kWaypoints, nh.subscribe("command/waypoints", 10, &ControllerNode::on_waypoints, this));
   path_pub_ = nh.advertise<nav_msgs::Path>("planned_path", 1, true);
@@ -34,7 +40,7 @@ double ControllerNode::now() const { return (lockstep_ ? odom_stamp_ : ros::Time
 bool ControllerNode::answer(Input input, const Outcome& o) {
   if (!o.ok) {
     ++rejected_[input];
-    if (reject_log_.ready()) {
+    if (reject_log_[input].ready()) {
       ROS_WARN("%s: rejected %s (%lu so far); the last good command stays", topics_[input].c_str(),
                o.message.c_str(), static_cast<unsigned long>(rejected_[input]));
     }
@@ -91,6 +97,24 @@ void ControllerNode::on_acceleration(const geometry_msgs::AccelStamped::ConstPtr
   boost::recursive_mutex::scoped_lock lock(mutex_);
   if (!in_world_frame(msg->header.frame_id, kAcceleration)) return;
   answer(kAcceleration, manager_->acceleration(from_msg(msg->accel.linear), now()));
+}
+
+void ControllerNode::on_attitude_thrust(const AttitudeThrust::ConstPtr& msg) {
+  boost::recursive_mutex::scoped_lock lock(mutex_);
+  if (!in_world_frame(msg->header.frame_id, kAttitudeThrust)) return;
+  answer(kAttitudeThrust, manager_->attitude(from_msg(msg->attitude), msg->thrust.z, now()));
+}
+
+void ControllerNode::on_roll_pitch_yawrate_thrust(const RollPitchYawrateThrust::ConstPtr& msg) {
+  boost::recursive_mutex::scoped_lock lock(mutex_);
+  if (!in_world_frame(msg->header.frame_id, kRollPitchYawrateThrust)) return;
+  answer(kRollPitchYawrateThrust,
+         manager_->roll_pitch_yawrate(msg->roll, msg->pitch, msg->yaw_rate, msg->thrust.z, now()));
+}
+
+void ControllerNode::on_rate_thrust(const RateThrust::ConstPtr& msg) {
+  boost::recursive_mutex::scoped_lock lock(mutex_);
+  answer(kRateThrust, manager_->rates(from_msg(msg->angular_rates), msg->thrust.z, now()));
 }
 
 void ControllerNode::on_trajectory(const trajectory_msgs::MultiDOFJointTrajectory::ConstPtr& msg) {

@@ -70,16 +70,16 @@ TEST(AccelerationStage, TiltsTheThrustAlongTheAccelerationAndLimitsTheTilt) {
   qs::AccelerationStage::Params P{0.5, 9.81, 35.0 * M_PI / 180.0, true};
   const qs::AccelerationStage stage;
   const qs::Measurement m = level_at_rest();
-  const qs::AttitudeThrust hover = stage.update(P, m, Vector3d::Zero(), 0.3);
+  const qs::AttitudeCommand hover = stage.update(P, m, Vector3d::Zero(), 0.3);
   EXPECT_NEAR(hover.thrust, 0.5 * 9.81, 1e-12);
   EXPECT_NEAR(qs::euler_from_quaternion(hover.attitude).psi, 0.3, 1e-12);
   // a = (3, 0, 0): tilt atan(3 / g) about -y... the body z leans towards +x.
-  const qs::AttitudeThrust fwd = stage.update(P, m, Vector3d(3, 0, 0), 0.0);
+  const qs::AttitudeCommand fwd = stage.update(P, m, Vector3d(3, 0, 0), 0.0);
   const Vector3d z_b = fwd.attitude * Vector3d::UnitZ();
   EXPECT_NEAR(std::atan2(z_b.x(), z_b.z()), std::atan2(3.0, 9.81), 1e-12);
   // Level now, so the thrust along the current body z is only F_z.
   EXPECT_NEAR(fwd.thrust, 0.5 * 9.81, 1e-12);
-  const qs::AttitudeThrust steep = stage.update(P, m, Vector3d(30, 0, 0), 0.0);
+  const qs::AttitudeCommand steep = stage.update(P, m, Vector3d(30, 0, 0), 0.0);
   const Vector3d z_s = steep.attitude * Vector3d::UnitZ();
   EXPECT_NEAR(std::acos(z_s.z()), P.max_tilt, 1e-12);
   // Falling: the thrust never goes below its floor.
@@ -261,7 +261,7 @@ TEST(GeometricStage, TheDesiredAttitudeAndThrustAreThoseOfTheAccelerationStage) 
     d.x_ddot_d = acc;
     d.psi_d = psi;
     const qs::Wrench w = stage.update(P, m, d, 0.004, true);
-    const qs::AttitudeThrust at = qs::AccelerationStage().update(A, m, acc, psi);
+    const qs::AttitudeCommand at = qs::AccelerationStage().update(A, m, acc, psi);
     EXPECT_NEAR(w.thrust, at.thrust, 1e-12) << acc.transpose();
     EXPECT_NEAR((stage.R_d() - at.attitude.toRotationMatrix()).norm(), 0.0, 1e-12) << acc.transpose();
   }

@@ -71,7 +71,7 @@ class VelocityStage {
 };
 
 /// The attitude and collective thrust that give an acceleration.
-struct AttitudeThrust {
+struct AttitudeCommand {
   Eigen::Quaterniond attitude = Eigen::Quaterniond::Identity();  ///< desired body -> world
   double thrust = 0.0;                                           ///< N along body z
 };
@@ -89,7 +89,7 @@ class AccelerationStage {
   };
   /// The collective thrust floor, as a share of the weight.
   static constexpr double kMinThrustShare = 0.3;
-  AttitudeThrust update(const Params& P, const Measurement& m, const Eigen::Vector3d& a_cmd, double psi_d) const;
+  AttitudeCommand update(const Params& P, const Measurement& m, const Eigen::Vector3d& a_cmd, double psi_d) const;
 };
 
 /// Tilt-first attitude P: omega_cmd = K 2 vec(q_e), limited per axis.

@@ -20,7 +20,10 @@
 #include <string>
 #include <vector>
 
+#include "quadrotor_sim/AttitudeThrust.h"
 #include "quadrotor_sim/ControllerConfig.h"
+#include "quadrotor_sim/RateThrust.h"
+#include "quadrotor_sim/RollPitchYawrateThrust.h"
 #include "quadrotor_sim/control/flight_manager.hpp"
 #include "quadrotor_sim/nodes/node_util.hpp"
 
@@ -53,11 +56,17 @@ class ControllerNode {
   void on_status(const ros::WallTimerEvent&);
 
   // The command topics (controller_commands.cpp).
-  enum Input { kOdometry, kPose, kGoal, kVelocity, kAcceleration, kTrajectory, kWaypoints, kInputs };
+  enum Input {
+    kOdometry, kPose, kGoal, kVelocity, kAcceleration, kAttitudeThrust, kRollPitchYawrateThrust, kRateThrust,
+    kTrajectory, kWaypoints, kInputs
+  };
   void subscribe_commands(ros::NodeHandle& nh);
   void on_pose(const geometry_msgs::PoseStamped::ConstPtr& msg, Input input);
   void on_velocity(const geometry_msgs::TwistStamped::ConstPtr& msg);
   void on_acceleration(const geometry_msgs::AccelStamped::ConstPtr& msg);
+  void on_attitude_thrust(const AttitudeThrust::ConstPtr& msg);
+  void on_roll_pitch_yawrate_thrust(const RollPitchYawrateThrust::ConstPtr& msg);
+  void on_rate_thrust(const RateThrust::ConstPtr& msg);
   void on_trajectory(const trajectory_msgs::MultiDOFJointTrajectory::ConstPtr& msg);
   void on_waypoints(const nav_msgs::Path::ConstPtr& msg);
   /// The trajectory being flown, for rviz (latched).
@@ -92,7 +101,8 @@ class ControllerNode {
   ros::Timer timer_;
   ros::WallTimer watchdog_, status_timer_;
   std::unique_ptr<dynamic_reconfigure::Server<ControllerConfig>> reconfigure_;
-  WallThrottle reject_log_, thrust_log_;
+  std::vector<WallThrottle> reject_log_;  ///< per Input
+  WallThrottle thrust_log_;
   long ticks_ = 0;
 };
 
