@@ -10,9 +10,9 @@
 # velocity_p_z; limits.max_tilt_deg is limits_max_tilt_deg.
 
 position:
-  p: [1.8, 1.8, 2.2]          # 1/s: position error -> velocity command
+  p: [1.2, 1.2, 1.5]          # 1/s: position error -> velocity command
 velocity:
-  p: [4.5, 4.5, 6.0]          # 1/s: velocity error -> acceleration
+  p: [3.0, 3.0, 4.0]          # 1/s: velocity error -> acceleration
   i: [2.0, 2.0, 2.0]          # 1/s^2
   d: [0.0, 0.0, 0.0]          # s: on the measured acceleration (unused at 0)
   i_limit: [5.0, 5.0, 5.0]    # m/s^2: most the integral may add

@@ -16,16 +16,14 @@
 #include "quadrotor_sim/core/attitude.hpp"
 #include "quadrotor_sim/core/model.hpp"
 #include "../core/test_util.hpp"
+#include "control_test_util.hpp"
 
 namespace qs = quadrotor_sim;
 using Eigen::Vector3d;
 using qs::test::shipped;
+using qs::test::shipped_params;
 
 namespace {
-
-qs::ControllerParams shipped_params() {
-  return qs::load_controller_params(std::string(QS_CONFIG_DIR) + "/controller.yaml");
-}
 
 constexpr double kDt = 0.001;          // physics step
 constexpr int kStepsPerControl = 4;    // 250 Hz control

@@ -15,16 +15,14 @@
 #include "quadrotor_sim/core/attitude.hpp"
 #include "quadrotor_sim/core/world.hpp"
 #include "../core/test_util.hpp"
+#include "control_test_util.hpp"
 
 namespace qs = quadrotor_sim;
 using Eigen::Vector3d;
 using qs::test::shipped;
+using qs::test::shipped_params;
 
 namespace {
-
-qs::ControllerParams shipped_params() {
-  return qs::load_controller_params(std::string(QS_CONFIG_DIR) + "/controller.yaml");
-}
 
 qs::Measurement level_at_rest() { return qs::measure(0.0, Vector3d::Zero(), Eigen::Quaterniond::Identity(), Vector3d::Zero(), Vector3d::Zero()); }
 

@@ -67,6 +67,16 @@ int lines(const std::string& s) {
   return n;
 }
 
+/// Each (arguments, what stderr says): exit code 2 and that one line.
+void expect_refused(const std::vector<std::pair<std::string, std::string>>& cases) {
+  for (const auto& [args, says] : cases) {
+    const Result r = run(args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(says), std::string::npos) << args << ": " << r.err;
+  }
+}
+
 }  // namespace
 
 TEST(OfflineRunner, FreeFallCsvHasTheHeaderRowsAndPhysics) {
@@ -136,12 +146,7 @@ TEST(OfflineRunner, BadArgumentsExitTwoWithOneLine) {
       {"--airframe " + std::string(QS_OFFLINE_RUNNER) + " --duration 1 --rotor-speeds 1,2,3,4",
        "quadrotor_sim_offline"},
   };
-  for (const auto& [args, says] : cases) {
-    const Result r = run(args);
-    EXPECT_EQ(r.exit_code, 2) << args;
-    EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
-    EXPECT_NE(r.err.find(says), std::string::npos) << args << ": " << r.err;
-  }
+  expect_refused(cases);
 }
 
 std::string write_file(const std::string& name, const std::string& text) {
@@ -171,12 +176,7 @@ TEST(OfflineRunner, AMisspeltOrRepeatedKeyOrAnOddRateIsRefusedNamingIt) {
       {"--airframe " + airframe("hummingbird_x") + " --duration 1 --rotor-speeds-schedule " + setpoints,
        "expected the header t,rotor1,rotor2,rotor3,rotor4"},
   };
-  for (const auto& [args, says] : cases) {
-    const Result r = run(args);
-    EXPECT_EQ(r.exit_code, 2) << args;
-    EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
-    EXPECT_NE(r.err.find(says), std::string::npos) << args << ": " << r.err;
-  }
+  expect_refused(cases);
 }
 
 TEST(OfflineRunner, ARotorSpeedScheduleChangesTheCommandsAtItsTimes) {

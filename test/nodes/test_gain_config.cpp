@@ -23,12 +23,17 @@ qs::ControllerParams shipped_params() {
 qs::ControllerParams asymmetric() {
   qs::ControllerParams p = shipped_params();
   p.gravity_feedforward = false;
+  int count = 0;
+  for (const qs::ControllerKey& k : qs::controller_keys()) {
+    if (k.axes != qs::ControllerKey::Axes::FLAG) count += k.size();
+  }
+  // Value n of `count` at the fraction 0.1 + 0.8 n / count of its range.
   int n = 0;
   for (const qs::ControllerKey& k : qs::controller_keys()) {
     if (k.axes == qs::ControllerKey::Axes::FLAG) continue;
     double* values = k.numbers(p);
     for (int i = 0; i < k.size(); ++i, ++n) {
-      values[i] = k.scale * (k.lo + (k.hi - k.lo) * (0.1 + 0.02 * n));
+      values[i] = k.scale * (k.lo + (k.hi - k.lo) * (0.1 + 0.8 * n / count));
     }
   }
   return p;
