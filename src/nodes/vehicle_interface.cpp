@@ -48,9 +48,10 @@ void VehicleInterface::on_motor_speed(const ros::MessageEvent<const Actuators>& 
 
 void VehicleInterface::command(const std::vector<double>& speeds, const ros::Time& stamp, const ros::Subscriber& sub,
                                const std::string& sender) {
-  const char* topic = sub.getTopic().c_str();
+  const std::string topic_name = sub.getTopic();
+  const char* topic = topic_name.c_str();
   // Two nodes commanding one vehicle replace each other's commands.
-  if (sources_.heard(sender, sub.getTopic(), ros::WallTime::now().toSec()) > 1 && sources_log_.ready()) {
+  if (sources_.heard(sender, topic_name, ros::WallTime::now().toSec()) > 1 && sources_log_.ready()) {
     ROS_WARN("%s: rotor commands from %d nodes mix: %s; only one should command the vehicle",
              name().empty() ? "vehicle" : name().c_str(), sources_.count(), sources_.describe().c_str());
   }

@@ -19,6 +19,14 @@ class CommandSources {
   /// `sender` sent a command on `topic` at time `now` (s, any steady clock).
   /// Returns how many senders command the vehicle now (this one included).
   int heard(const std::string& sender, const std::string& topic, double now) {
+    // The usual case, one sender on one topic, without touching the map.
+    if (senders_.size() == 1) {
+      auto& [name, s] = *senders_.begin();
+      if (name == sender && s.topics.size() == 1 && *s.topics.begin() == topic) {
+        s.last = now;
+        return 1;
+      }
+    }
     for (auto it = senders_.begin(); it != senders_.end();) {
       it = now - it->second.last > window_ && it->first != sender ? senders_.erase(it) : std::next(it);
     }
