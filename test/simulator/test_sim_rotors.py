@@ -140,6 +140,7 @@ class SimRotors(unittest.TestCase):
         for m in settled:
             for got, want in zip(m.angular_velocities, commanded):
                 self.assertAlmostEqual(got, want, delta=1e-6)
+        self.rec.until(self.rec.odom, t0 + 0.6)  # odom and rotor_speeds arrive on their own connections
         odom = self.rec.between(self.rec.odom, t0 + 0.5, t0 + 0.6)[0]
         self.assertGreater(odom.twist.twist.angular.z, 0.05)
         self.assertLess(abs(odom.twist.twist.angular.x) + abs(odom.twist.twist.angular.y), 1e-6)
