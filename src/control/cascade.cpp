@@ -18,7 +18,8 @@ const char* level_name(Level level) {
 }
 
 bool Reference::all_finite() const {
-  return position.allFinite() && velocity.allFinite() && acceleration.allFinite() && std::isfinite(yaw) &&
+  return position.allFinite() && velocity.allFinite() && acceleration.allFinite() && jerk.allFinite() &&
+         std::isfinite(yaw) && std::isfinite(yaw_rate) &&
          attitude.coeffs().allFinite() && std::isfinite(thrust) && body_rates.allFinite() &&
          std::isfinite(wrench.thrust) && wrench.torque.allFinite();
 }
@@ -82,13 +83,15 @@ const ControlOutput& Cascade::update(const Measurement& m, const Reference& r, d
   out_.rate_error.setZero();
   Wrench w;
   if (geometric) {
-    // x_d, x_dot_d and x_ddot_d from the reference (a velocity reference:
-    // e_x = 0), b_1d from its yaw, Omega_d = Omega_dot_d = 0.
+    // x_d, x_dot_d, x_ddot_d and x_dddot_d from the reference (a velocity
+    // reference: e_x = 0), b_1d from its yaw and yaw rate.
     GeometricStage::Desired d;
     d.x_d = r.position;
     d.x_dot_d = L == Level::kPosition ? r.velocity : PositionStage::limit(position_params_, r.velocity);
     d.x_ddot_d = r.acceleration;
+    d.x_dddot_d = r.jerk;
     d.psi_d = r.yaw;
+    d.psi_dot_d = r.yaw_rate;
     d.track_position = L == Level::kPosition;
     // The integral stops while the rotors saturate in roll/pitch (anti-windup).
     const bool integrate_outer = integrate && mixer_.roll_pitch_kept() >= 1.0;
@@ -119,10 +122,14 @@ const ControlOutput& Cascade::update(const Measurement& m, const Reference& r, d
           a_cmd = velocity_.update(velocity_params_, m, v_cmd, a_ff, dt, integrate_outer);
           out_.velocity_command = v_cmd;
         }
-        at = acceleration_.update(acceleration_params_, m, a_cmd, r.yaw);
+        // The jerk and yaw rate feed the rates forward under a position or
+        // velocity reference, as the acceleration does.
+        const bool feed = L <= Level::kVelocity;
+        at = acceleration_.update(acceleration_params_, m, a_cmd, r.yaw, feed ? r.jerk : Eigen::Vector3d::Zero(),
+                                  feed ? r.yaw_rate : 0.0);
         out_.acceleration_command = a_cmd;
       }
-      omega_cmd = attitude_.update(attitude_params_, m, at.attitude);
+      omega_cmd = attitude_.update(attitude_params_, m, at.attitude, at.body_rates);
       T = at.thrust;
       out_.attitude_command = at.attitude;
     }

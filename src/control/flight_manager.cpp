@@ -397,6 +397,9 @@ std::optional<RotorVector> FlightManager::update(double t) {
     hold_position(yaw, std::string("no ") + (command_ == Command::kVelocity ? "velocity" : level_name(reference_.level)) +
                            " command for " + fixed(timeout()) + " s");
   }
+  // Only a trajectory gives jerk and yaw-rate feed-forward.
+  reference_.jerk.setZero();
+  reference_.yaw_rate = 0.0;
   switch (command_) {
     case Command::kVelocity:
       reference_.yaw = wrap_angle(reference_.yaw + yaw_rate_ * dt);
@@ -410,7 +413,9 @@ std::optional<RotorVector> FlightManager::update(double t) {
       reference_.position = p.position;
       reference_.velocity = p.velocity;
       reference_.acceleration = p.acceleration;
+      reference_.jerk = p.jerk;
       reference_.yaw = p.yaw;
+      reference_.yaw_rate = p.yaw_rate;
       break;
     }
     default: break;

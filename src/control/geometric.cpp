@@ -100,6 +100,7 @@ Wrench GeometricStage::update(const Params& P, const Measurement& m, const Desir
   if (P.gravity_feedforward) F_d += mass * g * e_3;
   const double F_xy = std::hypot(F_d.x(), F_d.y());
   const double F_xy_max = std::max(F_d.z(), 0.0) * std::tan(P.max_tilt);
+  const bool limited = F_xy > F_xy_max || a_norm > P.max_acceleration;
   if (F_xy > F_xy_max) F_d.head<2>() *= F_xy_max / F_xy;
 
   // b_3d = F_d / |F_d| (the paper's b_3d = -(...) / |...| with z up); with
@@ -128,7 +129,11 @@ Wrench GeometricStage::update(const Params& P, const Measurement& m, const Desir
   // Attitude errors, eqs. (10)-(11): e_R (attitude_error()) and
   // e_Omega = Omega - R^T R_d Omega_d.
   e_R_ = attitude_error(R, R_d_);
-  const Eigen::Vector3d Omega_d_in_body = R.transpose() * R_d_ * d.Omega_d;
+  // Omega_d of R_d as the reference moves (F_d_dot = m x_dddot_d), none while
+  // F_d is limited and does not follow it; Omega_dot_d = 0.
+  const Eigen::Vector3d Omega_d =
+      limited ? Eigen::Vector3d::Zero() : flat_body_rates(R_d_, F_d, mass * d.x_dddot_d, psi_c, d.psi_dot_d);
+  const Eigen::Vector3d Omega_d_in_body = R.transpose() * R_d_ * Omega_d;
   e_Omega_ = Omega - Omega_d_in_body;
 
   // Moment, eq. (16):
@@ -139,7 +144,7 @@ Wrench GeometricStage::update(const Params& P, const Measurement& m, const Desir
   const Eigen::Vector3d J_axes = J.diagonal();
   const Eigen::Vector3d M = -J_axes.cwiseProduct(k.k_R).cwiseProduct(e_R_) -
                             J_axes.cwiseProduct(k.k_Omega).cwiseProduct(e_Omega_) + Omega.cross(J * Omega) -
-                            J * (hat(Omega) * Omega_d_in_body - R.transpose() * R_d_ * d.Omega_dot_d);
+                            J * (hat(Omega) * Omega_d_in_body);  // - R^T R_d Omega_dot_d, zero
   Wrench w;
   w.thrust = f_;
   w.torque = M;

@@ -75,8 +75,29 @@ Eigen::Vector3d VelocityStage::update(const Params& P, const Measurement& m, con
   return a_cmd;
 }
 
+Eigen::Vector3d flat_body_rates(const Eigen::Matrix3d& R_d, const Eigen::Vector3d& F, const Eigen::Vector3d& F_dot,
+                                double psi, double psi_dot) {
+  const double u_1 = F.norm();
+  const Eigen::Vector3d x_B = R_d.col(0), y_B = R_d.col(1), z_B = R_d.col(2);
+  const double c = std::cos(psi), s = std::sin(psi);
+  const Eigen::Vector3d x_C(c, s, 0.0), y_C(-s, c, 0.0);
+  const double n = z_B.cross(x_C).norm();
+  if (!(u_1 > 0.0) || !(n > 1e-9)) return Eigen::Vector3d::Zero();
+  // Mellinger and Kumar 2011, Sec. III: h_omega = (m / u_1) (j - (z_B . j) z_B),
+  // with m j = F_dot: the part of dF/dt across z_B, over |F|, which is dz_B/dt.
+  const Eigen::Vector3d h_omega = (F_dot - z_B.dot(F_dot) * z_B) / u_1;
+  // p = -h_omega . y_B, q = h_omega . x_B (Mellinger and Kumar 2011).
+  const double p = -h_omega.dot(y_B), q = h_omega.dot(x_B);
+  // r = omega . z_B = -(dy_B/dt) . x_B, from y_B = (z_B x x_C) / n with
+  // dx_C/dt = psi_dot y_C: r = -((h_omega x x_C) + psi_dot (z_B x y_C)) . x_B / n.
+  // (Mellinger and Kumar's r = psi_dot z_W . z_B leaves out the first term,
+  // the turn about z_B that tilting gives the construction.)
+  const double r = -(h_omega.cross(x_C) + psi_dot * z_B.cross(y_C)).dot(x_B) / n;
+  return Eigen::Vector3d(p, q, r);
+}
+
 AttitudeCommand AccelerationStage::update(const Params& P, const Measurement& m, const Eigen::Vector3d& a_cmd,
-                                         double psi_d) const {
+                                         double psi_d, const Eigen::Vector3d& j_ff, double psi_dot) const {
   // Thrust vector F = m (a_cmd + g e_up): gravity feed-forward, so no
   // steady-state offset is left for an integrator to remove (with P alone
   // seed 002 finds the altitude settling at z_d - g / K).
@@ -86,7 +107,8 @@ AttitudeCommand AccelerationStage::update(const Params& P, const Measurement& m,
   // Tilt limit: the horizontal part may not exceed F_z tan(max_tilt).
   const double F_xy = std::hypot(F.x(), F.y());
   const double F_xy_max = std::max(F.z(), 0.0) * std::tan(P.max_tilt);
-  if (F_xy > F_xy_max) F.head<2>() *= F_xy_max / F_xy;  // F_xy > F_xy_max >= 0
+  const bool tilt_limited = F_xy > F_xy_max;
+  if (tilt_limited) F.head<2>() *= F_xy_max / F_xy;  // F_xy > F_xy_max >= 0
 
   // Desired attitude: body z along F (e_z_d), heading from psi_d.
   const Eigen::Vector3d z_b = F.z() > 1e-9 * mass * g ? Eigen::Vector3d(F.normalized()) : Eigen::Vector3d::UnitZ();
@@ -102,10 +124,14 @@ AttitudeCommand AccelerationStage::update(const Params& P, const Measurement& m,
   // its side or upside down (F . e_z <= 0) could not turn back.
   const Eigen::Vector3d e_z = m.R.col(2);  // the current body z axis
   out.thrust = std::max(kMinThrustShare * mass * g, F.dot(e_z));
+  // The rates that keep R_d on the reference as it moves (F_dot = m j);
+  // with the tilt limited F no longer follows the jerk.
+  if (!tilt_limited) out.body_rates = flat_body_rates(R_d, F, mass * j_ff, psi_d, psi_dot);
   return out;
 }
 
-Eigen::Vector3d AttitudeStage::update(const Params& P, const Measurement& m, const Eigen::Quaterniond& q_d) const {
+Eigen::Vector3d AttitudeStage::update(const Params& P, const Measurement& m, const Eigen::Quaterniond& q_d,
+                                      const Eigen::Vector3d& omega_d) const {
   // Attitude loop on the quaternion error, tilt first (the tilt-prioritised
   // law of Brescianini and D'Andrea, 2018, as PX4 also flies it): with one
   // error for all axes and a weaker yaw gain, a large yaw error would pull
@@ -133,7 +159,9 @@ Eigen::Vector3d AttitudeStage::update(const Params& P, const Measurement& m, con
   Eigen::Quaterniond q_e = q.conjugate() * q_d_mixed;
   if (q_e.w() < 0.0) q_e.coeffs() *= -1.0;
   const Eigen::Vector3d K_att(K_roll, P.kp.y(), std::max(K_roll, K_yaw));
-  const Eigen::Vector3d omega_cmd = K_att.cwiseProduct(2.0 * q_e.vec());
+  // Plus q_d's own rates, turned into the body frame: R^T R_d omega_d.
+  const Eigen::Vector3d omega_cmd =
+      K_att.cwiseProduct(2.0 * q_e.vec()) + m.R.transpose() * (q_d * omega_d);
   return omega_cmd.cwiseMax(-P.max_rate).cwiseMin(P.max_rate);
 }
 

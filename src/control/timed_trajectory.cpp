@@ -24,11 +24,18 @@ TimedTrajectory::TimedTrajectory(std::vector<TrajectoryPoint> points) : points_(
 }
 
 TrajectoryPoint TimedTrajectory::sample(double t) const {
-  if (t <= points_.front().t) return points_.front();
+  if (t <= points_.front().t) {
+    TrajectoryPoint first = points_.front();
+    first.jerk.setZero();
+    first.yaw_rate = 0.0;
+    return first;
+  }
   if (t >= points_.back().t) {
     TrajectoryPoint rest = points_.back();
     rest.velocity.setZero();
     rest.acceleration.setZero();
+    rest.jerk.setZero();
+    rest.yaw_rate = 0.0;
     return rest;
   }
   const auto next = std::upper_bound(points_.begin(), points_.end(), t,
@@ -36,13 +43,18 @@ TrajectoryPoint TimedTrajectory::sample(double t) const {
   const TrajectoryPoint& b = *next;
   const TrajectoryPoint& a = *(next - 1);
   // x(t) = x_a + s (x_b - x_a), s = (t - t_a) / (t_b - t_a)
-  const double s = (t - a.t) / (b.t - a.t);
+  const double T = b.t - a.t;
+  const double s = (t - a.t) / T;
+  const double dpsi = wrap_angle(b.yaw - a.yaw);
   TrajectoryPoint p;
   p.t = t;
   p.position = a.position + s * (b.position - a.position);
   p.velocity = a.velocity + s * (b.velocity - a.velocity);
   p.acceleration = a.acceleration + s * (b.acceleration - a.acceleration);
-  p.yaw = wrap_angle(a.yaw + s * wrap_angle(b.yaw - a.yaw));
+  p.yaw = wrap_angle(a.yaw + s * dpsi);
+  // The slopes: j = (a_b - a_a) / (t_b - t_a), psi_dot = (psi_b - psi_a) / (t_b - t_a).
+  p.jerk = (b.acceleration - a.acceleration) / T;
+  p.yaw_rate = dpsi / T;
   return p;
 }
 

@@ -395,3 +395,58 @@ TEST(FlightManager, WaypointsAreFlownAlongAMinimumSnapPathWithinTheLimits) {
   EXPECT_FALSE(f.manager.waypoints({}, f.world.time()).ok);
   EXPECT_FALSE(f.manager.waypoints({{Vector3d(std::nan(""), 0, 0), std::nullopt}}, f.world.time()).ok);
 }
+
+namespace {
+
+/// RMS position error of a 2 m/s figure eight, x = A sin(w t), y = A/2 sin(2 w t),
+/// sent as points every 20 ms (as test_levels.py sends it), flown from a hover.
+double figure_eight_rms(bool geometric, bool feed_forward) {
+  qs::ControllerParams gains = qs::load_controller_params(config_file());
+  gains.geometric_law = geometric;
+  Flight f;
+  f.manager.cascade().set_params(gains);
+  f.fly(6.0);
+  const double A = 2.0, w = 2.0 / (2.0 * std::sqrt(2.0)), z = f.vehicle.state().position.z();
+  const Vector3d start = f.vehicle.state().position;
+  const double t0 = f.world.time() + 0.5;
+  std::vector<qs::TrajectoryPoint> points;
+  for (int i = 0; i <= 1000; ++i) {
+    const double t = 0.02 * i;
+    qs::TrajectoryPoint p;
+    p.t = t0 + t;
+    p.position = start + Vector3d(A * std::sin(w * t), A / 2 * std::sin(2 * w * t), 0.0);
+    if (feed_forward) {
+      p.velocity = Vector3d(A * w * std::cos(w * t), A * w * std::cos(2 * w * t), 0.0);
+      p.acceleration = Vector3d(-A * w * w * std::sin(w * t), -2 * A * w * w * std::sin(2 * w * t), 0.0);
+    }
+    points.push_back(p);
+  }
+  EXPECT_TRUE(f.manager.trajectory(qs::TimedTrajectory(points)).ok);
+  double sum = 0.0;
+  int n = 0;
+  f.fly_until(t0 + 20.0, [&] {
+    const double t = f.world.time() - t0;
+    if (t < 2.0) return false;
+    const Vector3d want = start + Vector3d(A * std::sin(w * t), A / 2 * std::sin(2 * w * t), z - start.z());
+    sum += (f.vehicle.state().position - want).squaredNorm();
+    ++n;
+    return false;
+  });
+  EXPECT_GT(n, 1000);
+  return std::sqrt(sum / n);
+}
+
+}  // namespace
+
+// Issue: a figure eight at 2 m/s peak speed tracked within 5 cm RMS with
+// feed-forward, under either attitude law; without it for comparison.
+TEST(FlightManager, AFigureEightAtTwoMetresPerSecondIsTrackedWithinFiveCentimetres) {
+  for (const bool geometric : {false, true}) {
+    const double rms = figure_eight_rms(geometric, true);
+    const double bare = figure_eight_rms(geometric, false);
+    std::printf("figure eight at 2 m/s (%s law): RMS %.4f m with feed-forward, %.4f m without\n",
+                geometric ? "geometric" : "pid", rms, bare);
+    EXPECT_LT(rms, 0.05);
+    EXPECT_LT(rms, 0.1 * bare);
+  }
+}

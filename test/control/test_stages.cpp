@@ -362,3 +362,37 @@ TEST(Cascade, UnderTheGeometricLawAReferenceBelowVelocityFliesTheSharedStages) {
   EXPECT_GT(out.attitude_error.norm(), 0.1);
   EXPECT_NE(out.rotor_speeds, pid.update(m, r, 0.004).rotor_speeds);
 }
+
+// Mellinger and Kumar 2011: the desired attitude's body rates from the jerk
+// and the yaw rate, against the numerical derivative of R_d itself,
+// omega = vee(R_d^T dR_d/dt), along a thrust vector and heading that move.
+TEST(FlatBodyRates, AreTheRatesOfTheDesiredAttitudeAsTheThrustAndHeadingMove) {
+  const qs::AccelerationStage stage;
+  qs::AccelerationStage::Params P{0.716, 9.81, 80.0 * M_PI / 180.0, true};
+  const qs::Measurement level = qs::measure(0.0, qs::State{});
+  // a(t), psi(t) smooth; the stage builds R_d from a and psi.
+  auto a_of = [](double t) { return Vector3d(2.0 * std::sin(1.3 * t), -1.5 * std::cos(0.7 * t), 0.8 * std::sin(t)); };
+  auto j_of = [](double t) { return Vector3d(2.6 * std::cos(1.3 * t), 1.05 * std::sin(0.7 * t), 0.8 * std::cos(t)); };
+  auto psi_of = [](double t) { return 0.4 + 0.9 * std::sin(0.5 * t); };
+  auto psi_dot_of = [](double t) { return 0.45 * std::cos(0.5 * t); };
+  auto R_d_at = [&](double t) { return stage.update(P, level, a_of(t), psi_of(t)).attitude.toRotationMatrix(); };
+  for (const double t : {0.0, 0.7, 1.9, 3.1}) {
+    const double h = 1e-6;
+    const Eigen::Matrix3d R_d = R_d_at(t);
+    const Eigen::Matrix3d R_dot = (R_d_at(t + h) - R_d_at(t - h)) / (2.0 * h);
+    const Vector3d numeric = qs::vee(R_d.transpose() * R_dot);
+    const Vector3d flat = stage.update(P, level, a_of(t), psi_of(t), j_of(t), psi_dot_of(t)).body_rates;
+    EXPECT_LT((flat - numeric).norm(), 1e-6) << "t = " << t;
+    EXPECT_GT(flat.head<2>().norm(), 0.05);  // the test moves the thrust
+    EXPECT_GT(std::abs(flat.z()), 1e-3);      // and turns the heading
+  }
+  // The attitude stage adds the feed-forward, turned into the body frame:
+  // on the desired attitude exactly, the command is the feed-forward alone.
+  const qs::AttitudeStage attitude;
+  const qs::AttitudeStage::Params A{Vector3d(8, 8, 3), Vector3d::Constant(10.0)};
+  qs::State x;
+  x.attitude = Eigen::Quaterniond(R_d_at(0.7));
+  const Vector3d omega_d(0.3, -0.2, 0.1);
+  const Vector3d cmd = attitude.update(A, qs::measure(0.0, x), x.attitude, omega_d);
+  EXPECT_LT((cmd - omega_d).norm(), 1e-12);
+}

@@ -198,8 +198,8 @@ class Levels(unittest.TestCase):
         rms = self.figure_eight(True)
         bare = self.figure_eight(False)
         print("figure eight at 2 m/s (%s law): RMS %.4f m with feed-forward, %.4f m without" % (self.law, rms, bare))
-        # With the shipped gains: about 6 cm, against about 1 m without the feed-forward.
-        self.assertLess(rms, 0.08)
+        # With the shipped gains: about 3 cm, against about 1 m without the feed-forward.
+        self.assertLess(rms, 0.05)
         self.assertLess(rms, 0.1 * bare)
 
     def test_6_switching_levels_never_leaves_the_rotor_limits(self):

@@ -26,8 +26,9 @@ enum class Level { kPosition, kVelocity, kAcceleration, kAttitude, kRates, kWren
 const char* level_name(Level level);
 
 /// What the controller is asked for. Which fields count depends on the level:
-///   kPosition:     position, with velocity and acceleration as feed-forward, yaw
-///   kVelocity:     velocity, with acceleration as feed-forward, yaw
+///   kPosition:     position, with velocity, acceleration, jerk and yaw rate
+///                  as feed-forward, yaw
+///   kVelocity:     velocity, with acceleration, jerk and yaw rate as feed-forward, yaw
 ///   kAcceleration: acceleration (world, without g), yaw
 ///   kAttitude:     attitude and thrust
 ///   kRates:        body_rates and thrust
@@ -37,7 +38,9 @@ struct Reference {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();      ///< world, m
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();      ///< world, m/s
   Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();  ///< world, m/s^2
+  Eigen::Vector3d jerk = Eigen::Vector3d::Zero();          ///< world, m/s^3
   double yaw = 0.0;                                        ///< psi_d, rad
+  double yaw_rate = 0.0;                                   ///< psi_dot_d, rad/s (feed-forward only)
   Eigen::Quaterniond attitude = Eigen::Quaterniond::Identity();  ///< body -> world
   double thrust = 0.0;                                     ///< N along body z
   Eigen::Vector3d body_rates = Eigen::Vector3d::Zero();    ///< body, rad/s

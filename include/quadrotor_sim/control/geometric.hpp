@@ -39,17 +39,18 @@ class GeometricStage {
     bool gravity_feedforward = true;                     ///< the m g e_3 term of f
   };
 
-  /// The trajectory to track: x_d with x_dot_d and x_ddot_d (world), the
-  /// heading b_1d = (cos psi_d, sin psi_d, 0), Omega_d and Omega_dot_d (body
-  /// rates of R_d; zero unless known). track_position false: a velocity
-  /// reference, e_x = 0.
+  /// The trajectory to track: x_d with x_dot_d, x_ddot_d and x_dddot_d
+  /// (world), the heading b_1d = (cos psi_d, sin psi_d, 0) turning at
+  /// psi_dot_d. R_d's rates Omega_d follow from the jerk and the yaw rate
+  /// (flat_body_rates(), stages.hpp); Omega_dot_d, which would need the
+  /// snap, is taken as zero. track_position false: a velocity reference, e_x = 0.
   struct Desired {
     Eigen::Vector3d x_d = Eigen::Vector3d::Zero();
     Eigen::Vector3d x_dot_d = Eigen::Vector3d::Zero();
     Eigen::Vector3d x_ddot_d = Eigen::Vector3d::Zero();
+    Eigen::Vector3d x_dddot_d = Eigen::Vector3d::Zero();
     double psi_d = 0.0;
-    Eigen::Vector3d Omega_d = Eigen::Vector3d::Zero();
-    Eigen::Vector3d Omega_dot_d = Eigen::Vector3d::Zero();
+    double psi_dot_d = 0.0;
     bool track_position = true;
   };
 

@@ -74,7 +74,20 @@ class VelocityStage {
 struct AttitudeCommand {
   Eigen::Quaterniond attitude = Eigen::Quaterniond::Identity();  ///< desired body -> world
   double thrust = 0.0;                                           ///< N along body z
+  /// The desired attitude's own body rates (its frame, rad/s): the rates'
+  /// feed-forward from the jerk and the yaw rate (flat_body_rates()).
+  Eigen::Vector3d body_rates = Eigen::Vector3d::Zero();
 };
+
+/// The body rates (in the frame of R_d, rad/s) of the attitude R_d whose z
+/// axis follows the thrust vector F (world, N) and whose heading is psi,
+/// while F changes at F_dot (N/s: the mass times the jerk) and psi at
+/// psi_dot: the differential flatness of D. Mellinger and V. Kumar,
+/// "Minimum snap trajectory generation and control for quadrotors", ICRA
+/// 2011, Sec. III, for R_d = [x_B y_B z_B] as both attitude laws build it
+/// (z_B = F / |F|, y_B = z_B x x_C / |z_B x x_C|, x_C = (cos psi, sin psi, 0)).
+Eigen::Vector3d flat_body_rates(const Eigen::Matrix3d& R_d, const Eigen::Vector3d& F, const Eigen::Vector3d& F_dot,
+                                double psi, double psi_dot);
 
 /// Acceleration -> thrust vector F = m (a_cmd + g e_up) limited in tilt ->
 /// desired attitude (body z along F, heading psi_d) and collective thrust
@@ -89,17 +102,22 @@ class AccelerationStage {
   };
   /// The collective thrust floor, as a share of the weight.
   static constexpr double kMinThrustShare = 0.3;
-  AttitudeCommand update(const Params& P, const Measurement& m, const Eigen::Vector3d& a_cmd, double psi_d) const;
+  /// j_ff (world, m/s^3) and psi_dot (rad/s): the reference's jerk and yaw
+  /// rate, for the rates' feed-forward (none while the tilt is limited).
+  AttitudeCommand update(const Params& P, const Measurement& m, const Eigen::Vector3d& a_cmd, double psi_d,
+                         const Eigen::Vector3d& j_ff = Eigen::Vector3d::Zero(), double psi_dot = 0.0) const;
 };
 
-/// Tilt-first attitude P: omega_cmd = K 2 vec(q_e), limited per axis.
+/// Tilt-first attitude P: omega_cmd = K 2 vec(q_e) + R^T R_d omega_d, limited per axis.
 class AttitudeStage {
  public:
   struct Params {
     Eigen::Vector3d kp = Eigen::Vector3d::Zero();        ///< 1/s (roll, pitch, yaw)
     Eigen::Vector3d max_rate = Eigen::Vector3d::Zero();  ///< rad/s per body axis
   };
-  Eigen::Vector3d update(const Params& P, const Measurement& m, const Eigen::Quaterniond& q_d) const;
+  /// omega_d: q_d's own body rates (in its frame), the feed-forward.
+  Eigen::Vector3d update(const Params& P, const Measurement& m, const Eigen::Quaterniond& q_d,
+                         const Eigen::Vector3d& omega_d = Eigen::Vector3d::Zero()) const;
 };
 
 /// Body-rate PID -> angular acceleration -> torque tau = J alpha + omega x J omega.

@@ -2,6 +2,9 @@
 // trajectory_msgs/MultiDOFJointTrajectory carries. Sampled by linear
 // interpolation of position, velocity, acceleration and (the short way
 // round) yaw between neighbouring points; dense points give a smooth path.
+// A sample's jerk and yaw rate are the slopes of that interpolation (the
+// acceleration's and the yaw's change between the two points over their
+// time apart): the feed-forward of the body rates (stages.hpp).
 #pragma once
 
 #include <Eigen/Core>
@@ -15,6 +18,9 @@ struct TrajectoryPoint {
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();      ///< world, m/s
   Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();  ///< world, m/s^2
   double yaw = 0.0;                                        ///< rad
+  /// Set by TimedTrajectory::sample(), ignored in the points given.
+  Eigen::Vector3d jerk = Eigen::Vector3d::Zero();          ///< world, m/s^3
+  double yaw_rate = 0.0;                                   ///< rad/s
 };
 
 class TimedTrajectory {
