@@ -6,11 +6,15 @@ Missions (~mission):
   square  take off, a 2 m square at 1.5 m facing the way it flies (yaw
           0, 90, 180, -90 deg), back, land.
   step    take off, hold, a step to (2, 1, 3) with yaw 90 deg, hold, land.
+  path    take off, the square's corners as one path of waypoints
+          (command/waypoints): the controller plans a minimum-snap
+          trajectory through them and flies it (rviz shows the planned path
+          and the moving reference), land.
 
 It waits for each waypoint to be reached (5 cm, nearly still), so it works
 at any real-time factor. The summary: sim time from take-off to touch-down,
 and the largest tracking error, the distance of the drone from the straight
-leg it was flying. ~csv writes the flight (the offline runner's columns plus
+leg it was flying (path: from the reference moving along the planned path). ~csv writes the flight (the offline runner's columns plus
 x_ref, y_ref, z_ref, yaw_ref) for plot_flight.py.
 
 Started by roslaunch (demo.launch), it ends the launch when the mission is
@@ -28,7 +32,7 @@ import time
 
 import rospy
 from geometry_msgs.msg import PoseStamped
-from nav_msgs.msg import Odometry
+from nav_msgs.msg import Odometry, Path
 from std_srvs.srv import Trigger
 
 from quadrotor_sim import flight_log
@@ -39,7 +43,10 @@ MISSIONS = {
                (0.0, 2.0, 1.5, 180.0), (0.0, 0.0, 1.5, -90.0), (0.0, 0.0, 1.5, 0.0)],
     "step": [(0.0, 0.0, 1.0, 0.0), (2.0, 1.0, 3.0, 90.0)],
 }
-HOLD = {"square": 0.0, "step": 8.0}  # s of sim time at each waypoint
+# The square's corners; the yaw turns on the way (a path's waypoints may
+# not repeat a place, so the last yaw is the one it ends with).
+MISSIONS["path"] = MISSIONS["square"][1:5]
+HOLD = {"square": 0.0, "step": 8.0, "path": 0.0}  # s of sim time at each waypoint
 
 
 def as_pose(odom):
@@ -71,9 +78,12 @@ class Mission(object):
         self.pending_odom, self.pending_rotors = {}, {}
         self.last_pair = None
         self.leg = None
+        self.on_path = False  # the error is then the distance from the moving reference
+        self.path_refs, self.path_odom = {}, {}
         self.worst = 0.0
         self.csv_path = rospy.get_param("~csv", "")
         self.pose_pub = rospy.Publisher("command/pose", PoseStamped, queue_size=10, latch=True)
+        self.path_pub = rospy.Publisher("command/waypoints", Path, queue_size=10, latch=True)
         rospy.Subscriber("odom", Odometry, self.on_odom, queue_size=100)
         rospy.Subscriber("rotor_speeds", RotorSpeeds, self.on_rotors, queue_size=100)
         rospy.Subscriber("reference", PoseStamped, self.on_reference, queue_size=100)
@@ -99,7 +109,21 @@ class Mission(object):
                 del pending[min(pending)]
 
     def on_reference(self, msg):
-        self.reference = msg
+        with self.lock:
+            self.reference = msg
+            self.path_refs[msg.header.stamp] = msg.pose.position
+            self.path_error()
+
+    def path_error(self):
+        """On a path: the distance of the drone from the reference of the
+        same stamp (the two topics may arrive in either order)."""
+        for stamp in sorted(set(self.path_refs) & set(self.path_odom)):
+            r, p = self.path_refs.pop(stamp), self.path_odom.pop(stamp)
+            if self.on_path:
+                self.worst = max(self.worst, math.sqrt((p.x - r.x) ** 2 + (p.y - r.y) ** 2 + (p.z - r.z) ** 2))
+        for pending in (self.path_refs, self.path_odom):
+            while len(pending) > 200:
+                del pending[min(pending)]
 
     def on_odom(self, msg):
         with self.lock:
@@ -109,6 +133,8 @@ class Mission(object):
             p = msg.pose.pose.position
             if self.leg is not None:
                 self.worst = max(self.worst, segment_distance((p.x, p.y, p.z), *self.leg))
+            self.path_odom[msg.header.stamp] = p
+            self.path_error()
 
     def wait(self, predicate, what):
         while not predicate():
@@ -131,12 +157,31 @@ class Mission(object):
         d = math.sqrt((p.x - target[0]) ** 2 + (p.y - target[1]) ** 2 + (p.z - target[2]) ** 2)
         return d < tolerance and math.sqrt(v.x ** 2 + v.y ** 2 + v.z ** 2) < 0.1
 
-    def fly_to(self, x, y, z, yaw_deg):
+    @staticmethod
+    def pose(x, y, z, yaw_deg):
         msg = PoseStamped()
         msg.header.frame_id = "world"
         msg.pose.position.x, msg.pose.position.y, msg.pose.position.z = x, y, z
         yaw = math.radians(yaw_deg)
         msg.pose.orientation.z, msg.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
+        return msg
+
+    def fly_path(self, waypoints):
+        """All waypoints in one nav_msgs/Path; waits until the last is reached."""
+        msg = Path()
+        msg.header.frame_id = "world"
+        msg.poses = [self.pose(*wp) for wp in waypoints]
+        self.wait(lambda: self.path_pub.get_num_connections() > 0, "the controller's waypoints")
+        self.path_pub.publish(msg)
+        end = waypoints[-1][:3]
+        far = lambda: math.sqrt(sum((a - b) ** 2 for a, b in zip(self.position(), end))) > 0.5  # noqa: E731
+        self.wait(far, "the path to begin")
+        self.on_path = True
+        self.wait(lambda: self.settled_at(end), "the end of the path")
+        self.on_path = False
+
+    def fly_to(self, x, y, z, yaw_deg):
+        msg = self.pose(x, y, z, yaw_deg)
         with self.lock:
             self.leg = (self.position(), (x, y, z))
         self.pose_pub.publish(msg)
@@ -153,9 +198,12 @@ class Mission(object):
         rospy.loginfo("demo_mission: %s: waiting for the take-off", self.mission)
         self.wait(lambda: self.now() > t_start + 0.5 and self.settled_at((self.position()[0], self.position()[1], 1.0), 0.05),
                   "the take-off")
-        for wp in MISSIONS[self.mission]:
-            self.fly_to(*wp)
-            self.hold(HOLD[self.mission])
+        if self.mission == "path":
+            self.fly_path(MISSIONS["path"])
+        else:
+            for wp in MISSIONS[self.mission]:
+                self.fly_to(*wp)
+                self.hold(HOLD[self.mission])
         with self.lock:
             self.leg = None
         rospy.wait_for_service("land", 30.0)

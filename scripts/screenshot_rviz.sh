@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # Starts the demo under a virtual X display (Xvfb, software OpenGL), takes a
 # screenshot of rviz mid-flight and writes it to docs/ (or the first
-# argument). Needs the workspace built (scripts/build.sh).
-#   scripts/screenshot_rviz.sh [OUT.png] [SECONDS_INTO_THE_FLIGHT]
+# argument). Needs the workspace built (scripts/build.sh). The default
+# mission, path, shows the planned path and the reference moving along it.
+#   scripts/screenshot_rviz.sh [OUT.png] [SECONDS_INTO_THE_FLIGHT] [MISSION]
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
 qs_env
 
 out="${1:-${QS_REPO}/docs/rviz_demo.png}"
 wait_s="${2:-12}"
+mission="${3:-path}"
 display=":$(( (RANDOM % 400) + 100 ))"
 port=$(( (RANDOM % 20000) + 20000 ))
 log_dir="$(mktemp -d)"
@@ -17,7 +19,7 @@ Xvfb "${display}" -screen 0 1200x800x24 -nolisten tcp >"${log_dir}/xvfb.log" 2>&
 xvfb_pid=$!
 export DISPLAY="${display}" LIBGL_ALWAYS_SOFTWARE=1
 export ROS_MASTER_URI="http://localhost:${port}"
-roslaunch -p "${port}" quadrotor_sim demo.launch rviz:=true >"${log_dir}/demo.log" 2>&1 &
+roslaunch -p "${port}" quadrotor_sim demo.launch rviz:=true mission:="${mission}" >"${log_dir}/demo.log" 2>&1 &
 launch_pid=$!
 cleanup() {
   kill -INT "${launch_pid}" 2>/dev/null || true

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""launch/demo.launch headless and unpaced: it flies its square, lands,
-exits by itself with code 0 and one summary line, in seconds of wall time,
-without a node reported dead."""
+"""launch/demo.launch headless and unpaced: it flies its square (and, as
+the path mission, a minimum-snap path through the square's corners),
+lands, exits by itself with code 0 and one summary line, in seconds of wall
+time, without a node reported dead."""
 import math
 import os
 import re
@@ -17,11 +18,13 @@ from quadrotor_sim import flight_log
 
 
 class Demo(unittest.TestCase):
-    def test_demo_flies_lands_and_exits_with_a_summary(self):
+    def run_demo(self, mission):
+        """demo.launch with `mission`, headless and unpaced: its summary's
+        flight time and error, what it said, and the recorded flight."""
         csv = os.path.join(tempfile.mkdtemp(), "demo.csv")
         start = time.monotonic()
         run = subprocess.run(["roslaunch", "quadrotor_sim", "demo.launch", "rviz:=false",
-                              "real_time_factor:=0", "csv:=" + csv],
+                              "real_time_factor:=0", "mission:=" + mission, "csv:=" + csv],
                              capture_output=True, text=True, timeout=120)
         wall = time.monotonic() - start
         self.assertEqual(run.returncode, 0, run.stdout[-3000:] + run.stderr[-3000:])
@@ -33,9 +36,20 @@ class Demo(unittest.TestCase):
                          "stdout:\n" + run.stdout[-1500:] + "\nstderr:\n" + run.stderr[-3000:])
         m = re.search(r"flight time ([0-9.]+) s \(sim\), largest tracking error ([0-9.]+) m", lines[0])
         self.assertIsNotNone(m, lines[0])
-        flight_time, error = float(m.group(1)), float(m.group(2))
         said = "%s (roslaunch: %.1f s wall)" % (lines[0], wall)
         print(said)
+        self.assertLess(wall, 60.0, said)
+        _, c = flight_log.read_csv(csv)
+        # It ended on the ground with the rotors stopped.
+        self.assertEqual(c["z"][-1], 0.0, "%d rows; last z %g" % (len(c["x"]), c["z"][-1]))
+        self.assertLess(c["rotor1"][-1], 1.0, "%d rows" % len(c["x"]))
+        return float(m.group(1)), float(m.group(2)), said, c
+
+    def closest_to(self, c, x0, y0):
+        return min(math.hypot(x - x0, y - y0) for x, y in zip(c["x"], c["y"]))
+
+    def test_demo_flies_lands_and_exits_with_a_summary(self):
+        flight_time, error, said, c = self.run_demo("square")
         # Unpaced, the sim time the mission node takes to notice that a
         # waypoint is reached depends on how busy the machine is: the flight
         # time is at least the 20 s the legs take, and bounded loosely.
@@ -43,13 +57,23 @@ class Demo(unittest.TestCase):
         self.assertLess(flight_time, 600.0, said)
         self.assertGreater(error, 0.0, said)
         self.assertLess(error, 0.3, said)
-        self.assertLess(wall, 60.0, said)
-        # The recorded flight: it visited the square's far corner and ended on the ground.
-        _, c = flight_log.read_csv(csv)
-        far = min(math.hypot(x - 2, y - 2) for x, y in zip(c["x"], c["y"]))
+        # The recorded flight: it visited the square's far corner.
+        far = self.closest_to(c, 2, 2)
         self.assertLess(far, 0.05, "%d rows; closest to (2, 2): %.3f m" % (len(c["x"]), far))
-        self.assertEqual(c["z"][-1], 0.0, "%d rows; last z %g" % (len(c["x"]), c["z"][-1]))
-        self.assertLess(c["rotor1"][-1], 1.0, "%d rows" % len(c["x"]))
+
+    def test_the_path_mission_flies_a_planned_path_through_the_corners(self):
+        flight_time, error, said, c = self.run_demo("path")
+        # One minimum-snap path through the corners at the waypoint limits
+        # (1 m/s, 1 m/s^2): longer than the 8 m at full speed, and the
+        # drone keeps within 5 cm of the moving reference (it measures about
+        # 5 mm, each odometry paired with the reference of its stamp).
+        self.assertGreater(flight_time, 8.0, said)
+        self.assertLess(flight_time, 600.0, said)
+        self.assertGreater(error, 0.0, said)
+        self.assertLess(error, 0.05, said)
+        for corner in ((2, 0), (2, 2), (0, 2)):
+            d = self.closest_to(c, *corner)
+            self.assertLess(d, 0.1, "%d rows; closest to %s: %.3f m" % (len(c["x"]), corner, d))
 
 
 if __name__ == "__main__":
