@@ -323,6 +323,14 @@ TEST(FlightManager, ATrajectoryIsFlownWithFeedForwardAndHeldAfterItsEnd) {
   ASSERT_TRUE(g.manager.trajectory(qs::TimedTrajectory(bare)).ok);
   double worst = 0.0, worst_bare = 0.0;
   const qs::TimedTrajectory reference(points);
+  // A sample's jerk is the slope of the acceleration between its points:
+  // midway between two, the quintic's jerk (60 - 360 u + 360 u^2) / 9 to O(h^2).
+  for (const double s : {0.505, 1.505, 2.205}) {
+    const double u = s / 3.0;
+    EXPECT_NEAR(reference.sample(t0 + s).jerk.x(), (60 - 360 * u + 360 * u * u) / 9.0, 1e-4) << s;
+    EXPECT_EQ(reference.sample(t0 + s).jerk.y(), 0.0);
+  }
+  EXPECT_EQ(reference.sample(t0 + 3.5).jerk.norm(), 0.0);  // after the end: at rest
   f.fly_until(t0 + 3.0, [&] {
     g.fly(0.01);
     const Vector3d want = reference.sample(f.world.time()).position;
