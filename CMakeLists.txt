@@ -156,7 +156,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   # The set-up scripts' package list brings every module and program used.
   add_rostest(test/packaging/dependencies.test)
-  foreach(t basics lockstep timeout processes swarm rotors)
+  foreach(t basics lockstep timeout processes swarm rotors wind)
     add_rostest(test/simulator/sim_${t}.test DEPENDENCIES simulator_node)
   endforeach()
   foreach(t flight takeoff_airframes demo gains levels levels_geometric)

@@ -46,6 +46,7 @@ set(QS_CORE_SOURCES
   src/core/vehicle.cpp
   src/core/vehicle_list.cpp
   src/core/world.cpp
+  src/core/wind.cpp
 )
 
 # Control law, beside the core and as free of ROS.
@@ -75,6 +76,7 @@ set(QS_LIBRARY_TESTS
   test/core/test_config_walk.cpp
   test/core/test_offline_runner.cpp
   test/core/test_world.cpp
+  test/core/test_wind.cpp
   test/control/test_controller.cpp
   test/control/test_stages.cpp
   test/control/test_flight_manager.cpp

@@ -15,7 +15,10 @@ std::string number(double x) {
 }  // namespace
 
 Vehicle::Vehicle(const Airframe& airframe, VehicleOptions options)
-    : options_(std::move(options)), sim_(airframe, options_.simulator), imu_(options_.imu_noise) {
+    : options_(std::move(options)),
+      sim_(airframe, options_.simulator),
+      imu_(options_.imu_noise),
+      wind_(options_.wind, options_.wind_stream) {
   reset();
 }
 
@@ -30,6 +33,8 @@ void Vehicle::reset() {
   for (int i = 0; i < airframe().rotor_count(); ++i) sim_.set_rotor_efficiency(i, 1.0);
   sim_.reset(x, t_);
   input_ = Input();
+  wind_.set_mean(options_.wind.mean);
+  input_.wind = wind_.mean();
   last_command_ = options_.start_at_hover ? x.rotor_speeds : RotorVector::Zero(x.rotor_speeds.size());
   input_.rotor_speed_commands = last_command_;
   // A hover start counts as commanded now, so the timeout runs from here.
@@ -94,6 +99,7 @@ Verdict Vehicle::command(const RotorVector& speeds) {
 
 Verdict Vehicle::set_wind(const Eigen::Vector3d& wind) {
   if (!wind.allFinite()) return refuse_input("rejected a non-finite wind; the last good wind stays");
+  wind_.set_mean(wind);
   input_.wind = wind;
   return {};
 }
@@ -161,6 +167,11 @@ void Vehicle::step(long k, double dt) {
   const bool wrench_on = t < wrench_end_t_;
   input_.external_force = wrench_on ? wrench_force_ : Eigen::Vector3d::Zero();
   input_.external_torque = wrench_on ? wrench_torque_ : Eigen::Vector3d::Zero();
+
+  // The wind over this step: the mean alone, or with turbulence and gusts.
+  input_.wind = wind_.config().steady()
+                    ? wind_.mean()
+                    : wind_.step(t, dt, sim_.state().position, sim_.state().world_velocity(), airframe().ground_height);
 
   const StepStatus result = sim_.step(input_, dt);
   ++counters_.steps;

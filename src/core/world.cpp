@@ -37,6 +37,7 @@ World::World(WorldOptions options) : options_(options) {
 }
 
 Vehicle& World::add_vehicle(const Airframe& airframe, VehicleOptions options) {
+  options.wind_stream = static_cast<std::uint32_t>(vehicles_.size());
   vehicles_.emplace_back(airframe, std::move(options));
   simulators_.push_back(&vehicles_.back().simulator());
   return vehicles_.back();

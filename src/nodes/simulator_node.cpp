@@ -9,6 +9,7 @@
 #include <string>
 
 #include "quadrotor_sim/core/vehicle_list.hpp"
+#include "quadrotor_sim/core/wind.hpp"
 #include "quadrotor_sim/nodes/param_reader.hpp"
 
 namespace quadrotor_sim {
@@ -92,6 +93,7 @@ void SimulatorNode::build_vehicles(ros::NodeHandle& nh, ParamReader& params) {
   common.imu_noise.accel_bias = params.vector3("imu/accel_bias", Eigen::Vector3d::Zero());
   common.imu_noise.gyro_bias = params.vector3("imu/gyro_bias", Eigen::Vector3d::Zero());
   common.imu_noise.seed = static_cast<std::uint32_t>(params.integer("imu/seed", 0, 0));
+  if (const auto wind = params.yaml("wind")) common.wind = parse_wind(YAML::Dump(*wind), "parameter ~wind");
 
   const std::string ns = relative_namespace(nh);
   const int swarm_count = params.integer("swarm_count", 0, 0);

@@ -17,6 +17,7 @@ VehicleInterface::VehicleInterface(ros::NodeHandle nh, Vehicle& vehicle, int ind
   // Relative names: a namespace gives a second vehicle.
   odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 10);
   if (options.rotors_topics) rotors_odom_pub_ = nh.advertise<nav_msgs::Odometry>("odometry", 10);
+  wind_actual_pub_ = nh.advertise<geometry_msgs::Vector3Stamped>("wind/actual", 10);
   imu_pub_ = nh.advertise<sensor_msgs::Imu>("imu", 10);
   rotor_pub_ = nh.advertise<RotorSpeeds>("rotor_speeds", 10);
   status_pub_ = nh.advertise<SimulatorStatus>("status", 10);
@@ -153,6 +154,15 @@ geometry_msgs::TransformStamped VehicleInterface::publish_odometry(const ros::Ti
   speeds->header.frame_id = frames_.body;
   speeds->angular_velocities = to_std_vector(x.rotor_speeds);
   rotor_pub_.publish(speeds);
+
+  // The wind that acted (mean, turbulence, gusts), with the odometry; built
+  // only when someone listens (swarms).
+  if (wind_actual_pub_.getNumSubscribers() > 0) {
+    const geometry_msgs::Vector3Stamped::Ptr wind = boost::make_shared<geometry_msgs::Vector3Stamped>();
+    wind->header = odom->header;
+    wind->vector = to_vector3_msg(vehicle_.wind());
+    wind_actual_pub_.publish(wind);
+  }
 
   geometry_msgs::TransformStamped tf;
   tf.header = odom->header;

@@ -34,13 +34,16 @@ const char* const kUsage =
     "          | --controller FILE.yaml --setpoints FILE.csv [--odom-rate HZ])\n"
     "         [--initial-position x,y,z] [--initial-rpy r,p,y] [--initial-velocity u,v,w]\n"
     "         [--initial-rates p,q,r] [--initial-rotor-speeds W1,...] [--attitude-only]\n"
-    "         [--attitude-model quaternion|euler] [--no-ground] [--every N] [--output FILE]\n"
+    "         [--attitude-model quaternion|euler] [--no-ground] [--wind FILE.yaml] [--every N]\n"
+    "         [--output FILE]\n"
     "Writes CSV: t,x,y,z,qw,qx,qy,qz,roll,pitch,yaw,u,v,w,p,q,r,rotor1,...,rotorN\n"
     "(world ENU, body FLU, SI units, rotor speeds in rad/s, dt default 0.001 s).\n"
     "--rotor-speeds-schedule: CSV t,rotor1,...,rotorN (rad/s); each row holds until the next.\n"
     "--controller with --setpoints: the flight controller (gains and flight section of the\n"
     "  file) flies the setpoints (CSV t,x,y,z,yaw; each row holds until the next), answering\n"
-    "  every odometry (--odom-rate, default 100 Hz) as controller_node does in lockstep.\n";
+    "  every odometry (--odom-rate, default 100 Hz) as controller_node does in lockstep.\n"
+    "--wind: {mean: [x, y, z], turbulence: {intensity, scale_length, seed}, gusts: [...]},\n"
+    "  the form of the simulator's ~wind parameter (m/s, m, s).\n";
 
 struct UsageError {
   std::string message;
@@ -94,6 +97,7 @@ struct Options {
   std::optional<std::vector<double>> rotor_speeds_squared;
   std::string rotor_speeds_schedule;
   std::string controller;
+  std::string wind;
   std::string setpoints;
   double odom_rate = 100.0;
   Eigen::Vector3d initial_position = Eigen::Vector3d::Zero();
@@ -144,6 +148,8 @@ Options parse_args(int argc, char** argv) {
       o.controller = val;
     } else if (opt == "--setpoints") {
       o.setpoints = val;
+    } else if (opt == "--wind") {
+      o.wind = val;
     } else if (opt == "--odom-rate") {
       o.odom_rate = parse_number(val, opt);
     } else if (opt == "--initial-position") {
@@ -287,6 +293,7 @@ int run(const Options& o) {
   vehicle_options.simulator.model.attitude_only = o.attitude_only;
   vehicle_options.simulator.ground = o.ground;
   vehicle_options.restart_on_failure = false;  // a failed step ends the run (exit 1)
+  if (!o.wind.empty()) vehicle_options.wind = qs::load_wind(o.wind);  // throws ConfigError
   vehicle_options.initial_position =
       o.has_initial_position ? o.initial_position : Eigen::Vector3d(0.0, 0.0, airframe.ground_height);
   vehicle_options.initial_yaw = o.initial_rpy.z();

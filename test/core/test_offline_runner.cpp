@@ -179,6 +179,39 @@ TEST(OfflineRunner, AMisspeltOrRepeatedKeyOrAnOddRateIsRefusedNamingIt) {
   expect_refused(cases);
 }
 
+// --wind: a mean wind of W along x on a hovering body with linear drag d
+// (level, so the drag makes no torque): m v_dot = -d (v - W), so
+// v = W (1 - e^(-d t / m)) and x = W (t - (m / d) (1 - e^(-d t / m))).
+TEST(OfflineRunner, AWindFileBlowsTheBodyAlongAsTheClosedForm) {
+  std::ifstream shipped(airframe("hummingbird_x"));
+  std::stringstream text;
+  text << shipped.rdbuf();
+  const double m = 0.716, d = 0.3, W = 2.0, k_f = 8.54858e-6;
+  const std::string dragged = write_file("dragged.yaml", text.str() + "drag: {linear: [0.3, 0.3, 0.3]}\n");
+  const std::string wind = write_file("wind.yaml", "mean: [2.0, 0.0, 0.0]\n");
+  const double Omega = std::sqrt(m * 9.81 / (4.0 * k_f));
+  const std::string w = std::to_string(Omega);
+  const std::string speeds = w + "," + w + "," + w + "," + w;
+  const Result r = run("--airframe " + dragged + " --duration 2 --every 1000 --rotor-speeds " + speeds +
+                       " --initial-rotor-speeds " + speeds + " --initial-position 0,0,5 --wind " + wind);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = csv(r.out);
+  ASSERT_EQ(rows.size(), 4u);
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const double t = std::stod(rows[i][0]);
+    const double e = std::exp(-d * t / m);
+    EXPECT_NEAR(std::stod(rows[i][11]), W * (1.0 - e), 1e-6) << t;                 // u
+    EXPECT_NEAR(std::stod(rows[i][1]), W * (t - (m / d) * (1.0 - e)), 1e-6) << t;  // x
+    EXPECT_NEAR(std::stod(rows[i][3]), 5.0, 1e-6) << t;                            // hovering
+  }
+  EXPECT_GT(std::stod(rows[3][1]), 1.0);
+  const std::string bad_wind = write_file("bad_wind.yaml", "turbulence: {intensity: [1, 1, 1], scale_lenght: [1, 1, 1]}\n");
+  expect_refused({{"--airframe " + dragged + " --duration 1 --rotor-speeds " + speeds + " --wind " + bad_wind,
+                   "key 'turbulence.scale_lenght': unknown key; did you mean 'scale_length'?"},
+                  {"--airframe " + dragged + " --duration 1 --rotor-speeds " + speeds + " --wind /nonexistent.yaml",
+                   "cannot open the wind file"}});
+}
+
 TEST(OfflineRunner, ARotorSpeedScheduleChangesTheCommandsAtItsTimes) {
   // Hover speeds, then all rotors at 0 from t = 0.5 s: free fall from there.
   const std::string schedule =

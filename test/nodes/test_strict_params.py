@@ -70,6 +70,8 @@ class StrictParams(unittest.TestCase):
 
     def test_unknown_parameters(self):
         self.refused("simulator_node", [("odom_rat", "50")], "unknown parameter: ~odom_rat (did you mean ~odom_rate?)")
+        self.refused("simulator_node", [("wind", "{turbulence: {intensity: [1, 1, 1], sed: 3}}")],
+                     "parameter ~wind: key 'turbulence.sed': unknown key; did you mean 'seed'?")
         self.refused("controller_node", [("takeof_height", "2.0")],
                      "unknown parameter: ~takeof_height (did you mean ~takeoff_height?)")
 

@@ -14,6 +14,7 @@
 #include "quadrotor_sim/core/airframe.hpp"
 #include "quadrotor_sim/core/imu.hpp"
 #include "quadrotor_sim/core/model.hpp"
+#include "quadrotor_sim/core/wind.hpp"
 
 namespace quadrotor_sim {
 
@@ -30,6 +31,11 @@ struct VehicleOptions {
   bool restart_on_failure = true;
   ImuNoise imu_noise;
   SimulatorOptions simulator;
+  /// The wind: its mean (which set_wind replaces), turbulence and gusts.
+  WindConfig wind;
+  /// Which of the turbulence seed's streams this vehicle draws from (the
+  /// World sets it to the vehicle's index).
+  std::uint32_t wind_stream = 0;
 };
 
 /// What a vehicle counted since it was built.
@@ -69,7 +75,8 @@ class Vehicle {
   /// rotors' range and held until the next one or the command timeout.
   Verdict command(const std::vector<double>& speeds);
   Verdict command(const RotorVector& speeds);
-  /// Wind in the world frame, m/s, held until the next one.
+  /// The mean wind in the world frame, m/s, held until the next one; the
+  /// turbulence and gusts of options().wind add to it.
   Verdict set_wind(const Eigen::Vector3d& wind);
   /// A force (world, N) and torque (world, N m) for `duration` s from now.
   Verdict apply_wrench(const Eigen::Vector3d& force, const Eigen::Vector3d& torque, double duration);
@@ -97,6 +104,8 @@ class Vehicle {
   bool rotors_timed_out() const { return timed_out_; }
   /// The command acting now (after the timeout), rad/s.
   const RotorVector& rotor_commands() const { return input_.rotor_speed_commands; }
+  /// The wind that acted over the last step (mean, turbulence and gusts), world, m/s.
+  const Eigen::Vector3d& wind() const { return input_.wind; }
   const VehicleCounters& counters() const { return counters_; }
   const StepReport& last_step() const { return report_; }
   const VehicleOptions& options() const { return options_; }
@@ -114,6 +123,7 @@ class Vehicle {
   VehicleOptions options_;
   Simulator sim_;
   ImuModel imu_;
+  WindField wind_;
   Input input_;                     ///< what acts now (commands after timeout handling)
   RotorVector last_command_;        ///< last accepted command, clamped
   double t_ = 0.0;                  ///< sim time now (the end of the last step), s

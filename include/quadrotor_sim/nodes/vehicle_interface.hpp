@@ -86,7 +86,7 @@ class VehicleInterface {
   CommandSources sources_;
   WallThrottle reject_log_, clamp_log_, input_log_, sources_log_;
   ros::Subscriber command_sub_, motor_speed_sub_, wind_sub_;
-  ros::Publisher odom_pub_, rotors_odom_pub_, imu_pub_, rotor_pub_, status_pub_, reset_pub_;
+  ros::Publisher odom_pub_, rotors_odom_pub_, imu_pub_, rotor_pub_, status_pub_, reset_pub_, wind_actual_pub_;
   ros::ServiceServer reset_srv_, set_pose_srv_, wrench_srv_, efficiency_srv_;
 };
 
