@@ -47,6 +47,7 @@ set(QS_CORE_SOURCES
   src/core/vehicle_list.cpp
   src/core/world.cpp
   src/core/wind.cpp
+  src/core/worker_pool.cpp
 )
 
 # Control law, beside the core and as free of ROS.
@@ -77,6 +78,7 @@ set(QS_LIBRARY_TESTS
   test/core/test_offline_runner.cpp
   test/core/test_world.cpp
   test/core/test_wind.cpp
+  test/core/test_worker_pool.cpp
   test/control/test_controller.cpp
   test/control/test_stages.cpp
   test/control/test_flight_manager.cpp
@@ -95,7 +97,9 @@ macro(qs_add_library_targets)
     $<BUILD_INTERFACE:${QS_ROOT}/include>
     $<INSTALL_INTERFACE:include>
   )
-  target_link_libraries(quadrotor_sim_core PUBLIC Eigen3::Eigen yaml-cpp)
+  # The World's worker pool (core/worker_pool.hpp) runs on std::thread.
+  find_package(Threads REQUIRED)
+  target_link_libraries(quadrotor_sim_core PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads)
 
   add_library(quadrotor_sim_control ${QS_CONTROL_SOURCES})
   target_link_libraries(quadrotor_sim_control PUBLIC quadrotor_sim_core)
