@@ -38,6 +38,7 @@ find_package(yaml-cpp REQUIRED)
 set(QS_CORE_SOURCES
   src/core/attitude.cpp
   src/core/frames.cpp
+  src/core/battery.cpp
   src/core/airframe.cpp
   src/core/allocation.cpp
   src/core/model.cpp
@@ -75,6 +76,7 @@ set(QS_LIBRARY_TESTS
   test/core/test_config_walk.cpp
   test/core/test_offline_runner.cpp
   test/core/test_world.cpp
+  test/core/test_battery.cpp
   test/control/test_controller.cpp
   test/control/test_stages.cpp
   test/control/test_flight_manager.cpp

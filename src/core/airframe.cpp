@@ -14,7 +14,7 @@ namespace quadrotor_sim {
 Airframe parse_airframe(const std::string& yaml_text, const std::string& source) {
   const YamlReader<AirframeError> in(source);
   const YAML::Node root = load_yaml_mapping<AirframeError>(yaml_text, source, "airframe keys");
-  in.check_keys(root, "", {"mass", "inertia", "gravity", "drag", "ground", "rotors"});
+  in.check_keys(root, "", {"mass", "inertia", "gravity", "drag", "ground", "rotors", "battery"});
 
   Airframe a;
   a.source = source;
@@ -77,6 +77,7 @@ Airframe parse_airframe(const std::string& yaml_text, const std::string& source)
     }
     a.rotors.push_back(g);
   }
+  if (const YAML::Node battery = in.child(root, "battery", "battery", false)) a.battery = parse_battery(battery, source);
 
   validate_airframe(a);
   return a;
@@ -104,6 +105,7 @@ void validate_airframe(const Airframe& a) {
     in.fail("rotors.max_speed", "must be greater than rotors.min_speed (" + format_number(a.min_speed) + ")");
   }
   in.non_negative(a.rotor_inertia, "rotors.inertia");
+  validate_battery(a.battery, a.source);
   const int n = a.rotor_count();
   if (n == 0) in.fail("rotors.layout", "is empty");
   if (n > kMaxRotors) {

@@ -40,6 +40,12 @@ Wrench Model::rotor_wrench(const RotorVector& Omega) const {
   return allocation_.wrench(Omega.array().square().cwiseProduct(efficiency_.array()).matrix());
 }
 
+double Model::rotor_power(const RotorVector& Omega) const {
+  // P_mech = sum_i eta_i k_m Omega_i^2 |Omega_i|: torque times speed.
+  return airframe_.torque_coefficient *
+         efficiency_.dot(Omega.array().square().cwiseProduct(Omega.array().abs()).matrix());
+}
+
 void Model::set_rotor_efficiency(int rotor, double efficiency) {
   assert(rotor >= 0 && rotor < airframe_.rotor_count() && "rotor index");
   assert(efficiency >= 0.0 && efficiency <= 1.0 && "efficiency in [0, 1]");

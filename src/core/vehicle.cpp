@@ -16,6 +16,7 @@ std::string number(double x) {
 
 Vehicle::Vehicle(const Airframe& airframe, VehicleOptions options)
     : options_(std::move(options)), sim_(airframe, options_.simulator), imu_(options_.imu_noise) {
+  if (airframe.battery.enabled) battery_.emplace(airframe.battery);
   reset();
 }
 
@@ -36,6 +37,11 @@ void Vehicle::reset() {
   last_command_t_ = options_.start_at_hover ? t_ : -1e300;
   wrench_end_t_ = -1.0;
   timed_out_ = false;
+  if (battery_) {
+    // A fresh pack, under the load of the initial rotor speeds.
+    battery_->reset();
+    battery_->load(model().rotor_power(state().rotor_speeds));
+  }
 }
 
 void Vehicle::place(const State& x) {
@@ -141,6 +147,7 @@ Verdict Vehicle::set_pose(const Eigen::Vector3d& position, const Eigen::Quaterni
 
 void Vehicle::step(long k, double dt) {
   report_.timed_out = false;
+  report_.battery_cut_off = false;
   if (report_.failed) {
     report_.failed = false;
     report_.error.clear();
@@ -158,6 +165,7 @@ void Vehicle::step(long k, double dt) {
   } else {
     input_.rotor_speed_commands = last_command_;
   }
+  if (battery_) draw_battery(dt);
   const bool wrench_on = t < wrench_end_t_;
   input_.external_force = wrench_on ? wrench_force_ : Eigen::Vector3d::Zero();
   input_.external_torque = wrench_on ? wrench_torque_ : Eigen::Vector3d::Zero();
@@ -173,6 +181,26 @@ void Vehicle::step(long k, double dt) {
       ++counters_.non_finite_resets;
       reset();
     }
+  }
+}
+
+void Vehicle::draw_battery(double dt) {
+  // The pack feeds the rotors' shaft power at the state this step starts
+  // from, held over the step as the inputs are; its voltage under that load
+  // limits this step's commands (the speed an ESC reaches scales with its
+  // supply). Below the cut-off the ESCs stop the motors until a reset.
+  const bool was_cut_off = battery_->reading().cut_off;
+  battery_->draw(model().rotor_power(state().rotor_speeds), dt);
+  const BatteryReading& b = battery_->reading();
+  if (b.overloaded) ++counters_.battery_overloads;
+  if (b.cut_off && !was_cut_off) {
+    ++counters_.battery_cutoffs;
+    report_.battery_cut_off = true;
+  }
+  const double limit = battery_->speed_limit(airframe().max_speed);
+  if (input_.rotor_speed_commands.maxCoeff() > limit) {
+    ++counters_.battery_limited;
+    input_.rotor_speed_commands = input_.rotor_speed_commands.cwiseMin(limit);
   }
 }
 

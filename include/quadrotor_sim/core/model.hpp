@@ -58,6 +58,11 @@ class Model {
   /// Thrust and body torques of the rotors at speeds Omega (A Omega^2).
   Wrench rotor_wrench(const RotorVector& Omega) const;
 
+  /// Shaft power of the rotors at speeds Omega, W: P_mech = sum_i tau_i Omega_i
+  /// with the drag torque tau_i = eta_i k_m Omega_i^2 (the torque the yaw
+  /// moment of rotor_wrench sums).
+  double rotor_power(const RotorVector& Omega) const;
+
   /// Specific force in the body frame, what an ideal accelerometer reads in
   /// free flight: the non-gravitational force over the mass,
   /// f = (F_thrust + F_drag + R^T F_ext) / m = v_dot + omega x v - R^T g.

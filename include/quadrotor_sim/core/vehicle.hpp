@@ -1,17 +1,19 @@
 // One simulated vehicle: the physics (Simulator) with everything that acts
 // on it from outside and is not ROS: the rotor command it holds, the command
 // timeout that spins the rotors down, the timed external wrench, wind, rotor
-// efficiency, reset and the restart after a refused step. The World steps it
+// efficiency, the flight battery, reset and the restart after a refused step. The World steps it
 // on its clock; a front end (ROS node, offline runner, test, benchmark) only
 // hands it inputs and reads its state.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "quadrotor_sim/core/airframe.hpp"
+#include "quadrotor_sim/core/battery.hpp"
 #include "quadrotor_sim/core/imu.hpp"
 #include "quadrotor_sim/core/model.hpp"
 
@@ -42,6 +44,9 @@ struct VehicleCounters {
   unsigned long non_finite_resets = 0;
   unsigned long collisions = 0;
   unsigned long inputs_rejected = 0;  ///< wind, pose, wrench and efficiency requests refused
+  unsigned long battery_limited = 0;    ///< steps whose command the pack's voltage lowered
+  unsigned long battery_overloads = 0;  ///< steps asking more power than the pack can give
+  unsigned long battery_cutoffs = 0;    ///< times the pack fell below its cut-off (rotors stopped)
 };
 
 /// The answer to an input: accepted, or why not (a sentence for a log line).
@@ -57,6 +62,7 @@ struct Verdict {
 struct StepReport {
   bool timed_out = false;  ///< the command timeout began in this step: rotors spinning down
   bool failed = false;     ///< the step was refused (see error)
+  bool battery_cut_off = false;  ///< the pack fell below its cut-off in this step: rotors stopped
   std::string error;       ///< why, with the last good state
 };
 
@@ -103,6 +109,9 @@ class Vehicle {
   const Model& model() const { return sim_.model(); }
   const Airframe& airframe() const { return sim_.model().airframe(); }
   const ImuNoise& imu_noise() const { return imu_.noise(); }
+  /// The flight battery, or nullptr when the airframe has none enabled
+  /// (then nothing limits the rotors but their own range).
+  const Battery* battery() const { return battery_ ? &*battery_ : nullptr; }
 
   /// For what acts between vehicles (the World's collisions).
   Simulator& simulator() { return sim_; }
@@ -110,10 +119,13 @@ class Vehicle {
 
  private:
   State initial_state() const;
+  /// Drains the battery over the step and limits the commands to its voltage.
+  void draw_battery(double dt);
 
   VehicleOptions options_;
   Simulator sim_;
   ImuModel imu_;
+  std::optional<Battery> battery_;
   Input input_;                     ///< what acts now (commands after timeout handling)
   RotorVector last_command_;        ///< last accepted command, clamped
   double t_ = 0.0;                  ///< sim time now (the end of the last step), s
