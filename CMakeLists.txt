@@ -72,6 +72,7 @@ target_link_libraries(quadrotor_sim_params quadrotor_sim_core ${catkin_LIBRARIES
 
 add_library(quadrotor_sim_nodes
   src/nodes/vehicle_interface.cpp
+  src/nodes/battery_publisher.cpp
   src/nodes/simulator_node.cpp
 )
 target_include_directories(quadrotor_sim_nodes PUBLIC ${catkin_INCLUDE_DIRS})
@@ -159,6 +160,7 @@ if(CATKIN_ENABLE_TESTING)
   foreach(t basics lockstep timeout processes swarm rotors)
     add_rostest(test/simulator/sim_${t}.test DEPENDENCIES simulator_node)
   endforeach()
+  add_rostest(test/simulator/sim_battery.test DEPENDENCIES simulator_node)
   foreach(t flight takeoff_airframes demo gains levels levels_geometric)
     add_rostest(test/controller/${t}.test DEPENDENCIES simulator_node controller_node)
   endforeach()

@@ -155,7 +155,9 @@ void Battery::load(double P_mech) {
   // The ESCs' output voltage, and with it the speed a motor reaches, is at
   // most the supply's: max_speed_eff = max_speed V / V_full.
   r.speed_fraction = std::clamp(pack.voltage / full_voltage(), 0.0, 1.0);
-  r.status = r.current > 0.0 ? PowerSupplyStatus::kDischarging
+  // Discharging while it delivers more than a battery monitor resolves
+  // (1 mA): the motor lag leaves stopped rotors a vanishing speed.
+  r.status = r.current > 1e-3 ? PowerSupplyStatus::kDischarging
              : soc_ >= 1.0 && !cut_off ? PowerSupplyStatus::kFull
                                        : PowerSupplyStatus::kNotCharging;
 }

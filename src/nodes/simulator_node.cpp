@@ -66,12 +66,7 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
   pause_srv_ = nh.advertiseService("pause", &SimulatorNode::on_pause, this);
   unpause_srv_ = nh.advertiseService("unpause", &SimulatorNode::on_unpause, this);
   if (paused_) ROS_INFO("paused: call %s to start", unpause_srv_.getService().c_str());
-  const std::string timing =
-      loop_.time_source == TimeSource::kWallClock     ? "wall time, real time"
-      : loop_.time_source == TimeSource::kFollowClock ? "following /clock"
-      : loop_.lockstep                                ? "own /clock, lockstep"
-      : loop_.real_time_factor > 0.0 ? "own /clock at " + std::to_string(loop_.real_time_factor) + " x real time"
-                                     : "own /clock, as fast as possible";
+  const std::string timing = loop_.describe();
   const std::string what = vehicles_.size() == 1 ? vehicles_[0]->frames().body
                                                  : std::to_string(vehicles_.size()) + " vehicles";
   ROS_INFO("simulating %s: dt %g s, odom %g Hz, imu %g Hz, %s", what.c_str(), world.dt, world.odom_rate,
@@ -119,8 +114,9 @@ void SimulatorNode::build_vehicles(ros::NodeHandle& nh, ParamReader& params) {
   for (int i = 0; i < static_cast<int>(added.size()); ++i) {
     const std::string& vns = entries[i].ns;
     const VehicleFrames frames{world_frame, listed ? body_frame_in(vns) : lone_body};
-    vehicles_.push_back(std::make_unique<VehicleInterface>(listed ? ros::NodeHandle(nh, vns) : nh, *added[i], i,
-                                                           frames, interface, *gate_));
+    const ros::NodeHandle vehicle_nh = listed ? ros::NodeHandle(nh, vns) : nh;
+    vehicles_.push_back(std::make_unique<VehicleInterface>(vehicle_nh, *added[i], i, frames, interface, *gate_));
+    batteries_.add(vehicle_nh, *added[i], world_->dt(), frames.body);
   }
 }
 
@@ -241,6 +237,7 @@ void SimulatorNode::run() {
       publish_odometry(stamp);
       if (loop_.lockstep) wait_for_commands(stamp);
     }
+    batteries_.publish_due(world.step_count(), stamp);
     if (world.status_due()) {
       const double factor = rtf.update(world.step_count(), world.dt(), ros::WallTime::now().toSec());
       for (auto& v : vehicles_) v->publish_status(stamp, world.time(), factor);

@@ -11,11 +11,13 @@
 
 #include <atomic>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "quadrotor_sim/core/lockstep.hpp"
 #include "quadrotor_sim/core/pacing.hpp"
 #include "quadrotor_sim/core/world.hpp"
+#include "quadrotor_sim/nodes/battery_publisher.hpp"
 #include "quadrotor_sim/nodes/vehicle_interface.hpp"
 
 namespace quadrotor_sim {
@@ -41,6 +43,15 @@ struct LoopConfig {
   double lockstep_poll = 0.002;
   double command_timeout = 0.5;  ///< also the wall-clock wait of a lockstep period
   TimeSource time_source = TimeSource::kWallClock;
+
+  /// How time runs, for the start-up log line.
+  std::string describe() const {
+    return time_source == TimeSource::kWallClock     ? "wall time, real time"
+           : time_source == TimeSource::kFollowClock ? "following /clock"
+           : lockstep                                ? "own /clock, lockstep"
+           : real_time_factor > 0.0 ? "own /clock at " + std::to_string(real_time_factor) + " x real time"
+                                    : "own /clock, as fast as possible";
+  }
 };
 
 class SimulatorNode {
@@ -71,6 +82,7 @@ class SimulatorNode {
   std::unique_ptr<World> world_;
   std::unique_ptr<lockstep::Gate> gate_;
   std::vector<std::unique_ptr<VehicleInterface>> vehicles_;
+  BatteryPublishers batteries_;
   tf2_ros::TransformBroadcaster tf_;
   std::vector<geometry_msgs::TransformStamped> transforms_;
   WallThrottle collision_log_;
