@@ -127,6 +127,19 @@ TEST(Battery, DefaultsAreAThreeCellLipoOfTheCitedCurve) {
 TEST(Battery, HoverDrainsThePackAtTheCurrentTheModelImplies) {
   const qs::Airframe a = shipped("hummingbird_x_battery");
   ASSERT_TRUE(a.battery.enabled);
+  // The shipped file is hummingbird_x with a battery.
+  const qs::Airframe x = shipped("hummingbird_x");
+  EXPECT_EQ(a.mass, x.mass);
+  EXPECT_EQ(a.inertia, x.inertia);
+  EXPECT_EQ(a.thrust_coefficient, x.thrust_coefficient);
+  EXPECT_EQ(a.torque_coefficient, x.torque_coefficient);
+  EXPECT_EQ(a.max_speed, x.max_speed);
+  EXPECT_EQ(a.rotor_inertia, x.rotor_inertia);
+  ASSERT_EQ(a.rotor_count(), x.rotor_count());
+  for (int i = 0; i < a.rotor_count(); ++i) {
+    EXPECT_EQ(a.rotors[i].position, x.rotors[i].position);
+    EXPECT_EQ(a.rotors[i].spin, x.rotors[i].spin);
+  }
   qs::World w(quiet());
   qs::Vehicle& v = w.add_vehicle(a, hovering());
   ASSERT_NE(v.battery(), nullptr);
