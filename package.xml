@@ -30,6 +30,7 @@
   <depend>visualization_msgs</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
+  <depend>geographiclib</depend>
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-numpy</exec_depend>

@@ -32,7 +32,10 @@ add_compile_options(${QS_WARNING_FLAGS})
 
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
-# (The sensors will add find_package(GeographicLib REQUIRED) here.)
+# GeographicLib (Debian's libgeographiclib-dev ships no CMake config): the
+# GPS's ENU -> WGS84 conversion.
+find_library(GEOGRAPHICLIB_LIBRARY NAMES Geographic GeographicLib REQUIRED)
+find_path(GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/LocalCartesian.hpp REQUIRED)
 
 # Core: the physics (Eigen and yaml-cpp only).
 set(QS_CORE_SOURCES
@@ -41,7 +44,11 @@ set(QS_CORE_SOURCES
   src/core/airframe.cpp
   src/core/allocation.cpp
   src/core/model.cpp
+  src/core/sensor_config.cpp
   src/core/imu.cpp
+  src/core/gps.cpp
+  src/core/sensors.cpp
+  src/core/sensor_suite.cpp
   src/core/collisions.cpp
   src/core/vehicle.cpp
   src/core/vehicle_list.cpp
@@ -71,6 +78,8 @@ set(QS_LIBRARY_TESTS
   test/core/test_model.cpp
   test/core/test_integrator.cpp
   test/core/test_imu.cpp
+  test/core/test_sensors.cpp
+  test/core/test_sensor_config.cpp
   test/core/test_collisions.cpp
   test/core/test_config_walk.cpp
   test/core/test_offline_runner.cpp
@@ -93,7 +102,8 @@ macro(qs_add_library_targets)
     $<BUILD_INTERFACE:${QS_ROOT}/include>
     $<INSTALL_INTERFACE:include>
   )
-  target_link_libraries(quadrotor_sim_core PUBLIC Eigen3::Eigen yaml-cpp)
+  target_include_directories(quadrotor_sim_core SYSTEM PUBLIC ${GEOGRAPHICLIB_INCLUDE_DIR})
+  target_link_libraries(quadrotor_sim_core PUBLIC Eigen3::Eigen yaml-cpp ${GEOGRAPHICLIB_LIBRARY})
 
   add_library(quadrotor_sim_control ${QS_CONTROL_SOURCES})
   target_link_libraries(quadrotor_sim_control PUBLIC quadrotor_sim_core)

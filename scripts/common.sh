@@ -20,7 +20,7 @@ QS_DEBIAN_PACKAGES=(
   libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
   libvisualization-msgs-dev libtrajectory-msgs-dev rviz python3-rosbag xvfb imagemagick
   libnodeletlib-dev libnodeletlib-tools pluginlib-dev libtf2-msgs-dev
-  libeigen3-dev libyaml-cpp-dev libgtest-dev
+  libeigen3-dev libyaml-cpp-dev libgeographiclib-dev libgtest-dev
   python3-rostest python3-rospy python3-tf2-ros python3-matplotlib python3-numpy
   ros-core rosbash python3-setuptools
   # the Python side of the messages (the -dev packages bring only C++)

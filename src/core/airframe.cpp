@@ -10,11 +10,18 @@
 #include "quadrotor_sim/core/yaml_reader.hpp"
 
 namespace quadrotor_sim {
+namespace {
+
+// The top-level keys of an airframe file; each section beyond the physics
+// is parsed in its own file (sensors: sensor_config.cpp).
+const std::vector<std::string> kAirframeKeys = {"mass", "inertia", "gravity", "drag", "ground", "rotors", "sensors"};
+
+}  // namespace
 
 Airframe parse_airframe(const std::string& yaml_text, const std::string& source) {
   const YamlReader<AirframeError> in(source);
   const YAML::Node root = load_yaml_mapping<AirframeError>(yaml_text, source, "airframe keys");
-  in.check_keys(root, "", {"mass", "inertia", "gravity", "drag", "ground", "rotors"});
+  in.check_keys(root, "", kAirframeKeys);
 
   Airframe a;
   a.source = source;
@@ -78,12 +85,15 @@ Airframe parse_airframe(const std::string& yaml_text, const std::string& source)
     a.rotors.push_back(g);
   }
 
+  if (const YAML::Node sensors = root["sensors"]) a.sensors = parse_sensors(sensors, source);
+
   validate_airframe(a);
   return a;
 }
 
 void validate_airframe(const Airframe& a) {
   const YamlReader<AirframeError> in(a.source);
+  validate_sensors(a.sensors, a.source);
   in.positive(a.mass, "mass");
   if (!a.inertia.allFinite()) in.fail("inertia", "must be finite");
   if (!a.inertia.isApprox(a.inertia.transpose(), 1e-12)) in.fail("inertia", "must be symmetric");

@@ -15,7 +15,7 @@ std::string number(double x) {
 }  // namespace
 
 Vehicle::Vehicle(const Airframe& airframe, VehicleOptions options)
-    : options_(std::move(options)), sim_(airframe, options_.simulator), imu_(options_.imu_noise) {
+    : options_(std::move(options)), sim_(airframe, options_.simulator) {
   reset();
 }
 
@@ -176,6 +176,20 @@ void Vehicle::step(long k, double dt) {
   }
 }
 
-ImuReading Vehicle::sample_imu() { return imu_.measure(sim_.specific_force(input_), state().body_rates); }
+void Vehicle::configure_sensors(const SensorsConfig& config, const SensorSchedule& schedule) {
+  sensors_ = SensorSuite(config, schedule, airframe().ground_height, options_.simulator.ground && airframe().ground_enabled);
+}
+
+void Vehicle::sample_sensors(long k) {
+  SensorTruth truth;
+  truth.state = &state();
+  truth.specific_force = sim_.specific_force(input_);
+  // The angular acceleration only for an IMU off the centre of mass; at
+  // rest on the ground the body does not turn.
+  if (sensors_.due(Sensor::kImu, k) && sensors_.imu_lever_arm() && !on_ground()) {
+    truth.angular_acceleration = model().derivative(state(), input_).body_rates;
+  }
+  sensors_.sample(k, truth);
+}
 
 }  // namespace quadrotor_sim

@@ -89,7 +89,7 @@ std::vector<Vehicle*> add_vehicles(World& world, const std::vector<VehicleEntry>
     o.name = e.ns;
     o.initial_position = e.initial_position.value_or(Eigen::Vector3d(0.0, 0.0, airframe.ground_height));
     o.initial_yaw = e.initial_yaw;
-    if (seed_per_vehicle) o.imu_noise.seed = common.imu_noise.seed + static_cast<std::uint32_t>(i);
+    if (seed_per_vehicle) o.sensors.seed_offset = common.sensors.seed_offset + static_cast<std::uint32_t>(i);
     out.push_back(&world.add_vehicle(airframe, o));
   }
   return out;

@@ -28,7 +28,7 @@ World::World(WorldOptions options) : options_(options) {
     throw ConfigError("dt: the physics step must be > 0 s, got " + std::to_string(options_.dt));
   }
   odom_every_ = steps_per_event(options_.odom_rate, options_.dt, "odom_rate");
-  imu_every_ = steps_per_event(options_.imu_rate, options_.dt, "imu_rate");
+  if (options_.imu_rate >= 0.0) steps_per_event(options_.imu_rate, options_.dt, "imu_rate");
   status_every_ = steps_per_event(options_.status_rate, options_.dt, "status_rate");
   if (!(options_.spheres.radius > 0.0) ||
       !(options_.spheres.restitution >= 0.0 && options_.spheres.restitution <= 1.0)) {
@@ -37,7 +37,11 @@ World::World(WorldOptions options) : options_(options) {
 }
 
 Vehicle& World::add_vehicle(const Airframe& airframe, VehicleOptions options) {
+  // The schedule first: a bad rate adds no vehicle.
+  const SensorsConfig sensors = apply_overrides(airframe.sensors, options.sensors, options_.imu_rate);
+  const SensorSchedule schedule = schedule_sensors(sensors, options_.dt, airframe.source);
   vehicles_.emplace_back(airframe, std::move(options));
+  vehicles_.back().configure_sensors(sensors, schedule);
   simulators_.push_back(&vehicles_.back().simulator());
   return vehicles_.back();
 }
@@ -53,6 +57,11 @@ void World::step() {
     }
   }
   ++k_;
+  imu_sampled_ = false;
+  for (Vehicle& v : vehicles_) {
+    v.sample_sensors(k_);
+    imu_sampled_ = imu_sampled_ || v.sensors().fresh(Sensor::kImu);
+  }
 }
 
 }  // namespace quadrotor_sim

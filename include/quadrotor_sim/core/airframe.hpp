@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "quadrotor_sim/core/sensor_config.hpp"
+
 namespace quadrotor_sim {
 
 /// The most rotors one airframe may have. The state keeps its rotor speeds in
@@ -43,6 +45,7 @@ struct Airframe {
   double max_speed = 0.0;           ///< rad/s
   double rotor_inertia = 0.0;       ///< J_r, kg m^2 (0: no gyroscopic term)
   std::vector<RotorGeometry> rotors;  ///< in command order
+  SensorsConfig sensors;              ///< the `sensors:` section (defaults if absent)
 
   int rotor_count() const { return static_cast<int>(rotors.size()); }
 };

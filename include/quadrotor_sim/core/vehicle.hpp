@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "quadrotor_sim/core/airframe.hpp"
-#include "quadrotor_sim/core/imu.hpp"
 #include "quadrotor_sim/core/model.hpp"
+#include "quadrotor_sim/core/sensor_suite.hpp"
 
 namespace quadrotor_sim {
 
@@ -28,7 +28,7 @@ struct VehicleOptions {
   /// After a refused step (NaN, Euler singularity): back to the initial state
   /// (true), or stay at the last good state and report it (false).
   bool restart_on_failure = true;
-  ImuNoise imu_noise;
+  SensorOverrides sensors;  ///< over the airframe's `sensors:`
   SimulatorOptions simulator;
 };
 
@@ -88,8 +88,11 @@ class Vehicle {
 
   /// Step k: from sim time k dt to (k + 1) dt (the World calls this).
   void step(long k, double dt);
-  /// One IMU sample of the current state (draws noise).
-  ImuReading sample_imu();
+  /// The sensors, sampled on the World's schedule (the World calls these).
+  void configure_sensors(const SensorsConfig& config, const SensorSchedule& schedule);
+  void sample_sensors(long k);
+  /// The latest readings and which of them the last step made fresh.
+  const SensorSuite& sensors() const { return sensors_; }
 
   const State& state() const { return sim_.state(); }
   double time() const { return t_; }
@@ -102,7 +105,6 @@ class Vehicle {
   const VehicleOptions& options() const { return options_; }
   const Model& model() const { return sim_.model(); }
   const Airframe& airframe() const { return sim_.model().airframe(); }
-  const ImuNoise& imu_noise() const { return imu_.noise(); }
 
   /// For what acts between vehicles (the World's collisions).
   Simulator& simulator() { return sim_; }
@@ -113,7 +115,7 @@ class Vehicle {
 
   VehicleOptions options_;
   Simulator sim_;
-  ImuModel imu_;
+  SensorSuite sensors_;
   Input input_;                     ///< what acts now (commands after timeout handling)
   RotorVector last_command_;        ///< last accepted command, clamped
   double t_ = 0.0;                  ///< sim time now (the end of the last step), s

@@ -30,7 +30,9 @@ long steps_per_event(double rate, double dt, const std::string& name);
 struct WorldOptions {
   double dt = 0.001;          ///< physics step, s
   double odom_rate = 100.0;   ///< Hz (0: never)
-  double imu_rate = 200.0;    ///< Hz (0: never)
+  /// Hz for every vehicle's IMU, overriding its airframe's sensors.imu.rate
+  /// (0: no IMU); < 0: each airframe's own.
+  double imu_rate = -1.0;
   double status_rate = 10.0;  ///< Hz (0: never)
   bool collisions = false;    ///< sphere collisions between vehicles
   SphereCollisions spheres;
@@ -43,10 +45,13 @@ class World {
   explicit World(WorldOptions options);
 
   /// Adds a vehicle; the reference stays valid for the World's lifetime.
+  /// Throws ConfigError naming the airframe file and the key when a sensor
+  /// rate does not divide the physics rate or a delay is not whole steps.
   Vehicle& add_vehicle(const Airframe& airframe, VehicleOptions options);
 
-  /// One physics step of every vehicle from t_k = k dt to t_{k+1}, then the
-  /// collisions between them.
+  /// One physics step of every vehicle from t_k = k dt to t_{k+1}, the
+  /// collisions between them, then the sensors that fall due at t_{k+1}
+  /// (each vehicle's sensors(): fresh() and the readings).
   void step();
 
   long step_count() const { return k_; }
@@ -56,7 +61,8 @@ class World {
 
   /// Whether the step just taken ends on an event of that kind.
   bool odometry_due() const { return due(odom_every_); }
-  bool imu_due() const { return due(imu_every_); }
+  /// Whether any vehicle's IMU gave a sample in the step just taken.
+  bool imu_due() const { return imu_sampled_; }
   bool status_due() const { return due(status_every_); }
   long odometry_every() const { return odom_every_; }
 
@@ -71,7 +77,8 @@ class World {
   bool due(long every) const { return every > 0 && k_ % every == 0; }
 
   WorldOptions options_;
-  long odom_every_ = 0, imu_every_ = 0, status_every_ = 0;
+  long odom_every_ = 0, status_every_ = 0;
+  bool imu_sampled_ = false;
   std::deque<Vehicle> vehicles_;  // a deque: references stay valid as vehicles are added
   std::vector<Simulator*> simulators_;
   std::vector<std::pair<int, int>> touched_;
