@@ -72,6 +72,7 @@ target_link_libraries(quadrotor_sim_params quadrotor_sim_core ${catkin_LIBRARIES
 
 add_library(quadrotor_sim_nodes
   src/nodes/vehicle_interface.cpp
+  src/nodes/sensor_publishers.cpp
   src/nodes/simulator_node.cpp
 )
 target_include_directories(quadrotor_sim_nodes PUBLIC ${catkin_INCLUDE_DIRS})
@@ -156,7 +157,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   # The set-up scripts' package list brings every module and program used.
   add_rostest(test/packaging/dependencies.test)
-  foreach(t basics lockstep timeout processes swarm rotors)
+  foreach(t basics lockstep timeout processes swarm rotors sensors)
     add_rostest(test/simulator/sim_${t}.test DEPENDENCIES simulator_node)
   endforeach()
   foreach(t flight takeoff_airframes demo gains levels levels_geometric)

@@ -12,7 +12,10 @@
   <arg name="real_time_factor" default="1.0"/>
   <arg name="lockstep" default="false"/>
   <arg name="odom_rate" default="100.0"/>
-  <arg name="imu_rate" default="200.0"/>
+  <!-- Hz; "": the airframe's sensors.imu.rate (200 by default); 0: no IMU -->
+  <arg name="imu_rate" default=""/>
+  <!-- false: every sensor exact (no noise, no bias); "": as the airframe says -->
+  <arg name="sensors_noise" default=""/>
   <arg name="dt" default="0.001"/>
   <arg name="command_timeout" default="0.5"/>
   <!-- true: wait for the `unpause` service before sim time starts -->

@@ -13,6 +13,7 @@
   <arg name="lockstep"/>
   <arg name="odom_rate"/>
   <arg name="imu_rate"/>
+  <arg name="sensors_noise" default=""/>
   <arg name="dt"/>
   <arg name="command_timeout"/>
   <arg name="paused"/>
@@ -28,7 +29,8 @@
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
     <param name="odom_rate" value="$(arg odom_rate)"/>
-    <param name="imu_rate" value="$(arg imu_rate)"/>
+    <param if="$(eval arg('imu_rate') != '')" name="imu_rate" value="$(arg imu_rate)"/>
+    <param if="$(eval arg('sensors_noise') != '')" name="sensors_noise" value="$(arg sensors_noise)"/>
     <param name="dt" value="$(arg dt)"/>
     <param name="command_timeout" value="$(arg command_timeout)"/>
     <param name="start_paused" value="$(arg paused)"/>

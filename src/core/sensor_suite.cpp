@@ -15,6 +15,10 @@ const char* sensor_key(Sensor s) {
 SensorsConfig apply_overrides(SensorsConfig c, const SensorOverrides& o, double imu_rate) {
   if (o.seed) c.seed = *o.seed;
   c.seed += o.seed_offset;
+  if (o.noise) {
+    c.imu.noise = c.gps.noise = c.magnetometer.noise = c.barometer.noise = c.rangefinder.noise =
+        c.noisy_odometry.noise = *o.noise;
+  }
   if (imu_rate == 0.0) c.imu.enabled = false;
   if (imu_rate > 0.0) c.imu.rate = imu_rate;
   // Kalibr: sigma_d = sigma / sqrt(dt), so a per-sample sigma at `rate` Hz

@@ -27,7 +27,8 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
   WorldOptions world;
   world.dt = params.positive("dt", 0.001);
   world.odom_rate = params.positive("odom_rate", 100.0);
-  world.imu_rate = params.non_negative("imu_rate", 200.0);  // 0: no IMU
+  // Overrides each airframe's sensors.imu.rate when given; 0: no IMU.
+  world.imu_rate = params.has("imu_rate") ? params.non_negative("imu_rate", 0.0) : -1.0;
   world.status_rate = params.positive("status_rate", 10.0);
   world.collisions = params.boolean("collisions/enabled", false);
   world.spheres.radius = params.number("collisions/radius", 0.25);
@@ -74,8 +75,7 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
                                      : "own /clock, as fast as possible";
   const std::string what = vehicles_.size() == 1 ? vehicles_[0]->frames().body
                                                  : std::to_string(vehicles_.size()) + " vehicles";
-  ROS_INFO("simulating %s: dt %g s, odom %g Hz, imu %g Hz, %s", what.c_str(), world.dt, world.odom_rate,
-           world.imu_rate, timing.c_str());
+  ROS_INFO("simulating %s: dt %g s, odom %g Hz, %s", what.c_str(), world.dt, world.odom_rate, timing.c_str());
 }
 
 void SimulatorNode::build_vehicles(ros::NodeHandle& nh, ParamReader& params) {
@@ -87,11 +87,7 @@ void SimulatorNode::build_vehicles(ros::NodeHandle& nh, ParamReader& params) {
   VehicleOptions common;
   common.command_timeout = loop_.command_timeout;
   common.start_at_hover = params.boolean("start_at_hover", false);
-  common.imu_noise.accel_noise = params.non_negative("imu/accel_noise", 0.0);
-  common.imu_noise.gyro_noise = params.non_negative("imu/gyro_noise", 0.0);
-  common.imu_noise.accel_bias = params.vector3("imu/accel_bias", Eigen::Vector3d::Zero());
-  common.imu_noise.gyro_bias = params.vector3("imu/gyro_bias", Eigen::Vector3d::Zero());
-  common.imu_noise.seed = static_cast<std::uint32_t>(params.integer("imu/seed", 0, 0));
+  common.sensors = read_sensor_overrides(params);
 
   const std::string ns = relative_namespace(nh);
   const int swarm_count = params.integer("swarm_count", 0, 0);
@@ -121,7 +117,10 @@ void SimulatorNode::build_vehicles(ros::NodeHandle& nh, ParamReader& params) {
     const VehicleFrames frames{world_frame, listed ? body_frame_in(vns) : lone_body};
     vehicles_.push_back(std::make_unique<VehicleInterface>(listed ? ros::NodeHandle(nh, vns) : nh, *added[i], i,
                                                            frames, interface, *gate_));
+    const auto sensor_tf = vehicles_.back()->sensor_transforms();
+    transforms_.insert(transforms_.end(), sensor_tf.begin(), sensor_tf.end());
   }
+  static_tf_.sendTransform(transforms_);  // body -> sensor frames, once
 }
 
 void SimulatorNode::publish_odometry(const ros::Time& stamp) {
@@ -234,9 +233,7 @@ void SimulatorNode::run() {
       clock.clock = stamp;
       clock_pub_.publish(clock);
     }
-    if (world.imu_due()) {
-      for (auto& v : vehicles_) v->publish_imu(stamp);
-    }
+    for (auto& v : vehicles_) v->publish_sensors(origin_, world.dt());
     if (world.odometry_due()) {
       publish_odometry(stamp);
       if (loop_.lockstep) wait_for_commands(stamp);

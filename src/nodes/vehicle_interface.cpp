@@ -1,10 +1,7 @@
 #include "quadrotor_sim/nodes/vehicle_interface.hpp"
 
 #include <nav_msgs/Odometry.h>
-#include <sensor_msgs/Imu.h>
 #include <std_msgs/Header.h>
-
-#include <cmath>
 
 #include "quadrotor_sim/nodes/conversions.hpp"
 
@@ -12,12 +9,15 @@ namespace quadrotor_sim {
 
 VehicleInterface::VehicleInterface(ros::NodeHandle nh, Vehicle& vehicle, int index, VehicleFrames frames,
                                    const InterfaceOptions& options, lockstep::Gate& gate)
-    : vehicle_(vehicle), index_(index), frames_(std::move(frames)), gate_(gate) {
+    : vehicle_(vehicle),
+      index_(index),
+      frames_(std::move(frames)),
+      gate_(gate),
+      sensors_(nh, vehicle, frames_.world, frames_.body) {
   status_.vehicle = vehicle_.options().name;
   // Relative names: a namespace gives a second vehicle.
   odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 10);
   if (options.rotors_topics) rotors_odom_pub_ = nh.advertise<nav_msgs::Odometry>("odometry", 10);
-  imu_pub_ = nh.advertise<sensor_msgs::Imu>("imu", 10);
   rotor_pub_ = nh.advertise<RotorSpeeds>("rotor_speeds", 10);
   status_pub_ = nh.advertise<SimulatorStatus>("status", 10);
   // Tells controllers that the vehicle went back to its initial state.
@@ -160,22 +160,6 @@ geometry_msgs::TransformStamped VehicleInterface::publish_odometry(const ros::Ti
   tf.transform.translation = to_vector3_msg(x.position);
   tf.transform.rotation = odom->pose.pose.orientation;
   return tf;
-}
-
-void VehicleInterface::publish_imu(const ros::Time& stamp) {
-  const ImuReading r = vehicle_.sample_imu();
-  sensor_msgs::Imu imu;
-  imu.header.stamp = stamp;
-  imu.header.frame_id = frames_.body;
-  imu.orientation = to_quaternion_msg(vehicle_.state().attitude);
-  imu.angular_velocity = to_vector3_msg(r.angular_velocity);
-  imu.linear_acceleration = to_vector3_msg(r.linear_acceleration);
-  const double ga = std::pow(vehicle_.imu_noise().gyro_noise, 2), aa = std::pow(vehicle_.imu_noise().accel_noise, 2);
-  for (int k = 0; k < 3; ++k) {
-    imu.angular_velocity_covariance[4 * k] = ga;
-    imu.linear_acceleration_covariance[4 * k] = aa;
-  }
-  imu_pub_.publish(imu);
 }
 
 void VehicleInterface::publish_status(const ros::Time& stamp, double sim_time, double real_time_factor) {

@@ -54,7 +54,7 @@ class SimBasics(unittest.TestCase):
             self.assertAlmostEqual(m.linear_acceleration.x, 0.0, delta=1e-9)
             self.assertAlmostEqual(m.linear_acceleration.y, 0.0, delta=1e-9)
             self.assertAlmostEqual(m.linear_acceleration.z, G, delta=1e-9)
-            self.assertEqual(m.header.frame_id, "base_link")
+            self.assertEqual(m.header.frame_id, "imu_link")  # its own frame, a static child of base_link
             self.assertAlmostEqual(m.orientation.w, 1.0, delta=1e-9)
 
     def test_rests_on_the_ground_after_landing(self):

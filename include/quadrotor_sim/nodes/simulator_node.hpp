@@ -7,6 +7,7 @@
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <std_srvs/Empty.h>
+#include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <atomic>
@@ -72,6 +73,7 @@ class SimulatorNode {
   std::unique_ptr<lockstep::Gate> gate_;
   std::vector<std::unique_ptr<VehicleInterface>> vehicles_;
   tf2_ros::TransformBroadcaster tf_;
+  tf2_ros::StaticTransformBroadcaster static_tf_;
   std::vector<geometry_msgs::TransformStamped> transforms_;
   WallThrottle collision_log_;
   ros::Publisher clock_pub_;

@@ -23,6 +23,7 @@
 #include "quadrotor_sim/core/lockstep.hpp"
 #include "quadrotor_sim/core/vehicle.hpp"
 #include "quadrotor_sim/nodes/node_util.hpp"
+#include "quadrotor_sim/nodes/sensor_publishers.hpp"
 
 namespace quadrotor_sim {
 
@@ -47,7 +48,9 @@ class VehicleInterface {
   /// Publishes odometry and rotor speeds; returns the world -> body
   /// transform for the caller to broadcast (with the other vehicles').
   geometry_msgs::TransformStamped publish_odometry(const ros::Time& stamp);
-  void publish_imu(const ros::Time& stamp);
+  /// Publishes the sensor readings the last step made fresh (stamped origin + step dt).
+  void publish_sensors(const ros::Time& origin, double dt) { sensors_.publish(origin, dt); }
+  std::vector<geometry_msgs::TransformStamped> sensor_transforms() const { return sensors_.static_transforms(); }
   void publish_status(const ros::Time& stamp, double sim_time, double real_time_factor);
   /// Logs what the last step did (the rotors timed out, a step was refused).
   void report_step();
@@ -86,7 +89,8 @@ class VehicleInterface {
   CommandSources sources_;
   WallThrottle reject_log_, clamp_log_, input_log_, sources_log_;
   ros::Subscriber command_sub_, motor_speed_sub_, wind_sub_;
-  ros::Publisher odom_pub_, rotors_odom_pub_, imu_pub_, rotor_pub_, status_pub_, reset_pub_;
+  SensorPublishers sensors_;
+  ros::Publisher odom_pub_, rotors_odom_pub_, rotor_pub_, status_pub_, reset_pub_;
   ros::ServiceServer reset_srv_, set_pose_srv_, wrench_srv_, efficiency_srv_;
 };
 
