@@ -81,16 +81,30 @@ void read_gauss_markov(const Reader& in, const Section& parent, const char* name
   s.number("time_constant", g.time_constant);
 }
 
-// The sensor `name` of `sensors`, if given: checks its keys, reads the
-// common ones and returns its Section for the model's own.
-template <typename Config, typename ReadOwn>
-void read_sensor(const Reader& in, const Section& sensors, const char* name, const std::vector<std::string>& own,
-                 Config& c, ReadOwn read_own) {
-  const YAML::Node n = sensors.mapping(name, with_common(own));
+// A number key of a sensor and the field it fills.
+struct NumberKey {
+  const char* name;
+  double* field;
+};
+
+// The sensor `name` of `sensors`, if given: checks its keys (the common
+// ones, `numbers` and `others`), reads the common ones and the numbers, and
+// hands its Section to `read_others` for the rest.
+template <typename ReadOthers>
+void read_sensor(const Reader& in, const Section& sensors, const char* name, SensorCommon& c,
+                 const std::vector<NumberKey>& numbers, std::vector<std::string> others, ReadOthers read_others) {
+  for (const NumberKey& k : numbers) others.push_back(k.name);
+  const YAML::Node n = sensors.mapping(name, with_common(others));
   if (!n) return;
   const Section s(in, n, sensors.key(name));
   read_common(in, s, c);
-  read_own(s);
+  for (const NumberKey& k : numbers) s.number(k.name, *k.field);
+  read_others(s);
+}
+
+void read_sensor(const Reader& in, const Section& sensors, const char* name, SensorCommon& c,
+                 const std::vector<NumberKey>& numbers) {
+  read_sensor(in, sensors, name, c, numbers, {}, [](const Section&) {});
 }
 
 void check_common(const Reader& in, const SensorCommon& c, const std::string& path) {
@@ -208,50 +222,43 @@ SensorsConfig parse_sensors(const YAML::Node& node, const std::string& source) {
     }
     c.seed = static_cast<std::uint32_t>(x);
   }
-  read_sensor(in, s, "imu", {"gyroscope", "accelerometer"}, c.imu, [&](const Section& t) {
+  read_sensor(in, s, "imu", c.imu, {}, {"gyroscope", "accelerometer"}, [&](const Section& t) {
     read_imu_axis(in, t, "gyroscope", c.imu.gyroscope);
     read_imu_axis(in, t, "accelerometer", c.imu.accelerometer);
   });
-  read_sensor(in, s, "gps", {"reference", "horizontal", "vertical", "velocity_sigma", "delay"}, c.gps,
-              [&](const Section& t) {
-                Eigen::Vector3d reference(c.gps.latitude_deg, c.gps.longitude_deg, c.gps.altitude_m);
+  GpsConfig& g = c.gps;
+  read_sensor(in, s, "gps", g, {{"velocity_sigma", &g.velocity_sigma}, {"delay", &g.delay}},
+              {"reference", "horizontal", "vertical"}, [&](const Section& t) {
+                Eigen::Vector3d reference(g.latitude_deg, g.longitude_deg, g.altitude_m);
                 t.vector3("reference", reference);
-                c.gps.latitude_deg = reference(0);
-                c.gps.longitude_deg = reference(1);
-                c.gps.altitude_m = reference(2);
-                read_gauss_markov(in, t, "horizontal", c.gps.horizontal);
-                read_gauss_markov(in, t, "vertical", c.gps.vertical);
-                t.number("velocity_sigma", c.gps.velocity_sigma);
-                t.number("delay", c.gps.delay);
+                g.latitude_deg = reference(0);
+                g.longitude_deg = reference(1);
+                g.altitude_m = reference(2);
+                read_gauss_markov(in, t, "horizontal", g.horizontal);
+                read_gauss_markov(in, t, "vertical", g.vertical);
               });
-  read_sensor(in, s, "magnetometer", {"declination_deg", "inclination_deg", "strength", "sigma", "bias"},
-              c.magnetometer, [&](const Section& t) {
-                t.number("declination_deg", c.magnetometer.declination_deg);
-                t.number("inclination_deg", c.magnetometer.inclination_deg);
-                t.number("strength", c.magnetometer.strength);
-                t.number("sigma", c.magnetometer.sigma);
-                t.vector3("bias", c.magnetometer.bias);
-              });
-  read_sensor(in, s, "barometer", {"sigma", "bias_random_walk"}, c.barometer, [&](const Section& t) {
-    t.number("sigma", c.barometer.sigma);
-    t.number("bias_random_walk", c.barometer.bias_random_walk);
-  });
-  read_sensor(in, s, "rangefinder", {"min_range", "max_range", "field_of_view", "sigma"}, c.rangefinder,
-              [&](const Section& t) {
-                t.number("min_range", c.rangefinder.min_range);
-                t.number("max_range", c.rangefinder.max_range);
-                t.number("field_of_view", c.rangefinder.field_of_view);
-                t.number("sigma", c.rangefinder.sigma);
-              });
-  read_sensor(in, s, "noisy_odometry",
-              {"position_sigma", "orientation_sigma", "velocity_sigma", "angular_velocity_sigma", "delay"},
-              c.noisy_odometry, [&](const Section& t) {
-                t.number("position_sigma", c.noisy_odometry.position_sigma);
-                t.number("orientation_sigma", c.noisy_odometry.orientation_sigma);
-                t.number("velocity_sigma", c.noisy_odometry.velocity_sigma);
-                t.number("angular_velocity_sigma", c.noisy_odometry.angular_velocity_sigma);
-                t.number("delay", c.noisy_odometry.delay);
-              });
+  MagnetometerConfig& m = c.magnetometer;
+  read_sensor(in, s, "magnetometer", m,
+              {{"declination_deg", &m.declination_deg},
+               {"inclination_deg", &m.inclination_deg},
+               {"strength", &m.strength},
+               {"sigma", &m.sigma}},
+              {"bias"}, [&](const Section& t) { t.vector3("bias", m.bias); });
+  BarometerConfig& b = c.barometer;
+  read_sensor(in, s, "barometer", b, {{"sigma", &b.sigma}, {"bias_random_walk", &b.bias_random_walk}});
+  RangefinderConfig& r = c.rangefinder;
+  read_sensor(in, s, "rangefinder", r,
+              {{"min_range", &r.min_range},
+               {"max_range", &r.max_range},
+               {"field_of_view", &r.field_of_view},
+               {"sigma", &r.sigma}});
+  NoisyOdometryConfig& o = c.noisy_odometry;
+  read_sensor(in, s, "noisy_odometry", o,
+              {{"position_sigma", &o.position_sigma},
+               {"orientation_sigma", &o.orientation_sigma},
+               {"velocity_sigma", &o.velocity_sigma},
+               {"angular_velocity_sigma", &o.angular_velocity_sigma},
+               {"delay", &o.delay}});
   validate_sensors(c, source);
   return c;
 }

@@ -8,6 +8,7 @@
 #include <sensor_msgs/NavSatFix.h>
 #include <sensor_msgs/Range.h>
 #include <sensor_msgs/Temperature.h>
+#include <std_msgs/Header.h>
 
 #include <cmath>
 
@@ -22,6 +23,13 @@ template <typename Array>
 void diagonal(Array& covariance, int first, int n, double variance) {
   const int side = covariance.size() == 36 ? 6 : 3;
   for (int i = first; i < first + n; ++i) covariance[i * side + i] = variance;
+}
+
+std_msgs::Header header(const ros::Time& stamp, const std::string& frame) {
+  std_msgs::Header h;
+  h.stamp = stamp;
+  h.frame_id = frame;
+  return h;
 }
 
 }  // namespace
@@ -119,8 +127,7 @@ void SensorPublishers::publish(const ros::Time& origin, double dt) {
 void SensorPublishers::publish_imu(const ros::Time& stamp) {
   const ImuReading& r = suite().imu().reading;
   sensor_msgs::Imu imu;
-  imu.header.stamp = stamp;
-  imu.header.frame_id = frame(Sensor::kImu);
+  imu.header = header(stamp, frame(Sensor::kImu));
   // The sensor frame's true attitude in the world (an orientation estimate's stand-in).
   imu.orientation = to_quaternion_msg(vehicle_.state().attitude *
                                       Eigen::Quaterniond(suite().config().imu.mounting.rotation()));
@@ -135,8 +142,7 @@ void SensorPublishers::publish_imu(const ros::Time& stamp) {
 void SensorPublishers::publish_gps(const ros::Time& stamp) {
   const GpsReading& r = suite().gps().reading;
   sensor_msgs::NavSatFix fix;
-  fix.header.stamp = stamp;
-  fix.header.frame_id = frame(Sensor::kGps);
+  fix.header = header(stamp, frame(Sensor::kGps));
   fix.status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
   fix.status.service = sensor_msgs::NavSatStatus::SERVICE_GPS;
   fix.latitude = r.latitude;
@@ -147,16 +153,14 @@ void SensorPublishers::publish_gps(const ros::Time& stamp) {
   fix.position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_DIAGONAL_KNOWN;
   gps_pub_.publish(fix);
   geometry_msgs::TwistStamped speed;  // as RotorS: the velocity in the world (ENU)
-  speed.header.stamp = stamp;
-  speed.header.frame_id = world_frame_;
+  speed.header = header(stamp, world_frame_);
   speed.twist.linear = to_vector3_msg(r.velocity);
   ground_speed_pub_.publish(speed);
 }
 
 void SensorPublishers::publish_magnetic_field(const ros::Time& stamp) {
   sensor_msgs::MagneticField m;
-  m.header.stamp = stamp;
-  m.header.frame_id = frame(Sensor::kMagnetometer);
+  m.header = header(stamp, frame(Sensor::kMagnetometer));
   m.magnetic_field = to_vector3_msg(suite().magnetic_field().reading);  // T
   diagonal(m.magnetic_field_covariance, 0, 3, suite().magnetometer_model().variance());
   mag_pub_.publish(m);
@@ -165,8 +169,7 @@ void SensorPublishers::publish_magnetic_field(const ros::Time& stamp) {
 void SensorPublishers::publish_air_pressure(const ros::Time& stamp) {
   const BarometerReading& r = suite().barometer().reading;
   sensor_msgs::FluidPressure p;
-  p.header.stamp = stamp;
-  p.header.frame_id = frame(Sensor::kBarometer);
+  p.header = header(stamp, frame(Sensor::kBarometer));
   p.fluid_pressure = r.pressure;  // Pa
   p.variance = r.variance;
   pressure_pub_.publish(p);
@@ -179,8 +182,7 @@ void SensorPublishers::publish_air_pressure(const ros::Time& stamp) {
 void SensorPublishers::publish_range(const ros::Time& stamp) {
   const RangefinderConfig& c = suite().config().rangefinder;
   sensor_msgs::Range r;
-  r.header.stamp = stamp;
-  r.header.frame_id = frame(Sensor::kRangefinder);  // the beam along its +x
+  r.header = header(stamp, frame(Sensor::kRangefinder));  // the beam along its +x
   r.radiation_type = sensor_msgs::Range::INFRARED;
   r.field_of_view = static_cast<float>(c.field_of_view);
   r.min_range = static_cast<float>(c.min_range);
@@ -193,8 +195,7 @@ void SensorPublishers::publish_noisy_odometry(const ros::Time& stamp) {
   const OdometryReading& r = suite().odometry().reading;
   const Eigen::Vector4d sigma = suite().odometry_model().sigmas();
   nav_msgs::Odometry odom;
-  odom.header.stamp = stamp;
-  odom.header.frame_id = world_frame_;
+  odom.header = header(stamp, world_frame_);
   odom.child_frame_id = frame(Sensor::kNoisyOdometry);
   odom.pose.pose.position = to_point_msg(r.position);
   odom.pose.pose.orientation = to_quaternion_msg(r.orientation);
