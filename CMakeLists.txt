@@ -73,6 +73,7 @@ target_link_libraries(quadrotor_sim_params quadrotor_sim_core ${catkin_LIBRARIES
 add_library(quadrotor_sim_nodes
   src/nodes/vehicle_interface.cpp
   src/nodes/battery_publisher.cpp
+  src/nodes/sensor_publishers.cpp
   src/nodes/simulator_node.cpp
 )
 target_include_directories(quadrotor_sim_nodes PUBLIC ${catkin_INCLUDE_DIRS})
@@ -157,7 +158,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   # The set-up scripts' package list brings every module and program used.
   add_rostest(test/packaging/dependencies.test)
-  foreach(t basics lockstep timeout processes swarm rotors wind)
+  foreach(t basics lockstep timeout processes swarm rotors wind sensors)
     add_rostest(test/simulator/sim_${t}.test DEPENDENCIES simulator_node)
   endforeach()
   add_rostest(test/simulator/sim_battery.test DEPENDENCIES simulator_node)

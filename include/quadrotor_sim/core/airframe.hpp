@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "quadrotor_sim/core/battery.hpp"
+#include "quadrotor_sim/core/sensor_config.hpp"
 
 namespace quadrotor_sim {
 
@@ -46,6 +47,7 @@ struct Airframe {
   double rotor_inertia = 0.0;       ///< J_r, kg m^2 (0: no gyroscopic term)
   std::vector<RotorGeometry> rotors;  ///< in command order
   BatteryConfig battery;              ///< off unless the file turns it on
+  SensorsConfig sensors;              ///< the `sensors:` section (defaults if absent)
 
   int rotor_count() const { return static_cast<int>(rotors.size()); }
 };

@@ -14,8 +14,8 @@
 
 #include "quadrotor_sim/core/airframe.hpp"
 #include "quadrotor_sim/core/battery.hpp"
-#include "quadrotor_sim/core/imu.hpp"
 #include "quadrotor_sim/core/model.hpp"
+#include "quadrotor_sim/core/sensor_suite.hpp"
 #include "quadrotor_sim/core/wind.hpp"
 
 namespace quadrotor_sim {
@@ -31,7 +31,7 @@ struct VehicleOptions {
   /// After a refused step (NaN, Euler singularity): back to the initial state
   /// (true), or stay at the last good state and report it (false).
   bool restart_on_failure = true;
-  ImuNoise imu_noise;
+  SensorOverrides sensors;  ///< over the airframe's `sensors:`
   SimulatorOptions simulator;
   /// The wind: its mean (which set_wind replaces), turbulence and gusts.
   WindConfig wind;
@@ -101,8 +101,11 @@ class Vehicle {
 
   /// Step k: from sim time k dt to (k + 1) dt (the World calls this).
   void step(long k, double dt);
-  /// One IMU sample of the current state (draws noise).
-  ImuReading sample_imu();
+  /// The sensors, sampled on the World's schedule (the World calls these).
+  void configure_sensors(const SensorsConfig& config, const SensorSchedule& schedule);
+  void sample_sensors(long k);
+  /// The latest readings and which of them the last step made fresh.
+  const SensorSuite& sensors() const { return sensors_; }
 
   const State& state() const { return sim_.state(); }
   double time() const { return t_; }
@@ -117,7 +120,6 @@ class Vehicle {
   const VehicleOptions& options() const { return options_; }
   const Model& model() const { return sim_.model(); }
   const Airframe& airframe() const { return sim_.model().airframe(); }
-  const ImuNoise& imu_noise() const { return imu_.noise(); }
   /// The flight battery, or nullptr when the airframe has none enabled
   /// (then nothing limits the rotors but their own range).
   const Battery* battery() const { return battery_ ? &*battery_ : nullptr; }
@@ -133,7 +135,7 @@ class Vehicle {
 
   VehicleOptions options_;
   Simulator sim_;
-  ImuModel imu_;
+  SensorSuite sensors_;
   WindField wind_;
   std::optional<Battery> battery_;
   Input input_;                     ///< what acts now (commands after timeout handling)
