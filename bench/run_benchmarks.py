@@ -16,7 +16,10 @@ Starts its own roscore on a free port and stops everything it started.
   command_to_odom_latency_us_p50  wall time from a command to the odometry that reflects
   command_to_odom_latency_us_p99  it (lockstep, so the next odometry does)
   drones_realtime                 drones one simulator process steps at 1 kHz in real time,
-                                  publishing odometry and TF for each at 50 Hz
+                                  publishing odometry and TF for each at 50 Hz, on every core
+                                  (~threads), sensors off
+  drones_realtime_one_thread      the same on one thread (~threads 1), in the same run
+  drones_realtime_thread_speedup  their ratio
 """
 import argparse
 import os
@@ -120,12 +123,12 @@ def latency(periods):
         stop(p)
 
 
-def swarm_rtf(n, paced, settle):
-    """Measured real-time factor of one simulator stepping n drones."""
+def swarm_rtf(n, paced, settle, threads):
+    """Measured real-time factor of one simulator stepping n drones on `threads` threads."""
     clean_params()
     p = start(["rosrun", "quadrotor_sim", "simulator_node", "__name:=swarm", "_swarm_count:=%d" % n,
-               "_real_time_factor:=%s" % ("1.0" if paced else "0"), "_odom_rate:=50", "_imu_rate:=0",
-               "_status_rate:=1", "_start_at_hover:=true"])
+               "_real_time_factor:=%s" % ("1.0" if paced else "0"), "_odom_rate:=50", "_sensors:=false",
+               "_status_rate:=1", "_start_at_hover:=true", "_threads:=%d" % threads])
     try:
         samples = []
         deadline = time.monotonic() + 120.0
@@ -146,11 +149,13 @@ def swarm_rtf(n, paced, settle):
         stop(p)
 
 
-def drones(args):
+def drones(args, threads, record):
     counts = [100, 200, 400, 800] if args.quick else [100, 200, 400, 800, 1200, 1600, 2400]
+    if threads > 1:
+        counts += [3200, 4800]
     points = []
     for n in counts:
-        rtf = swarm_rtf(n, paced=False, settle=6)
+        rtf = swarm_rtf(n, paced=False, settle=6, threads=threads)
         points.append((n, rtf))
         print("# %d drones unpaced: real-time factor %.2f" % (n, rtf), file=sys.stderr)
         if rtf < 0.8:
@@ -161,17 +166,17 @@ def drones(args):
     # Check it paced at real time, stepping down 10 % until it holds.
     n = int(estimate // 10 * 10)
     while n > 10:
-        held = swarm_rtf(n, paced=True, settle=5)
+        held = swarm_rtf(n, paced=True, settle=5, threads=threads)
         print("# %d drones paced: real-time factor %.3f" % (n, held), file=sys.stderr)
         if held >= 0.98:
             break
         n = int(n * 0.9 // 10 * 10)
-    if args.csv:
+    if args.csv and record:
         with open(args.csv, "w") as f:
             f.write("drones,real_time_factor\n")
             for count, rtf in points:
                 f.write("%d,%.3f\n" % (count, rtf))
-    if args.plot:
+    if args.plot and record:
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
@@ -231,7 +236,13 @@ def main():
             figure("command_to_odom_latency_us_p99", p99)
 
         if "drones" in only:
-            figure("drones_realtime", drones(args))
+            # Side by side in one run: every core, then one thread.
+            cores = os.cpu_count() or 1
+            all_cores = drones(args, cores, True)
+            one = drones(args, 1, False)
+            figure("drones_realtime", all_cores)
+            figure("drones_realtime_one_thread", one)
+            figure("drones_realtime_thread_speedup", all_cores / float(one), "%.2f")
     finally:
         for p in list(PROCS):
             stop(p)

@@ -19,6 +19,10 @@ SensorsConfig apply_overrides(SensorsConfig c, const SensorOverrides& o, double 
     c.imu.noise = c.gps.noise = c.magnetometer.noise = c.barometer.noise = c.rangefinder.noise =
         c.noisy_odometry.noise = *o.noise;
   }
+  if (o.enabled && !*o.enabled) {
+    c.imu.enabled = c.gps.enabled = c.magnetometer.enabled = c.barometer.enabled = c.rangefinder.enabled =
+        c.noisy_odometry.enabled = false;
+  }
   if (imu_rate == 0.0) c.imu.enabled = false;
   if (imu_rate > 0.0) c.imu.rate = imu_rate;
   // Kalibr: sigma_d = sigma / sqrt(dt), so a per-sample sigma at `rate` Hz

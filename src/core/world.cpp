@@ -1,5 +1,6 @@
 #include "quadrotor_sim/core/world.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -30,6 +31,10 @@ World::World(WorldOptions options) : options_(options) {
   odom_every_ = steps_per_event(options_.odom_rate, options_.dt, "odom_rate");
   if (options_.imu_rate >= 0.0) steps_per_event(options_.imu_rate, options_.dt, "imu_rate");
   status_every_ = steps_per_event(options_.status_rate, options_.dt, "status_rate");
+  if (options_.threads < 1) {
+    throw ConfigError("threads: must be >= 1, got " + std::to_string(options_.threads));
+  }
+  pool_ = std::make_unique<WorkerPool>(options_.threads);
   if (!(options_.spheres.radius > 0.0) ||
       !(options_.spheres.restitution >= 0.0 && options_.spheres.restitution <= 1.0)) {
     throw ConfigError("collisions: the radius must be > 0 and the restitution in [0, 1]");
@@ -47,22 +52,38 @@ Vehicle& World::add_vehicle(const Airframe& airframe, VehicleOptions options) {
   return vehicles_.back();
 }
 
+void World::for_each_vehicle(const std::function<void(int, int)>& fn) { pool_->run(size(), fn); }
+
 void World::step() {
-  for (Vehicle& v : vehicles_) v.step(k_, options_.dt);
+  const long k = k_;
+  const double dt = options_.dt;
+  const bool collide = options_.collisions && vehicles_.size() > 1;
+  imu_fresh_.assign(vehicles_.size(), 0);
+  const auto sample = [this, k](int i) {
+    vehicles_[i].sample_sensors(k + 1);
+    imu_fresh_[i] = vehicles_[i].sensors().fresh(Sensor::kImu);
+  };
+  // Each vehicle alone: its step and, without collisions, its sensors.
+  pool_->run(size(), [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      vehicles_[i].step(k, dt);
+      if (!collide) sample(i);
+    }
+  });
   touched_.clear();
-  if (options_.collisions && vehicles_.size() > 1) {
+  if (collide) {
+    // Between vehicles, after all of them: one thread, a fixed order.
     touched_ = resolve_collisions(simulators_, options_.spheres);
     for (const auto& [a, b] : touched_) {
       vehicles_[a].count_collision();
       vehicles_[b].count_collision();
     }
+    pool_->run(size(), [&](int begin, int end) {
+      for (int i = begin; i < end; ++i) sample(i);
+    });
   }
   ++k_;
-  imu_sampled_ = false;
-  for (Vehicle& v : vehicles_) {
-    v.sample_sensors(k_);
-    imu_sampled_ = imu_sampled_ || v.sensors().fresh(Sensor::kImu);
-  }
+  imu_sampled_ = std::find(imu_fresh_.begin(), imu_fresh_.end(), 1) != imu_fresh_.end();
 }
 
 }  // namespace quadrotor_sim

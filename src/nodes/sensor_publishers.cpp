@@ -48,6 +48,7 @@ SensorOverrides read_sensor_overrides(ParamReader& params) {
   SensorOverrides o;
   if (params.has("sensors_seed")) o.seed = static_cast<std::uint32_t>(params.integer("sensors_seed", 0, 0));
   if (params.has("sensors_noise")) o.noise = params.boolean("sensors_noise", true);
+  if (params.has("sensors")) o.enabled = params.boolean("sensors", true);
   const auto deprecated = [&](const char* name, const char* key) {
     const bool given = params.has(name);
     if (given) {

@@ -31,6 +31,7 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
   // Overrides each airframe's sensors.imu.rate when given; 0: no IMU.
   world.imu_rate = params.has("imu_rate") ? params.non_negative("imu_rate", 0.0) : -1.0;
   world.status_rate = params.positive("status_rate", 10.0);
+  world.threads = params.integer("threads", WorkerPool::hardware_threads(), 1);
   world.collisions = params.boolean("collisions/enabled", false);
   world.spheres.radius = params.number("collisions/radius", 0.25);
   world.spheres.restitution = params.number("collisions/restitution", 0.5);
@@ -122,9 +123,13 @@ void SimulatorNode::build_vehicles(ros::NodeHandle& nh, ParamReader& params) {
 }
 
 void SimulatorNode::publish_odometry(const ros::Time& stamp) {
-  // One TF message for every vehicle: hundreds of drones, one publication.
+  // Each vehicle's messages built and published on the World's threads
+  // (publishers are thread-safe); one TF message for every vehicle.
   transforms_.clear();
-  for (auto& v : vehicles_) transforms_.push_back(v->publish_odometry(stamp));
+  transforms_.resize(vehicles_.size());
+  world_->for_each_vehicle([&](int begin, int end) {
+    for (int i = begin; i < end; ++i) transforms_[i] = vehicles_[i]->publish_odometry(stamp);
+  });
   tf_.sendTransform(transforms_);
 }
 

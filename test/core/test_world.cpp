@@ -302,3 +302,67 @@ TEST(VehicleList, ParsesEntriesAndNamesWhatIsWrong) {
   EXPECT_EQ(grid[4].ns, "uav5");
   EXPECT_EQ(*grid[4].initial_position, Vector3d(2.0, 2.0, 0.0));  // 3 per row
 }
+
+// Issue: the World on a pool of threads gives the same bits whatever their
+// count: a swarm flying at each other in pairs, with collisions, wind
+// turbulence and noisy sensors (each vehicle its own streams), stepped on
+// 1, 2 and 3 threads.
+TEST(World, OneTwoOrThreeThreadsGiveTheSameBits) {
+  struct Run {
+    std::vector<qs::State> states;
+    std::vector<unsigned long> collisions;
+    std::vector<Vector3d> imu;
+    bool imu_seen = false;
+  };
+  const auto fly = [](int threads) {
+    qs::WorldOptions o = quiet();
+    o.collisions = true;
+    o.threads = threads;
+    o.imu_rate = 200.0;
+    qs::World w(o);
+    EXPECT_EQ(w.threads(), threads);
+    const qs::Airframe a = shipped("hummingbird_x");
+    for (int i = 0; i < 10; ++i) {
+      qs::VehicleOptions v = in_the_air(Vector3d(1.5 * (i % 2), 2.0 * (i / 2), 50));
+      v.wind.mean = Vector3d(1, 0, 0);
+      v.wind.turbulence.enabled = true;
+      v.wind.turbulence.intensity = Vector3d(1, 1, 1);
+      qs::Vehicle& vehicle = w.add_vehicle(a, v);
+      qs::State x = vehicle.state();
+      x.velocity = Vector3d(i % 2 ? -2 : 2, 0, 0);  // pairs flying at each other
+      vehicle.place(x);
+    }
+    Run r;
+    for (int k = 0; k < 1500; ++k) {
+      w.step();
+      r.imu_seen = r.imu_seen || w.imu_due();
+    }
+    for (int i = 0; i < w.size(); ++i) {
+      r.states.push_back(w.vehicle(i).state());
+      r.collisions.push_back(w.vehicle(i).counters().collisions);
+      r.imu.push_back(w.vehicle(i).sensors().imu().reading.linear_acceleration);
+    }
+    return r;
+  };
+  const Run one = fly(1);
+  for (const int threads : {2, 3}) {
+    const Run r = fly(threads);
+    for (std::size_t i = 0; i < one.states.size(); ++i) {
+      EXPECT_EQ(r.states[i].position, one.states[i].position) << threads << " threads, vehicle " << i;
+      EXPECT_EQ(r.states[i].velocity, one.states[i].velocity) << threads << " threads, vehicle " << i;
+      EXPECT_EQ(r.states[i].attitude.coeffs(), one.states[i].attitude.coeffs()) << i;
+      EXPECT_EQ(r.states[i].rotor_speeds, one.states[i].rotor_speeds) << i;
+      EXPECT_EQ(r.collisions[i], one.collisions[i]) << i;
+      EXPECT_EQ(r.imu[i], one.imu[i]) << i;
+    }
+    EXPECT_EQ(r.imu_seen, one.imu_seen);
+  }
+  EXPECT_TRUE(one.imu_seen);
+  for (const unsigned long c : one.collisions) EXPECT_GE(c, 1u);  // every one of them collided
+  EXPECT_THROW(qs::World([] {
+                 qs::WorldOptions o;
+                 o.threads = 0;
+                 return o;
+               }()),
+               qs::ConfigError);
+}

@@ -29,6 +29,7 @@ struct SensorOverrides {
   std::optional<std::uint32_t> seed;  ///< instead of sensors.seed
   std::uint32_t seed_offset = 0;      ///< added to the seed (vehicle i of a list: i)
   std::optional<bool> noise;          ///< instead of every sensor's `noise`
+  std::optional<bool> enabled;        ///< false: every sensor off (large swarms, benchmarks)
   /// Deprecated (the simulator node's ~imu/*): white noise as a standard
   /// deviation per sample, and a fixed bias.
   std::optional<double> gyro_noise, accel_noise;

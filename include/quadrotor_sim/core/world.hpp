@@ -6,6 +6,8 @@
 #pragma once
 
 #include <deque>
+#include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -13,6 +15,7 @@
 
 #include "quadrotor_sim/core/collisions.hpp"
 #include "quadrotor_sim/core/vehicle.hpp"
+#include "quadrotor_sim/core/worker_pool.hpp"
 
 namespace quadrotor_sim {
 
@@ -36,6 +39,11 @@ struct WorldOptions {
   double status_rate = 10.0;  ///< Hz (0: never)
   bool collisions = false;    ///< sphere collisions between vehicles
   SphereCollisions spheres;
+  /// Threads that step the vehicles, the caller's included (>= 1;
+  /// WorkerPool::hardware_threads() for every core). The result is the
+  /// same bits whatever the count: each vehicle is stepped by one thread,
+  /// and what acts between vehicles (collisions) runs after all of them.
+  int threads = 1;
 };
 
 class World {
@@ -51,8 +59,16 @@ class World {
 
   /// One physics step of every vehicle from t_k = k dt to t_{k+1}, the
   /// collisions between them, then the sensors that fall due at t_{k+1}
-  /// (each vehicle's sensors(): fresh() and the readings).
+  /// (each vehicle's sensors(): fresh() and the readings). The vehicles are
+  /// stepped on the World's threads, in two phases when collisions are on
+  /// (step all; collide; sample all), in one otherwise.
   void step();
+
+  /// fn(begin, end) over chunks of the vehicle indices [0, size()), on the
+  /// World's threads (for a front end's per-vehicle work, such as building
+  /// each vehicle's messages). Returns when all chunks are done.
+  void for_each_vehicle(const std::function<void(int, int)>& fn);
+  int threads() const { return pool_->size(); }
 
   long step_count() const { return k_; }
   /// k dt, s.
@@ -82,6 +98,8 @@ class World {
   std::deque<Vehicle> vehicles_;  // a deque: references stay valid as vehicles are added
   std::vector<Simulator*> simulators_;
   std::vector<std::pair<int, int>> touched_;
+  std::vector<char> imu_fresh_;  ///< per vehicle, written by its own thread
+  std::unique_ptr<WorkerPool> pool_;
   long k_ = 0;
 };
 
