@@ -40,6 +40,7 @@ set(QS_CORE_SOURCES
   src/core/frames.cpp
   src/core/airframe.cpp
   src/core/allocation.cpp
+  src/core/aerodynamics.cpp
   src/core/model.cpp
   src/core/imu.cpp
   src/core/collisions.cpp
@@ -69,6 +70,7 @@ set(QS_LIBRARY_TESTS
   test/core/test_airframe.cpp
   test/core/test_allocation.cpp
   test/core/test_model.cpp
+  test/core/test_aerodynamics.cpp
   test/core/test_integrator.cpp
   test/core/test_imu.cpp
   test/core/test_collisions.cpp

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "quadrotor_sim/core/aerodynamics.hpp"
 #include "quadrotor_sim/core/allocation.hpp"
 #include "quadrotor_sim/core/yaml_reader.hpp"
 
@@ -14,7 +15,7 @@ namespace quadrotor_sim {
 Airframe parse_airframe(const std::string& yaml_text, const std::string& source) {
   const YamlReader<AirframeError> in(source);
   const YAML::Node root = load_yaml_mapping<AirframeError>(yaml_text, source, "airframe keys");
-  in.check_keys(root, "", {"mass", "inertia", "gravity", "drag", "ground", "rotors"});
+  in.check_keys(root, "", {"mass", "inertia", "gravity", "drag", "ground", "rotors", "aerodynamics"});
 
   Airframe a;
   a.source = source;
@@ -48,9 +49,10 @@ Airframe parse_airframe(const std::string& yaml_text, const std::string& source)
   }
 
   const YAML::Node rotors = in.child(root, "rotors", "rotors", true);
-  in.check_keys(rotors, "rotors",
-                {"thrust_coefficient", "torque_coefficient", "time_constant", "min_speed", "max_speed",
-                 "inertia", "layout"});
+  std::vector<std::string> rotor_keys{"thrust_coefficient", "torque_coefficient", "time_constant",
+                                      "min_speed", "max_speed", "inertia", "layout"};
+  rotor_keys.insert(rotor_keys.end(), aerodynamic_rotor_keys().begin(), aerodynamic_rotor_keys().end());
+  in.check_keys(rotors, "rotors", rotor_keys);
   a.thrust_coefficient = in.number(rotors, "thrust_coefficient", "rotors.thrust_coefficient");
   a.torque_coefficient = in.number(rotors, "torque_coefficient", "rotors.torque_coefficient");
   a.time_constant = in.number(rotors, "time_constant", "rotors.time_constant");
@@ -77,6 +79,7 @@ Airframe parse_airframe(const std::string& yaml_text, const std::string& source)
     }
     a.rotors.push_back(g);
   }
+  parse_aerodynamics(in, root, a);
 
   validate_airframe(a);
   return a;
@@ -104,6 +107,7 @@ void validate_airframe(const Airframe& a) {
     in.fail("rotors.max_speed", "must be greater than rotors.min_speed (" + format_number(a.min_speed) + ")");
   }
   in.non_negative(a.rotor_inertia, "rotors.inertia");
+  validate_aerodynamics(a);
   const int n = a.rotor_count();
   if (n == 0) in.fail("rotors.layout", "is empty");
   if (n > kMaxRotors) {

@@ -24,7 +24,10 @@ void add_scaled(State& y, const State& k, double h) {
 }
 
 Model::Model(Airframe airframe, ModelOptions options)
-    : airframe_(std::move(airframe)), options_(options), allocation_(airframe_) {
+    : airframe_(std::move(airframe)),
+      options_(options),
+      allocation_(airframe_),
+      aero_(airframe_, airframe_.ground_enabled) {
   assert(airframe_.mass > 0.0 && "mass must be positive");
   J_ = airframe_.inertia;
   J_inv_ = J_.inverse();
@@ -34,6 +37,9 @@ Model::Model(Airframe airframe, ModelOptions options)
   efficiency_ = RotorVector::Ones(airframe_.rotor_count());
   diagonal_inertia_ = J_.isDiagonal(0.0);
   has_drag_ = !airframe_.drag_linear.isZero(0.0) || !airframe_.drag_quadratic.isZero(0.0);
+  asymmetric_motor_ = airframe_.time_constant_down > 0.0;
+  tau_down_ = asymmetric_motor_ ? airframe_.time_constant_down : airframe_.time_constant;
+  spin_up_torque_ = airframe_.spin_up_torque && airframe_.rotor_inertia > 0.0;
 }
 
 Wrench Model::rotor_wrench(const RotorVector& Omega) const {
@@ -66,9 +72,19 @@ Eigen::Vector3d Model::body_force(const Eigen::Matrix3d& R, const Eigen::Vector3
   return F;
 }
 
+BodyWrench Model::aero_wrench(const State& x, const Eigen::Matrix3d& R, const Input& in) const {
+  // Body air speed v_a = R^T (v_world - wind) = v - R^T wind (Kai et al.
+  // 2017; RotorPy), the centre of mass at height z above the ground plane.
+  const Eigen::Vector3d v_a = x.velocity - R.transpose() * in.wind;
+  const double z = x.position.z() - airframe_.ground_height;
+  return aero_.wrench(R, v_a, x.body_rates, z, x.rotor_speeds, efficiency_);
+}
+
 Eigen::Vector3d Model::specific_force(const State& x, const Input& u) const {
   const Eigen::Matrix3d R = x.attitude.normalized().toRotationMatrix();
-  return body_force(R, x.velocity, rotor_wrench(x.rotor_speeds).thrust, u) / airframe_.mass;
+  Eigen::Vector3d F = body_force(R, x.velocity, rotor_wrench(x.rotor_speeds).thrust, u);
+  if (aero_.active()) F += aero_wrench(x, R, u).force;
+  return F / airframe_.mass;
 }
 
 State Model::derivative(const State& x, const Input& in) const {
@@ -94,8 +110,21 @@ State Model::derivative(const State& x, const Input& in) const {
   const double T = wrench.thrust;
   // Omega_r = sum_i s_i Omega_i                   (seed 003 M_G, s_i from each spin)
   const double Omega_r = spin_.dot(Omega);
-  // Omega_dot = (Omega_cmd - Omega) / tau_m       (motor lag)
-  dx.rotor_speeds = (in.rotor_speed_commands - Omega) / tau_m;
+  if (asymmetric_motor_) {
+    // Omega_dot_i = (Omega_cmd,i - Omega_i) / tau_i, tau_i = tau_m while the
+    // rotor speeds up and tau_down while it slows down (the two constants of
+    // the RotorS and PX4 motor models).
+    dx.rotor_speeds.resize(Omega.size());
+    for (int i = 0; i < Omega.size(); ++i) {
+      const double e_i = in.rotor_speed_commands(i) - Omega(i);
+      dx.rotor_speeds(i) = e_i / (e_i >= 0.0 ? tau_m : tau_down_);
+    }
+  } else {
+    // Omega_dot = (Omega_cmd - Omega) / tau_m     (motor lag)
+    dx.rotor_speeds = (in.rotor_speed_commands - Omega) / tau_m;
+  }
+  BodyWrench aero;
+  if (aero_.active()) aero = aero_wrench(x, R, in);
 
   if (options_.attitude_only) {
     dx.position.setZero();
@@ -103,7 +132,8 @@ State Model::derivative(const State& x, const Input& in) const {
   } else {
     // Gravity in the body frame, R^T (0, 0, -g) = -g (third row of R).
     const Eigen::Vector3d g_body = -g * R.row(2).transpose();
-    const Eigen::Vector3d F = body_force(R, v, T, in);
+    Eigen::Vector3d F = body_force(R, v, T, in);
+    if (aero_.active()) F += aero.force;  // F_aero (aerodynamics.cpp)
     // m (v_dot + omega x v) = F_thrust + F_drag + R^T F_ext + m R^T g
     // (seed 002 "Body Frame" m v_dot + omega x m v = F; seed 003 eq. with
     // m R^T g, here with z up so g_world = (0, 0, -g)).
@@ -116,6 +146,13 @@ State Model::derivative(const State& x, const Input& in) const {
   const Eigen::Vector3d h_r(0.0, 0.0, J_r * Omega_r);
   Eigen::Vector3d tau = wrench.torque;
   if (!in.external_torque.isZero(0.0)) tau += Rt * in.external_torque;
+  if (aero_.active()) tau += aero.torque;
+  if (spin_up_torque_) {
+    // The rotors' angular momentum J_r sum_i s_i Omega_i e_z changes as they
+    // speed up; the motors' reaction on the body is its rate of change,
+    // -J_r sum_i s_i Omega_dot_i e_z (seed 003 M_G, differentiated).
+    tau.z() -= J_r * spin_.dot(dx.rotor_speeds);
+  }
   // J omega_dot = -omega x J omega + tau - omega x h_r   (seed 001 eq. 11, seed 003 M_G)
   if (diagonal_inertia_) {
     const Eigen::Vector3d J_omega = J_.diagonal().cwiseProduct(omega);
@@ -138,6 +175,7 @@ State Model::derivative(const State& x, const Input& in) const {
 
 Simulator::Simulator(Airframe airframe, SimulatorOptions options)
     : model_(std::move(airframe), options.model), options_(options) {
+  model_.set_ground_plane(ground_active());
   reset(rest_state(Eigen::Vector3d(0.0, 0.0, model_.airframe().ground_height)));
 }
 

@@ -190,7 +190,7 @@ TEST(Airframe, MisspeltKeysAreRefusedWithTheKeyMeant) {
   }
   // Nothing near: no guess, the keys that would do.
   const std::string far = error_of(kGood + "colour: red\n");
-  EXPECT_NE(far.find("test.yaml: key 'colour': unknown key (known here: mass, inertia, gravity, drag, ground, rotors)"),
+  EXPECT_NE(far.find("test.yaml: key 'colour': unknown key (known here: mass, inertia, gravity, drag, ground, rotors, aerodynamics)"),
             std::string::npos)
       << far;
   EXPECT_EQ(far.find("did you mean"), std::string::npos) << far;

@@ -27,6 +27,17 @@ struct RotorGeometry {
   Spin spin = Spin::kCcw;
 };
 
+/// Aerodynamic terms beyond the rotors' k_f Omega^2 and the body's per-axis
+/// drag (the `aerodynamics` keys; docs/physics.md "Aerodynamics"). Each is
+/// zero when its key is absent, and a zero term is off.
+struct Aerodynamics {
+  Eigen::Vector3d rotor_drag = Eigen::Vector3d::Zero();      ///< (k_d, k_d, k_z), N/((m/s)(rad/s))
+  double translational_lift = 0.0;                           ///< k_h, N/(m/s)^2
+  double flapping = 0.0;                                     ///< k_flap, N m/((m/s)(rad/s))
+  Eigen::Vector3d parasitic_drag = Eigen::Vector3d::Zero();  ///< (c_Dx, c_Dy, c_Dz), N/(m/s)^2
+  double rotor_radius = 0.0;  ///< R of the ground effect, m (0: no ground effect)
+};
+
 struct Airframe {
   std::string source;  ///< file (or label) it came from, for messages
   double mass = 0.0;                                    ///< m, kg
@@ -38,10 +49,13 @@ struct Airframe {
   double ground_height = 0.0;  ///< m, world z of the ground plane
   double thrust_coefficient = 0.0;  ///< k_f, N/(rad/s)^2
   double torque_coefficient = 0.0;  ///< k_m, N m/(rad/s)^2
-  double time_constant = 0.0;       ///< tau_m, s
+  double time_constant = 0.0;       ///< tau_m, s (spin-up, if time_constant_down is set)
+  double time_constant_down = 0.0;  ///< tau_m of spin-down, s (0: time_constant both ways)
   double min_speed = 0.0;           ///< rad/s
   double max_speed = 0.0;           ///< rad/s
   double rotor_inertia = 0.0;       ///< J_r, kg m^2 (0: no gyroscopic term)
+  bool spin_up_torque = false;      ///< the reaction -J_r sum_i s_i Omega_dot_i e_z on the body
+  Aerodynamics aerodynamics;
   std::vector<RotorGeometry> rotors;  ///< in command order
 
   int rotor_count() const { return static_cast<int>(rotors.size()); }

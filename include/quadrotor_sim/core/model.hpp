@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <string>
 
+#include "quadrotor_sim/core/aerodynamics.hpp"
 #include "quadrotor_sim/core/airframe.hpp"
 #include "quadrotor_sim/core/allocation.hpp"
 #include "quadrotor_sim/core/attitude.hpp"
@@ -60,7 +61,7 @@ class Model {
 
   /// Specific force in the body frame, what an ideal accelerometer reads in
   /// free flight: the non-gravitational force over the mass,
-  /// f = (F_thrust + F_drag + R^T F_ext) / m = v_dot + omega x v - R^T g.
+  /// f = (F_thrust + F_drag + F_aero + R^T F_ext) / m = v_dot + omega x v - R^T g.
   Eigen::Vector3d specific_force(const State& x, const Input& u) const;
 
   /// Commands limited to [min_speed, max_speed].
@@ -70,6 +71,13 @@ class Model {
   /// `efficiency` in [0, 1] (1: healthy, 0: no thrust). Rotor index from 0.
   void set_rotor_efficiency(int rotor, double efficiency);
 
+  /// Whether the body flies over the airframe's ground plane, so that the
+  /// ground effect acts near it (true unless the simulator has no ground).
+  void set_ground_plane(bool present) { aero_ = AeroModel(airframe_, present); }
+
+  /// The aerodynamic terms (docs/physics.md "Aerodynamics").
+  const AeroModel& aerodynamics() const { return aero_; }
+
   const Airframe& airframe() const { return airframe_; }
   const Allocation& allocation() const { return allocation_; }
   const ModelOptions& options() const { return options_; }
@@ -78,6 +86,8 @@ class Model {
   /// F_thrust + F_drag + R^T F_ext in the body frame.
   Eigen::Vector3d body_force(const Eigen::Matrix3d& R, const Eigen::Vector3d& v, double T,
                              const Input& in) const;
+  /// The aerodynamic force and torque at state x (rotation R) under `in`.
+  BodyWrench aero_wrench(const State& x, const Eigen::Matrix3d& R, const Input& in) const;
 
   Airframe airframe_;
   ModelOptions options_;
@@ -88,6 +98,10 @@ class Model {
   RotorVector efficiency_;  ///< eta_i in [0, 1], scales rotor i's thrust and torque
   bool diagonal_inertia_ = false;  ///< J diagonal: omega_dot without a matrix product
   bool has_drag_ = false;          ///< any drag coefficient: the air speed matters
+  AeroModel aero_;
+  double tau_down_ = 0.0;          ///< spin-down time constant (asymmetric_motor_)
+  bool asymmetric_motor_ = false;  ///< rotors.time_constant_down set
+  bool spin_up_torque_ = false;    ///< rotors.spin_up_torque and J_r > 0
 };
 
 enum class StepStatus {

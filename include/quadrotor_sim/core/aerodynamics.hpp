@@ -1,0 +1,80 @@
+// The aerodynamic terms of an airframe beyond thrust k_f Omega^2 and per-axis
+// drag: rotor drag, translational lift, blade flapping, parasitic drag and
+// ground effect (docs/physics.md "Aerodynamics"), and the loader of their
+// keys. No ROS.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "quadrotor_sim/core/airframe.hpp"
+
+namespace YAML {
+class Node;
+}
+
+namespace quadrotor_sim {
+
+template <typename Error>
+class YamlReader;
+
+/// The keys of `rotors` that parse_aerodynamics reads.
+const std::vector<std::string>& aerodynamic_rotor_keys();
+
+/// Reads the airframe document's `aerodynamics` mapping and the keys
+/// rotors.time_constant_down and rotors.spin_up_torque into `a`; each one
+/// absent leaves its term off. Unknown keys are refused.
+void parse_aerodynamics(const YamlReader<AirframeError>& in, const YAML::Node& root, Airframe& a);
+
+/// Checks the values parse_aerodynamics reads (for airframes built in code).
+void validate_aerodynamics(const Airframe& a);
+
+/// A force and a torque in the body frame, the torque about the centre of mass.
+struct BodyWrench {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< N
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();  ///< N m
+};
+
+/// The aerodynamic terms of one airframe, with what is constant computed once.
+class AeroModel {
+ public:
+  /// `ground_plane`: the body flies over the airframe's ground plane, so the
+  /// ground effect (if its key is set) acts near it.
+  AeroModel(const Airframe& airframe, bool ground_plane);
+
+  /// Any term on. When false, wrench() is zero and need not be called.
+  bool active() const { return active_; }
+
+  /// Cheeseman-Bennett thrust ratio 1 / (1 - (R / 4z)^2) at hub height z (m)
+  /// above the ground, with z held at R/2 or more (ratio at most 4/3).
+  double ground_effect_ratio(double z) const;
+
+  /// What rotor i adds to its thrust k_f Omega_i^2 along e_z, at hub air
+  /// speed v_i (body, m/s), speed Omega_i (rad/s), hub height z_i above the
+  /// ground (m, used by the ground effect only) and efficiency eta_i: the
+  /// force at the hub and its torque about the centre of mass, the flapping
+  /// moment included.
+  BodyWrench rotor(int i, const Eigen::Vector3d& v_i, double Omega_i, double z_i, double eta_i) const;
+
+  /// Every term at once: the rotors' at body air speed v_a, rates omega and
+  /// rotation R (body -> world) with the centre of mass at height z above
+  /// the ground, and the parasitic drag.
+  BodyWrench wrench(const Eigen::Matrix3d& R, const Eigen::Vector3d& v_a, const Eigen::Vector3d& omega,
+                    double z, const RotorVector& Omega, const RotorVector& eta) const;
+
+ private:
+  std::vector<Eigen::Vector3d> r_;  ///< r_i, rotor positions, body, m
+  double k_f_ = 0.0;
+  Eigen::Vector3d k_rotor_ = Eigen::Vector3d::Zero();  ///< (k_d, k_d, k_z)
+  double k_h_ = 0.0;
+  double k_flap_ = 0.0;
+  Eigen::Vector3d c_D_ = Eigen::Vector3d::Zero();
+  double R_squared_over_16_ = 0.0;  ///< (R/4)^2 of the ground effect
+  double z_min_ = 0.0;              ///< R/2: the lowest hub height the ground effect uses
+  bool rotor_drag_ = false, lift_ = false, flapping_ = false, parasitic_ = false, ground_ = false;
+  bool active_ = false;
+};
+
+}  // namespace quadrotor_sim
