@@ -70,30 +70,23 @@ AeroModel::AeroModel(const Airframe& a, bool ground_plane) {
   flapping_ = k_flap_ > 0.0;
   parasitic_ = !c_D_.isZero(0.0);
   ground_ = R > 0.0 && ground_plane && a.ground_enabled;
+  thrust_terms_ = lift_ || ground_;
   active_ = rotor_drag_ || lift_ || flapping_ || parasitic_ || ground_;
 }
 
-double AeroModel::ground_effect_ratio(double z) const {
-  // T_IGE / T_OGE = 1 / (1 - (R / 4z)^2), the image-rotor model of
-  // Cheeseman and Bennett 1955 (ARC R&M 3021). It diverges at z = R/4 and
-  // the model is not meant for z < R/2: below R/2 the hub is taken at R/2,
-  // which caps the ratio at 1 / (1 - 1/4) = 4/3.
-  const double z_used = std::max(z, z_min_);
-  return 1.0 / (1.0 - R_squared_over_16_ / (z_used * z_used));
-}
-
-BodyWrench AeroModel::rotor(int i, const Eigen::Vector3d& v_i, double Omega_i, double z_i,
-                            double eta_i) const {
-  BodyWrench w;
-  Eigen::Vector3d& F_i = w.force;
-  if (lift_ || ground_) {
+// One rotor's terms, added to F and tau (body frame): written once, inlined
+// into the loop of wrench() (a call per rotor would cost more than the sums).
+inline void AeroModel::add_rotor(const Eigen::Vector3d& r_i, const Eigen::Vector3d& v_i, double Omega_i,
+                                 double z_i, double eta_i, Eigen::Vector3d& F, Eigen::Vector3d& tau) const {
+  Eigen::Vector3d F_i = Eigen::Vector3d::Zero();
+  if (thrust_terms_) {
     // Translational lift: T_i = k_f Omega_i^2 + k_h (v_i,x^2 + v_i,y^2)
     // along e_z (Mahony, Kumar and Corke 2012, "Multirotor aerial vehicles",
     // IEEE RAM, the induced-velocity drop in forward flight; coefficient
     // form as in RotorPy, Folk et al. 2023), and ground effect: T_i scaled
     // by the Cheeseman-Bennett ratio. Here only what is added to k_f Omega_i^2.
     const double T_0 = k_f_ * Omega_i * Omega_i;
-    const double T_lift = lift_ ? k_h_ * (v_i.x() * v_i.x() + v_i.y() * v_i.y()) : 0.0;
+    const double T_lift = k_h_ * (v_i.x() * v_i.x() + v_i.y() * v_i.y());
     const double ratio = ground_ ? ground_effect_ratio(z_i) : 1.0;
     F_i.z() = eta_i * ((T_0 + T_lift) * ratio - T_0);
   }
@@ -102,10 +95,11 @@ BodyWrench AeroModel::rotor(int i, const Eigen::Vector3d& v_i, double Omega_i, d
     // k_d, k_z) v_i at the hub (Kai et al. 2017 "Nonlinear feedback control
     // of quadrotors exploiting first-order drag effects"; Svacha et al. 2017;
     // Faessler et al. 2018; RotorPy's rotor drag and induced inflow).
-    F_i -= eta_i * Omega_i * k_rotor_.cwiseProduct(v_i);
+    F_i -= (eta_i * Omega_i) * k_rotor_.cwiseProduct(v_i);
   }
+  F += F_i;
   // Force at the hub r_i: torque r_i x F_i about the centre of mass.
-  w.torque = r_[i].cross(F_i);
+  tau += r_i.cross(F_i);
   if (flapping_) {
     // Blade flapping: the disc tilts away from the hub's air speed (the
     // advancing blade flaps up, 90 deg later the front of the disc is high)
@@ -113,30 +107,43 @@ BodyWrench AeroModel::rotor(int i, const Eigen::Vector3d& v_i, double Omega_i, d
     // k_flap Omega_i (v_i x e_z) (Mahony, Kumar and Corke 2012; RotorPy
     // writes -k_flap Omega (v x e_z), which with e_z up would pitch the nose
     // into the wind). Forward air speed (+x) gives a nose-up moment (-y).
-    w.torque += eta_i * k_flap_ * Omega_i * Eigen::Vector3d(v_i.y(), -v_i.x(), 0.0);
+    const double k = eta_i * k_flap_ * Omega_i;
+    tau.x() += k * v_i.y();
+    tau.y() -= k * v_i.x();
   }
+}
+
+BodyWrench AeroModel::rotor(int i, const Eigen::Vector3d& v_i, double Omega_i, double z_i,
+                            double eta_i) const {
+  BodyWrench w;
+  add_rotor(r_[i], v_i, Omega_i, z_i, eta_i, w.force, w.torque);
   return w;
 }
 
 BodyWrench AeroModel::wrench(const Eigen::Matrix3d& R, const Eigen::Vector3d& v_a,
                              const Eigen::Vector3d& omega, double z, const RotorVector& Omega,
                              const RotorVector& eta) const {
-  BodyWrench total;
+  // Sums in locals: the result's storage could alias this object's members,
+  // which would make every term reload the coefficients.
+  Eigen::Vector3d F = Eigen::Vector3d::Zero(), tau = Eigen::Vector3d::Zero();
   const int n = static_cast<int>(r_.size());
+  const Eigen::Vector3d e_z_world_in_body = R.row(2).transpose();
   for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d& r_i = r_[i];
     // Air speed at hub i: v_i = v_a + omega x r_i (rigid body).
-    const Eigen::Vector3d v_i = v_a + omega.cross(r_[i]);
+    const Eigen::Vector3d v_i = v_a + omega.cross(r_i);
     // Hub height above the ground: z + (R r_i)_z.
-    const double z_i = ground_ ? z + R.row(2).dot(r_[i]) : 0.0;
-    const BodyWrench w = rotor(i, v_i, Omega(i), z_i, eta(i));
-    total.force += w.force;
-    total.torque += w.torque;
+    const double z_i = ground_ ? z + e_z_world_in_body.dot(r_i) : 0.0;
+    add_rotor(r_i, v_i, Omega(i), z_i, eta(i), F, tau);
   }
   if (parasitic_) {
     // Parasitic (body) drag in norm form, D = -|v_a| diag(c_Dx, c_Dy, c_Dz)
     // v_a at the centre of mass (RotorPy, Folk et al. 2023).
-    total.force -= v_a.norm() * c_D_.cwiseProduct(v_a);
+    F -= v_a.norm() * c_D_.cwiseProduct(v_a);
   }
+  BodyWrench total;
+  total.force = F;
+  total.torque = tau;
   return total;
 }
 

@@ -38,7 +38,8 @@ Model::Model(Airframe airframe, ModelOptions options)
   diagonal_inertia_ = J_.isDiagonal(0.0);
   has_drag_ = !airframe_.drag_linear.isZero(0.0) || !airframe_.drag_quadratic.isZero(0.0);
   asymmetric_motor_ = airframe_.time_constant_down > 0.0;
-  tau_down_ = asymmetric_motor_ ? airframe_.time_constant_down : airframe_.time_constant;
+  inv_tau_up_ = 1.0 / airframe_.time_constant;
+  inv_tau_down_ = 1.0 / (asymmetric_motor_ ? airframe_.time_constant_down : airframe_.time_constant);
   spin_up_torque_ = airframe_.spin_up_torque && airframe_.rotor_inertia > 0.0;
 }
 
@@ -117,7 +118,7 @@ State Model::derivative(const State& x, const Input& in) const {
     dx.rotor_speeds.resize(Omega.size());
     for (int i = 0; i < Omega.size(); ++i) {
       const double e_i = in.rotor_speed_commands(i) - Omega(i);
-      dx.rotor_speeds(i) = e_i / (e_i >= 0.0 ? tau_m : tau_down_);
+      dx.rotor_speeds(i) = e_i * (e_i >= 0.0 ? inv_tau_up_ : inv_tau_down_);
     }
   } else {
     // Omega_dot = (Omega_cmd - Omega) / tau_m     (motor lag)

@@ -122,6 +122,18 @@ TEST_P(Controller, TakesOffToOneMetreForEveryShippedAirframe) {
   }
 }
 
+TEST_P(Controller, TakesOffAndHoldsWithEveryAerodynamicTermOn) {
+  // Ground effect at lift-off (thrust x 4/3 at the ground), then rotor drag,
+  // lift and flapping in a 2 m/s leg: the same gains still hold the height.
+  ClosedLoop loop(shipped("hummingbird_x_aero"), shipped_params());
+  double z_max = 0.0;
+  loop.fly(hold(Vector3d(0, 0, 1)), 5.0, [&](double, const qs::State& x) { z_max = std::max(z_max, x.position.z()); });
+  EXPECT_NEAR(loop.sim.state().position.z(), 1.0, 0.02);
+  EXPECT_LT(z_max, 1.1);
+  loop.fly(hold(Vector3d(4, 0, 1)), 8.0);
+  EXPECT_LT((loop.sim.state().position - Vector3d(4, 0, 1)).norm(), 0.05);
+}
+
 TEST_P(Controller, StepToAPoseWithYawSettlesWithoutOffset) {
   ClosedLoop loop(shipped("hummingbird_x"), shipped_params());
   loop.start_hovering(Vector3d(0, 0, 1));

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <Eigen/Geometry>
 #include <string>
 #include <vector>
@@ -49,7 +50,16 @@ class AeroModel {
 
   /// Cheeseman-Bennett thrust ratio 1 / (1 - (R / 4z)^2) at hub height z (m)
   /// above the ground, with z held at R/2 or more (ratio at most 4/3).
-  double ground_effect_ratio(double z) const;
+  double ground_effect_ratio(double z) const {
+    // T_IGE / T_OGE = 1 / (1 - (R / 4z)^2), the image-rotor model of
+    // Cheeseman and Bennett 1955 (ARC R&M 3021). It diverges at z = R/4 and
+    // the model is not meant for z < R/2: below R/2 the hub is taken at R/2,
+    // which caps the ratio at 1 / (1 - 1/4) = 4/3. Written z^2 / (z^2 -
+    // (R/4)^2): one division.
+    const double z_used = std::max(z, z_min_);
+    const double z2 = z_used * z_used;
+    return z2 / (z2 - R_squared_over_16_);
+  }
 
   /// What rotor i adds to its thrust k_f Omega_i^2 along e_z, at hub air
   /// speed v_i (body, m/s), speed Omega_i (rad/s), hub height z_i above the
@@ -65,6 +75,9 @@ class AeroModel {
                     double z, const RotorVector& Omega, const RotorVector& eta) const;
 
  private:
+  void add_rotor(const Eigen::Vector3d& r_i, const Eigen::Vector3d& v_i, double Omega_i, double z_i,
+                 double eta_i, Eigen::Vector3d& F, Eigen::Vector3d& tau) const;
+
   std::vector<Eigen::Vector3d> r_;  ///< r_i, rotor positions, body, m
   double k_f_ = 0.0;
   Eigen::Vector3d k_rotor_ = Eigen::Vector3d::Zero();  ///< (k_d, k_d, k_z)
@@ -74,6 +87,7 @@ class AeroModel {
   double R_squared_over_16_ = 0.0;  ///< (R/4)^2 of the ground effect
   double z_min_ = 0.0;              ///< R/2: the lowest hub height the ground effect uses
   bool rotor_drag_ = false, lift_ = false, flapping_ = false, parasitic_ = false, ground_ = false;
+  bool thrust_terms_ = false;  ///< lift_ or ground_: the thrust changes
   bool active_ = false;
 };
 

@@ -99,7 +99,8 @@ class Model {
   bool diagonal_inertia_ = false;  ///< J diagonal: omega_dot without a matrix product
   bool has_drag_ = false;          ///< any drag coefficient: the air speed matters
   AeroModel aero_;
-  double tau_down_ = 0.0;          ///< spin-down time constant (asymmetric_motor_)
+  double inv_tau_up_ = 0.0;        ///< 1 / tau_m (asymmetric_motor_)
+  double inv_tau_down_ = 0.0;      ///< 1 / tau_down (asymmetric_motor_)
   bool asymmetric_motor_ = false;  ///< rotors.time_constant_down set
   bool spin_up_torque_ = false;    ///< rotors.spin_up_torque and J_r > 0
 };
