@@ -7,6 +7,9 @@ Needs the workspace built and sourced (bench/run_benchmarks.sh does both).
 Starts its own roscore on a free port and stops everything it started.
 
   core_rk4_steps_per_second       quadrotor_sim_bench, default airframe, dt 1 ms
+  core_aero_rk4_steps_per_second  the same with every aerodynamic term on (hummingbird_x_aero),
+                                  alternating with the default airframe in the same run
+  core_aero_speed_ratio           the second over the first
   transport_round_trip_us         a bare RotorSpeeds -> Odometry ping-pong between two processes
   closed_loop_transport_limit     the lockstep loop's ceiling that round trip sets: one
                                   round trip per 4 ms control period
@@ -203,10 +206,14 @@ def main():
 
         if "core" in only:
             share = output_of(["rospack", "find", "quadrotor_sim"]).strip()
+            airframes = os.path.join(share, "config", "airframes")
             out = output_of(["rosrun", "quadrotor_sim", "quadrotor_sim_bench",
-                             os.path.join(share, "config", "airframes", "hummingbird_x.yaml"),
-                             "2000000" if args.quick else "5000000"])
+                             os.path.join(airframes, "hummingbird_x.yaml"),
+                             "2000000" if args.quick else "5000000",
+                             os.path.join(airframes, "hummingbird_x_aero.yaml")])
             figure("core_rk4_steps_per_second", value(out, "rk4_steps_per_second"))
+            figure("core_aero_rk4_steps_per_second", value(out, "aero_rk4_steps_per_second"))
+            figure("core_aero_speed_ratio", value(out, "aero_speed_ratio"), "%.2f")
 
         if "transport" in only or "closed_loop" in only:
             # The machine's speed drifts: measure the limit and the loop in

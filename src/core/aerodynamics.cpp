@@ -37,6 +37,7 @@ void parse_aerodynamics(const YamlReader<AirframeError>& in, const YAML::Node& r
     c.parasitic_drag = in.vector3(n, "aerodynamics.parasitic_drag");
   }
   if (const YAML::Node ground = aero["ground_effect"]) {
+    if (ground.IsNull()) in.fail("aerodynamics.ground_effect.rotor_radius", "missing");
     in.check_keys(ground, "aerodynamics.ground_effect", {"rotor_radius"});
     c.rotor_radius = in.number(ground, "rotor_radius", "aerodynamics.ground_effect.rotor_radius");
     in.positive(c.rotor_radius, "aerodynamics.ground_effect.rotor_radius");

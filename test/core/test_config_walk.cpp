@@ -33,11 +33,20 @@ rotors:
   min_speed: 0.0
   max_speed: 1000.0
   inertia: 1.0e-6
+  time_constant_down: 0.03
+  spin_up_torque: true
   layout:
     - {position: [ 0.1, -0.1, 0.0], spin: cw}
     - {position: [ 0.1,  0.1, 0.0], spin: ccw}
     - {position: [-0.1,  0.1, 0.0], spin: cw}
     - {position: [-0.1, -0.1, 0.0], spin: ccw}
+aerodynamics:
+  rotor_drag: [1.0e-4, 1.0e-4, 2.0e-4]
+  translational_lift: 3.0e-3
+  flapping: 1.0e-6
+  parasitic_drag: [0.005, 0.005, 0.01]
+  ground_effect:
+    rotor_radius: 0.1
 )";
 
 const std::string kController = R"(position:
@@ -161,7 +170,9 @@ void walk(const std::string& text, const std::set<std::string>& optional, const 
 TEST(ConfigWalk, EveryAirframeKey) {
   // Optional keys may be left out; heights may be below zero.
   walk<qs::AirframeError>(kAirframe,
-                          {"drag.linear", "drag.quadratic", "ground.enabled", "ground.height", "rotors.inertia"},
+                          {"drag.linear", "drag.quadratic", "ground.enabled", "ground.height", "rotors.inertia",
+                           "rotors.time_constant_down", "rotors.spin_up_torque", "aerodynamics.rotor_drag",
+                           "aerodynamics.translational_lift", "aerodynamics.flapping", "aerodynamics.parasitic_drag"},
                           {"ground.height"}, [](const std::string& t) { return qs::parse_airframe(t, "walk.yaml"); });
 }
 
