@@ -44,6 +44,7 @@ set(QS_CORE_SOURCES
   src/core/battery.cpp
   src/core/airframe.cpp
   src/core/allocation.cpp
+  src/core/aerodynamics.cpp
   src/core/model.cpp
   src/core/sensor_config.cpp
   src/core/imu.cpp
@@ -79,6 +80,7 @@ set(QS_LIBRARY_TESTS
   test/core/test_airframe.cpp
   test/core/test_allocation.cpp
   test/core/test_model.cpp
+  test/core/test_aerodynamics.cpp
   test/core/test_integrator.cpp
   test/core/test_imu.cpp
   test/core/test_sensors.cpp

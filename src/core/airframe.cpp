@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "quadrotor_sim/core/aerodynamics.hpp"
 #include "quadrotor_sim/core/allocation.hpp"
 #include "quadrotor_sim/core/yaml_reader.hpp"
 
@@ -14,7 +15,7 @@ namespace {
 
 // The top-level keys of an airframe file; each section beyond the physics
 // is parsed in its own file (sensors: sensor_config.cpp).
-const std::vector<std::string> kAirframeKeys = {"mass", "inertia", "gravity", "drag", "ground", "rotors", "sensors", "battery"};
+const std::vector<std::string> kAirframeKeys = {"mass", "inertia", "gravity", "drag", "ground", "rotors", "sensors", "battery", "aerodynamics"};
 
 }  // namespace
 
@@ -55,9 +56,10 @@ Airframe parse_airframe(const std::string& yaml_text, const std::string& source)
   }
 
   const YAML::Node rotors = in.child(root, "rotors", "rotors", true);
-  in.check_keys(rotors, "rotors",
-                {"thrust_coefficient", "torque_coefficient", "time_constant", "min_speed", "max_speed",
-                 "inertia", "layout"});
+  std::vector<std::string> rotor_keys{"thrust_coefficient", "torque_coefficient", "time_constant",
+                                      "min_speed", "max_speed", "inertia", "layout"};
+  rotor_keys.insert(rotor_keys.end(), aerodynamic_rotor_keys().begin(), aerodynamic_rotor_keys().end());
+  in.check_keys(rotors, "rotors", rotor_keys);
   a.thrust_coefficient = in.number(rotors, "thrust_coefficient", "rotors.thrust_coefficient");
   a.torque_coefficient = in.number(rotors, "torque_coefficient", "rotors.torque_coefficient");
   a.time_constant = in.number(rotors, "time_constant", "rotors.time_constant");
@@ -88,6 +90,8 @@ Airframe parse_airframe(const std::string& yaml_text, const std::string& source)
 
   if (const YAML::Node sensors = root["sensors"]) a.sensors = parse_sensors(sensors, source);
 
+  parse_aerodynamics(in, root, a);
+
   validate_airframe(a);
   return a;
 }
@@ -116,6 +120,7 @@ void validate_airframe(const Airframe& a) {
   }
   in.non_negative(a.rotor_inertia, "rotors.inertia");
   validate_battery(a.battery, a.source);
+  validate_aerodynamics(a);
   const int n = a.rotor_count();
   if (n == 0) in.fail("rotors.layout", "is empty");
   if (n > kMaxRotors) {
