@@ -15,7 +15,8 @@ namespace {
 
 // The top-level keys of an airframe file; each section beyond the physics
 // is parsed in its own file (sensors: sensor_config.cpp).
-const std::vector<std::string> kAirframeKeys = {"mass", "inertia", "gravity", "drag", "ground", "rotors", "sensors", "battery", "aerodynamics"};
+const std::vector<std::string> kAirframeKeys = {"mass",   "inertia", "gravity", "drag",        "ground",
+                                                "rotors", "sensors", "battery", "aerodynamics"};
 
 }  // namespace
 
