@@ -72,6 +72,11 @@ AeroModel::AeroModel(const Airframe& a, bool ground_plane) {
   parasitic_ = !c_D_.isZero(0.0);
   ground_ = R > 0.0 && ground_plane && a.ground_enabled;
   thrust_terms_ = lift_ || ground_;
+  for (const Eigen::Vector3d& r_i : r_) {
+    Eigen::Matrix3d r_x;
+    r_x << 0.0, -r_i.z(), r_i.y(), r_i.z(), 0.0, -r_i.x(), -r_i.y(), r_i.x(), 0.0;
+    M_.push_back(r_x * k_rotor_.asDiagonal() * r_x);
+  }
   active_ = rotor_drag_ || lift_ || flapping_ || parasitic_ || ground_;
 }
 
@@ -124,18 +129,56 @@ BodyWrench AeroModel::rotor(int i, const Eigen::Vector3d& v_i, double Omega_i, d
 BodyWrench AeroModel::wrench(const Eigen::Matrix3d& R, const Eigen::Vector3d& v_a,
                              const Eigen::Vector3d& omega, double z, const RotorVector& Omega,
                              const RotorVector& eta) const {
-  // Sums in locals: the result's storage could alias this object's members,
-  // which would make every term reload the coefficients.
-  Eigen::Vector3d F = Eigen::Vector3d::Zero(), tau = Eigen::Vector3d::Zero();
+  // The same terms as add_rotor() for every rotor, with the sums over the
+  // rotors taken once (the terms linear in the hub air speed
+  // v_i = v_a + omega x r_i need only sum_i w_i and sum_i w_i r_i, with
+  // w_i = eta_i Omega_i); a test holds the two equal to 1e-12. Sums in
+  // locals: the result's storage could alias this object's members.
   const int n = static_cast<int>(r_.size());
+  double S = 0.0;                                   // sum_i w_i
+  Eigen::Vector3d P = Eigen::Vector3d::Zero();      // sum_i w_i r_i
+  Eigen::Vector3d F = Eigen::Vector3d::Zero(), tau = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d M = Eigen::Matrix3d::Zero();      // sum_i w_i M_i
+  double T_sum = 0.0;                               // sum_i of the thrust added along e_z
+  Eigen::Vector2d T_r = Eigen::Vector2d::Zero();    // sum_i of it times (r_i,x, r_i,y)
   const Eigen::Vector3d e_z_world_in_body = R.row(2).transpose();
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d& r_i = r_[i];
-    // Air speed at hub i: v_i = v_a + omega x r_i (rigid body).
-    const Eigen::Vector3d v_i = v_a + omega.cross(r_i);
-    // Hub height above the ground: z + (R r_i)_z.
-    const double z_i = ground_ ? z + e_z_world_in_body.dot(r_i) : 0.0;
-    add_rotor(r_i, v_i, Omega(i), z_i, eta(i), F, tau);
+    const double w_i = eta(i) * Omega(i);
+    S += w_i;
+    P += w_i * r_i;
+    if (rotor_drag_) M += w_i * M_[i];
+    if (thrust_terms_) {
+      // Translational lift and ground effect on rotor i, as in add_rotor():
+      // eta_i ((k_f Omega_i^2 + k_h (v_i,x^2 + v_i,y^2)) ratio_i - k_f Omega_i^2).
+      const double v_x = v_a.x() + omega.y() * r_i.z() - omega.z() * r_i.y();
+      const double v_y = v_a.y() + omega.z() * r_i.x() - omega.x() * r_i.z();
+      const double T_0 = k_f_ * Omega(i) * Omega(i);
+      const double T_lift = lift_ ? k_h_ * (v_x * v_x + v_y * v_y) : 0.0;
+      const double ratio = ground_ ? ground_effect_ratio(z + e_z_world_in_body.dot(r_i)) : 1.0;
+      const double T_i = eta(i) * ((T_0 + T_lift) * ratio - T_0);
+      T_sum += T_i;
+      T_r += T_i * r_i.head<2>();
+      // r_i x (T_i e_z) = T_i (r_i,y, -r_i,x, 0).
+    }
+  }
+  if (thrust_terms_) {
+    F.z() += T_sum;
+    tau.x() += T_r.y();
+    tau.y() -= T_r.x();
+  }
+  // sum_i w_i v_i = S v_a + omega x P.
+  const Eigen::Vector3d wv = S * v_a + omega.cross(P);
+  if (rotor_drag_) {
+    // Rotor drag, sum_i H_i = -K sum_i w_i v_i; its torque
+    // sum_i r_i x H_i = -P x (K v_a) + (sum_i w_i M_i) omega.
+    F -= k_rotor_.cwiseProduct(wv);
+    tau += M * omega - P.cross(k_rotor_.cwiseProduct(v_a));
+  }
+  if (flapping_) {
+    // Blade flapping, sum_i k_flap w_i (v_i x e_z) = k_flap (wv_y, -wv_x, 0).
+    tau.x() += k_flap_ * wv.y();
+    tau.y() -= k_flap_ * wv.x();
   }
   if (parasitic_) {
     // Parasitic (body) drag in norm form, D = -|v_a| diag(c_Dx, c_Dy, c_Dz)
