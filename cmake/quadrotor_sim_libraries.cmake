@@ -48,6 +48,7 @@ set(QS_CORE_SOURCES
   src/core/vehicle_list.cpp
   src/core/world.cpp
   src/core/wind.cpp
+  src/core/identification.cpp
 )
 
 # Control law, beside the core and as free of ROS.
@@ -79,6 +80,7 @@ set(QS_LIBRARY_TESTS
   test/core/test_offline_runner.cpp
   test/core/test_world.cpp
   test/core/test_wind.cpp
+  test/core/test_identification.cpp
   test/control/test_controller.cpp
   test/control/test_stages.cpp
   test/control/test_flight_manager.cpp

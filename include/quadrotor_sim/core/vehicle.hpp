@@ -104,6 +104,10 @@ class Vehicle {
   bool rotors_timed_out() const { return timed_out_; }
   /// The command acting now (after the timeout), rad/s.
   const RotorVector& rotor_commands() const { return input_.rotor_speed_commands; }
+  /// The last accepted command (clamped): what the next step flies unless
+  /// the command timeout stops the rotors in it, rad/s. A flight log's
+  /// command at time t (the offline runner's cmd columns) is this one.
+  const RotorVector& held_command() const { return last_command_; }
   /// The wind that acted over the last step (mean, turbulence and gusts), world, m/s.
   const Eigen::Vector3d& wind() const { return input_.wind; }
   const VehicleCounters& counters() const { return counters_; }
