@@ -8,6 +8,7 @@ find_package(catkin REQUIRED COMPONENTS
   nav_msgs
   nodelet
   pluginlib
+  rosbag
   rosgraph_msgs
   roscpp
   roslib
@@ -98,6 +99,13 @@ target_include_directories(visualizer_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(visualizer_node quadrotor_sim_core quadrotor_sim_params ${catkin_LIBRARIES})
 add_dependencies(visualizer_node ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 
+# The identification tool, reading rosbags as well as CSV logs.
+add_executable(quadrotor_sim_identify src/tools/identify_main.cpp src/tools/bag_flight_log.cpp)
+target_compile_definitions(quadrotor_sim_identify PRIVATE QS_IDENTIFY_BAG)
+target_include_directories(quadrotor_sim_identify PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(quadrotor_sim_identify quadrotor_sim_core ${catkin_LIBRARIES})
+add_dependencies(quadrotor_sim_identify ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+
 # Core benchmark (prints figures; not a test).
 add_executable(quadrotor_sim_bench bench/core_bench.cpp)
 target_link_libraries(quadrotor_sim_bench quadrotor_sim_core)
@@ -119,7 +127,7 @@ install(TARGETS quadrotor_sim_core quadrotor_sim_control quadrotor_sim_params qu
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS quadrotor_sim_offline quadrotor_sim_bench simulator_node controller_node visualizer_node
+install(TARGETS quadrotor_sim_offline quadrotor_sim_identify quadrotor_sim_bench simulator_node controller_node visualizer_node
   closed_loop_probe transport_pingpong
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )

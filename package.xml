@@ -37,7 +37,7 @@
   <exec_depend>rospy</exec_depend>
   <exec_depend>tf2_py</exec_depend>
   <exec_depend>rviz</exec_depend>
-  <exec_depend>rosbag</exec_depend>
+  <depend>rosbag</depend>
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>tf2_msgs</test_depend>

@@ -64,8 +64,9 @@ set(QS_CONTROL_SOURCES
 )
 
 # The gtests of core and control. Each links quadrotor_sim_control (and so
-# the core) and GTest's main, and gets QS_AIRFRAME_DIR, QS_CONFIG_DIR and
-# QS_OFFLINE_RUNNER; its target is named from its path:
+# the core) and GTest's main, and gets QS_AIRFRAME_DIR, QS_CONFIG_DIR,
+# QS_OFFLINE_RUNNER and QS_IDENTIFY (each build defines the target
+# quadrotor_sim_identify: the plain one reads CSV only, catkin's bags too); its target is named from its path:
 # test/core/test_model.cpp is test_core_model.
 set(QS_LIBRARY_TESTS
   test/core/test_attitude.cpp
@@ -81,6 +82,7 @@ set(QS_LIBRARY_TESTS
   test/core/test_world.cpp
   test/core/test_wind.cpp
   test/core/test_identification.cpp
+  test/core/test_identify_tool.cpp
   test/control/test_controller.cpp
   test/control/test_stages.cpp
   test/control/test_flight_manager.cpp
@@ -125,6 +127,7 @@ function(qs_library_test_setup target)
     QS_AIRFRAME_DIR="${QS_ROOT}/config/airframes"
     QS_CONFIG_DIR="${QS_ROOT}/config"
     QS_OFFLINE_RUNNER="$<TARGET_FILE:quadrotor_sim_offline>"
+    QS_IDENTIFY="$<TARGET_FILE:quadrotor_sim_identify>"
   )
-  add_dependencies(${target} quadrotor_sim_offline)
+  add_dependencies(${target} quadrotor_sim_offline quadrotor_sim_identify)
 endfunction()

@@ -18,7 +18,7 @@ QS_DEBIAN_PACKAGES=(
   libroscpp-dev libroslib-dev libstd-msgs-dev libstd-srvs-dev libgeometry-msgs-dev
   libnav-msgs-dev libsensor-msgs-dev libros-rosgraph-msgs-dev libtf2-ros-dev
   libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
-  libvisualization-msgs-dev libtrajectory-msgs-dev rviz python3-rosbag xvfb imagemagick
+  libvisualization-msgs-dev libtrajectory-msgs-dev rviz python3-rosbag librosbag-dev xvfb imagemagick
   libnodeletlib-dev libnodeletlib-tools pluginlib-dev libtf2-msgs-dev
   libeigen3-dev libyaml-cpp-dev libgtest-dev
   python3-rostest python3-rospy python3-tf2-ros python3-matplotlib python3-numpy

@@ -2,7 +2,7 @@
 """Plots a flight from a CSV file or a rosbag as PNGs.
 
 The CSV is what quadrotor_sim_offline writes (t,x,y,z,qw,qx,qy,qz,roll,pitch,
-yaw,u,v,w,p,q,r,rotor1..N), or what demo_mission records, with the setpoint
+yaw,u,v,w,p,q,r,rotor1..N,cmd1..N), or what demo_mission records, with the setpoint
 columns x_ref, y_ref, z_ref and yaw_ref drawn dashed. A .bag file is read for
 its odom, rotor_speeds and reference topics (in namespace --ns).
 
@@ -77,7 +77,7 @@ def plot(path, out_dir, prefix, title, ns=""):
         written.append(save(fig, out_dir, prefix, name))
 
     one_panel("body rates (FLU)", ("p", "q", "r"), "rate [rad/s]", "rates")
-    rotors = [h for h in header if h.startswith("rotor")]
+    rotors = [h for h in header if h.startswith("rotor") or h.startswith("cmd")]
     if rotors:
         one_panel("rotor speeds", rotors, "speed [rad/s]", "rotors")
     return written

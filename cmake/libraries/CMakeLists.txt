@@ -20,6 +20,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 include(${CMAKE_CURRENT_LIST_DIR}/../quadrotor_sim_libraries.cmake)
 qs_add_library_targets()
+# The identification tool without ROS: CSV logs only (the catkin build adds bags).
+add_executable(quadrotor_sim_identify ${QS_ROOT}/src/tools/identify_main.cpp)
+target_link_libraries(quadrotor_sim_identify quadrotor_sim_core)
 
 find_package(GTest REQUIRED)
 include(GoogleTest)

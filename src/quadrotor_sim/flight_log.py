@@ -1,6 +1,7 @@
 """Flight logs as columns: the offline runner's CSV layout
-(t,x,y,z,qw,qx,qy,qz,roll,pitch,yaw,u,v,w,p,q,r,rotor1..N), optionally with
-the setpoint (x_ref,y_ref,z_ref,yaw_ref), from CSV files, from live messages
+(t,x,y,z,qw,qx,qy,qz,roll,pitch,yaw,u,v,w,p,q,r,rotor1..N,cmd1..N; cmdI the
+command rotor I flies from that row's time on), optionally without the
+commands and with the setpoint (x_ref,y_ref,z_ref,yaw_ref), from CSV files, from live messages
 or from a rosbag of odom, rotor_speeds and reference."""
 import csv
 import math
@@ -18,19 +19,22 @@ def euler_from_quaternion(w, x, y, z):
     return roll, pitch, yaw
 
 
-def header(rotor_count, with_reference):
+def header(rotor_count, with_reference, with_commands=False):
     cols = STATE_COLUMNS + ["rotor%d" % (i + 1) for i in range(rotor_count)]
+    cols += ["cmd%d" % (i + 1) for i in range(rotor_count)] if with_commands else []
     return cols + (REFERENCE_COLUMNS if with_reference else [])
 
 
-def row(odom, rotor_speeds, reference=None):
-    """One row from a nav_msgs/Odometry, the rotor speeds, and an optional
-    geometry_msgs/PoseStamped setpoint."""
+def row(odom, rotor_speeds, reference=None, commands=None):
+    """One row from a nav_msgs/Odometry, the rotor speeds, the optional
+    rotor commands and an optional geometry_msgs/PoseStamped setpoint."""
     p, q = odom.pose.pose.position, odom.pose.pose.orientation
     v, w = odom.twist.twist.linear, odom.twist.twist.angular
     values = [odom.header.stamp.to_sec(), p.x, p.y, p.z, q.w, q.x, q.y, q.z]
     values += list(euler_from_quaternion(q.w, q.x, q.y, q.z))
     values += [v.x, v.y, v.z, w.x, w.y, w.z] + list(rotor_speeds)
+    if commands is not None:
+        values += list(commands)
     if reference is not None:
         r, rq = reference.pose.position, reference.pose.orientation
         values += [r.x, r.y, r.z, euler_from_quaternion(rq.w, rq.x, rq.y, rq.z)[2]]

@@ -36,8 +36,9 @@ const char* const kUsage =
     "         [--initial-rates p,q,r] [--initial-rotor-speeds W1,...] [--attitude-only]\n"
     "         [--attitude-model quaternion|euler] [--no-ground] [--wind FILE.yaml] [--every N]\n"
     "         [--output FILE]\n"
-    "Writes CSV: t,x,y,z,qw,qx,qy,qz,roll,pitch,yaw,u,v,w,p,q,r,rotor1,...,rotorN\n"
-    "(world ENU, body FLU, SI units, rotor speeds in rad/s, dt default 0.001 s).\n"
+    "Writes CSV: t,x,y,z,qw,qx,qy,qz,roll,pitch,yaw,u,v,w,p,q,r,rotor1,...,rotorN,cmd1,...,cmdN\n"
+    "(world ENU, body FLU, SI units, rotor speeds in rad/s, dt default 0.001 s; cmdI is the\n"
+    "command rotor I flies from that row's time on, after the limits).\n"
     "--rotor-speeds-schedule: CSV t,rotor1,...,rotorN (rad/s); each row holds until the next.\n"
     "--controller with --setpoints: the flight controller (gains and flight section of the\n"
     "  file) flies the setpoints (CSV t,x,y,z,yaw; each row holds until the next), answering\n"
@@ -197,7 +198,8 @@ Options parse_args(int argc, char** argv) {
   return o;
 }
 
-void write_row(std::ostream& out, double t, const qs::State& x, qs::AttitudeModel model) {
+void write_row(std::ostream& out, double t, const qs::State& x, const qs::RotorVector& command,
+               qs::AttitudeModel model) {
   qs::Euler e;
   if (model == qs::AttitudeModel::kEuler) {
     e = {qs::wrap_angle(x.euler.x()), qs::wrap_angle(x.euler.y()), qs::wrap_angle(x.euler.z())};
@@ -222,6 +224,7 @@ void write_row(std::ostream& out, double t, const qs::State& x, qs::AttitudeMode
   for (int k = 0; k < 3; ++k) put(x.velocity(k));
   for (int k = 0; k < 3; ++k) put(x.body_rates(k));
   for (int k = 0; k < x.rotor_speeds.size(); ++k) put(x.rotor_speeds(k));
+  for (int k = 0; k < command.size(); ++k) put(command(k));
   out << '\n';
 }
 
@@ -344,26 +347,35 @@ int run(const Options& o) {
 
   out << "t,x,y,z,qw,qx,qy,qz,roll,pitch,yaw,u,v,w,p,q,r";
   for (int i = 1; i <= n; ++i) out << ",rotor" << i;
+  for (int i = 1; i <= n; ++i) out << ",cmd" << i;
   out << '\n';
 
   const long steps = std::lround(o.duration / o.dt);
   const std::vector<qs::FlightManager*> managers = {manager.get()};
   int row = -1;
-  write_row(out, 0.0, vehicle.state(), o.attitude_model);
+  // The schedule's row in force at the current time, commanded before the
+  // CSV row is written, so that the row's cmd columns are what the next
+  // step flies.
+  auto follow_schedule = [&] {
+    if (schedule.t.empty()) return;
+    const int i = schedule.index_at(world.time());
+    if (i != row && i >= 0) command(schedule.speeds[i]);
+    row = i;
+  };
+  follow_schedule();
+  write_row(out, 0.0, vehicle.state(), vehicle.held_command(), o.attitude_model);
   while (world.step_count() < steps) {
-    if (!schedule.t.empty()) {
-      const int i = schedule.index_at(world.time());
-      if (i != row && i >= 0) command(schedule.speeds[i]);
-      row = i;
-    }
     qs::step_closed_loop(world, managers);
     if (vehicle.last_step().failed) {
       out.flush();
       std::cerr << "quadrotor_sim_offline: simulation stopped: " << vehicle.last_step().error << '\n';
       return 1;
     }
+    follow_schedule();
     // Time as k dt, not a running sum, so rows stay on the step grid.
-    if (world.step_count() % o.every == 0) write_row(out, world.time(), vehicle.state(), o.attitude_model);
+    if (world.step_count() % o.every == 0) {
+      write_row(out, world.time(), vehicle.state(), vehicle.held_command(), o.attitude_model);
+    }
   }
   out.flush();
   if (!out) {

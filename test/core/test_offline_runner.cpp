@@ -12,13 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "test_util.hpp"
+
 namespace {
 
-struct Result {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using Result = quadrotor_sim::test::ProgramResult;
 
 /// A file of this test process alone: ctest runs the cases in parallel.
 std::string scratch(const std::string& name) {
@@ -30,21 +28,7 @@ std::string airframe(const std::string& name) {
 }
 
 Result run(const std::string& args) {
-  const std::string err_file = scratch("offline_runner_stderr.txt");
-  const std::string cmd = std::string(QS_OFFLINE_RUNNER) + " " + args + " 2>" + err_file;
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_file);
-  std::stringstream s;
-  s << err.rdbuf();
-  r.err = s.str();
-  return r;
+  return quadrotor_sim::test::run_program(QS_OFFLINE_RUNNER, args, scratch("offline_runner_stderr.txt"));
 }
 
 std::vector<std::vector<std::string>> csv(const std::string& text) {
@@ -87,9 +71,10 @@ TEST(OfflineRunner, FreeFallCsvHasTheHeaderRowsAndPhysics) {
   const auto rows = csv(r.out);
   ASSERT_EQ(rows.size(), 12u);  // header + t = 0, 0.1, ..., 1.0
   const std::string header = r.out.substr(0, r.out.find('\n'));
-  EXPECT_EQ(header, "t,x,y,z,qw,qx,qy,qz,roll,pitch,yaw,u,v,w,p,q,r,rotor1,rotor2,rotor3,rotor4");
+  EXPECT_EQ(header,
+            "t,x,y,z,qw,qx,qy,qz,roll,pitch,yaw,u,v,w,p,q,r,rotor1,rotor2,rotor3,rotor4,cmd1,cmd2,cmd3,cmd4");
   for (std::size_t i = 1; i < rows.size(); ++i) {
-    ASSERT_EQ(rows[i].size(), 21u);
+    ASSERT_EQ(rows[i].size(), 25u);
     const double t = std::stod(rows[i][0]);
     EXPECT_NEAR(t, 0.1 * (i - 1), 1e-12);
     EXPECT_NEAR(std::stod(rows[i][3]), 10.0 - 9.81 * t * t / 2, 1e-9);
@@ -224,6 +209,9 @@ TEST(OfflineRunner, ARotorSpeedScheduleChangesTheCommandsAtItsTimes) {
   ASSERT_EQ(rows.size(), 12u);
   EXPECT_NEAR(std::stod(rows[6][3]), 10.0, 1e-3);    // t = 0.5: still hovering
   EXPECT_EQ(std::stod(rows[6][17]), 453.23);
+  // cmd1: the command flown from the row's time on; the schedule's 0 from t = 0.5.
+  EXPECT_EQ(std::stod(rows[5][21]), 453.23);
+  EXPECT_EQ(std::stod(rows[6][21]), 0.0);
   EXPECT_LT(std::stod(rows[11][17]), 453.23 * std::exp(-0.5 / 0.0125) + 1e-6);  // spun down with the lag
   EXPECT_LT(std::stod(rows[11][3]), 10.0 - 0.9 * 9.81 * 0.5 * 0.5 / 2);         // falling
 }

@@ -2,7 +2,11 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
+#include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "quadrotor_sim/core/airframe.hpp"
@@ -28,6 +32,32 @@ inline Input constant_rotors(const Airframe& a, double Omega) {
   Input u;
   u.rotor_speed_commands = RotorVector::Constant(a.rotor_count(), Omega);
   return u;
+}
+
+/// What a program run by run_program did.
+struct ProgramResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+/// Runs `program args` through the shell, its stderr through `err_file` (a
+/// file of this test process alone: ctest runs the cases in parallel).
+inline ProgramResult run_program(const std::string& program, const std::string& args, const std::string& err_file) {
+  const std::string cmd = program + " " + args + " 2>" + err_file;
+  ProgramResult r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_file);
+  std::stringstream s;
+  s << err.rdbuf();
+  r.err = s.str();
+  return r;
 }
 
 }  // namespace quadrotor_sim::test
