@@ -15,6 +15,7 @@
 
 #include "quadrotor_sim/core/airframe.hpp"
 #include "quadrotor_sim/core/identification.hpp"
+#include "command_line.hpp"
 #ifdef QS_IDENTIFY_BAG
 #include "bag_flight_log.hpp"
 #endif
@@ -36,18 +37,12 @@ const char* const kUsage =
     "  standard error exceeds this fraction of it is not excited and keeps the prior's value\n"
     "  (default 0.01). --output: the fitted airframe (default: not written).\n";
 
-struct UsageError {
-  std::string message;
-};
+using qs::cli::bad;
+using qs::cli::UsageError;
 
-[[noreturn]] void bad(const std::string& message) { throw UsageError{message}; }
-
-double parse_number(const std::string& text, const std::string& option) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !(v > 0.0) || !std::isfinite(v)) {
-    bad(option + ": '" + text + "' is not a number > 0");
-  }
+double parse_positive(const std::string& text, const std::string& option) {
+  const double v = qs::cli::parse_number(text, option);
+  if (!(v > 0.0)) bad(option + ": '" + text + "' is not a number > 0");
   return v;
 }
 
@@ -60,12 +55,7 @@ struct Options {
 Options parse_args(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
-    const std::string opt = argv[i];
-    if (opt == "--help" || opt == "-h") {
-      std::cout << kUsage;
-      std::exit(0);
-    }
-    if (opt.rfind("--", 0) != 0) bad("unexpected argument '" + opt + "'");
+    const std::string opt = qs::cli::option_at(argv, i, kUsage);
     if (opt != "--airframe" && opt != "--csv" && opt != "--bag" && opt != "--namespace" && opt != "--window" &&
         opt != "--max-relative-error" && opt != "--output") {
       bad("unknown option '" + opt + "'");
@@ -77,8 +67,8 @@ Options parse_args(int argc, char** argv) {
     if (opt == "--bag") o.bag = val;
     if (opt == "--namespace") o.ns = val;
     if (opt == "--output") o.output = val;
-    if (opt == "--window") o.window = parse_number(val, opt);
-    if (opt == "--max-relative-error") o.identify.max_relative_error = parse_number(val, opt);
+    if (opt == "--window") o.window = parse_positive(val, opt);
+    if (opt == "--max-relative-error") o.identify.max_relative_error = parse_positive(val, opt);
   }
   if (o.airframe.empty()) bad("--airframe PRIOR.yaml is required");
   if (o.csv.empty() == o.bag.empty()) bad("give one of --csv FILE and --bag FILE.bag");

@@ -22,6 +22,7 @@
 #include "quadrotor_sim/core/airframe.hpp"
 #include "quadrotor_sim/core/attitude.hpp"
 #include "quadrotor_sim/core/world.hpp"
+#include "command_line.hpp"
 
 namespace qs = quadrotor_sim;
 
@@ -46,24 +47,9 @@ const char* const kUsage =
     "--wind: {mean: [x, y, z], turbulence: {intensity, scale_length, seed}, gusts: [...]},\n"
     "  the form of the simulator's ~wind parameter (m/s, m, s).\n";
 
-struct UsageError {
-  std::string message;
-};
-
-[[noreturn]] void bad(const std::string& message) { throw UsageError{message}; }
-
-double parse_number(const std::string& text, const std::string& option) {
-  std::size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    bad(option + ": '" + text + "' is not a number");
-  }
-  if (used != text.size()) bad(option + ": '" + text + "' is not a number");
-  if (!std::isfinite(value)) bad(option + ": '" + text + "' is not finite");
-  return value;
-}
+using qs::cli::bad;
+using qs::cli::parse_number;
+using qs::cli::UsageError;
 
 std::vector<double> parse_list(const std::string& text, const std::string& option) {
   std::vector<double> out;
@@ -117,11 +103,7 @@ struct Options {
 Options parse_args(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
-    const std::string opt = argv[i];
-    if (opt == "--help" || opt == "-h") {
-      std::cout << kUsage;
-      std::exit(0);
-    }
+    const std::string opt = qs::cli::option_at(argv, i, kUsage);
     if (opt == "--attitude-only") {
       o.attitude_only = true;
       continue;
@@ -130,7 +112,6 @@ Options parse_args(int argc, char** argv) {
       o.ground = false;
       continue;
     }
-    if (opt.rfind("--", 0) != 0) bad("unexpected argument '" + opt + "'");
     if (i + 1 >= argc) bad(opt + ": missing value");
     const std::string val = argv[++i];
     if (opt == "--airframe") {

@@ -137,6 +137,17 @@ qs::Airframe wrong_prior() {
   return a;
 }
 
+/// `f` throws an IdentificationError whose message contains `says`.
+template <typename F>
+void expect_error(F&& f, const std::string& says) {
+  try {
+    f();
+    ADD_FAILURE() << "no error; expected: " << says;
+  } catch (const qs::IdentificationError& e) {
+    EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+  }
+}
+
 unsigned seed() {
   const char* s = std::getenv("QS_IDENT_SEED");
   return s ? static_cast<unsigned>(std::atoi(s)) : 7u;
@@ -211,12 +222,7 @@ TEST(Identification, ALogTooShortOrNotMatchingTheAirframeIsRefusedWithItsReason)
   const qs::Airframe a = shipped("hummingbird_x_aero");
   qs::FlightLog log = record_flight(LogNoise{}, 1, 0);
   log.samples.resize(10);
-  try {
-    qs::identify(log, a);
-    ADD_FAILURE() << "no error";
-  } catch (const qs::IdentificationError& e) {
-    EXPECT_NE(std::string(e.what()).find("the log has 10 samples; at least 26 are needed"), std::string::npos) << e.what();
-  }
+  expect_error([&] { qs::identify(log, a); }, "the log has 10 samples; at least 26 are needed");
   qs::FlightLog three = record_flight(LogNoise{}, 1, 0);
   three.samples[5].rotor_speeds.resize(3);
   EXPECT_THROW(qs::identify(three, a), qs::IdentificationError);
@@ -230,20 +236,10 @@ TEST(Identification, ALogTooShortOrNotMatchingTheAirframeIsRefusedWithItsReason)
 TEST(Identification, TheCsvReaderNamesTheMissingColumnAndTheBadLine) {
   const std::string path = scratch("log.csv");
   std::ofstream(path) << "t,x,y,z,qw,qx,qy,qz,u,v,w,p,q,r,rotor1,rotor2,rotor3,rotor4\n";
-  try {
-    qs::load_flight_log_csv(path, 4);
-    ADD_FAILURE() << "no error";
-  } catch (const qs::IdentificationError& e) {
-    EXPECT_NE(std::string(e.what()).find("line 1: no column 'cmd1'"), std::string::npos) << e.what();
-  }
+  expect_error([&] { qs::load_flight_log_csv(path, 4); }, "line 1: no column 'cmd1'");
   std::ofstream(path) << "t,x,y,z,qw,qx,qy,qz,u,v,w,p,q,r,rotor1,cmd1\n0,0,0,1,1,0,0,0,0,0,0,0,0,0,400,410\n"
                       << "0.01,0,0,1,1,0,0,0,1,0,0,0,0,0,nan,410\n";
-  try {
-    qs::load_flight_log_csv(path, 1);
-    ADD_FAILURE() << "no error";
-  } catch (const qs::IdentificationError& e) {
-    EXPECT_NE(std::string(e.what()).find("line 3: 'nan' is not a finite number"), std::string::npos) << e.what();
-  }
+  expect_error([&] { qs::load_flight_log_csv(path, 1); }, "line 3: 'nan' is not a finite number");
   std::ofstream(path) << "t,x,y,z,qw,qx,qy,qz,u,v,w,p,q,r,rotor1,cmd1\n0,0,0,1,1,0,0,0,0,0,0,0,0,0,400,410\n"
                       << "0.01,0,0,1.5,1,0,0,0,1,0,0,0,0,0,404,410\n";
   const qs::FlightLog log = qs::load_flight_log_csv(path, 1);

@@ -1,0 +1,46 @@
+// What the command-line tools (offline runner, identification) share: the
+// usage error, number parsing and the option loop's first checks. No ROS.
+#pragma once
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+
+namespace quadrotor_sim::cli {
+
+/// A bad argument; main() prints it on one line and exits 2.
+struct UsageError {
+  std::string message;
+};
+
+[[noreturn]] inline void bad(const std::string& message) { throw UsageError{message}; }
+
+/// A finite number, or a UsageError naming the option.
+inline double parse_number(const std::string& text, const std::string& option) {
+  std::size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    bad(option + ": '" + text + "' is not a number");
+  }
+  if (used != text.size()) bad(option + ": '" + text + "' is not a number");
+  if (!std::isfinite(value)) bad(option + ": '" + text + "' is not finite");
+  return value;
+}
+
+/// argv[i] as an option: --help prints `usage` and exits 0; anything not
+/// starting with "--" is refused.
+inline std::string option_at(char** argv, int i, const char* usage) {
+  const std::string opt = argv[i];
+  if (opt == "--help" || opt == "-h") {
+    std::cout << usage;
+    std::exit(0);
+  }
+  if (opt.rfind("--", 0) != 0) bad("unexpected argument '" + opt + "'");
+  return opt;
+}
+
+}  // namespace quadrotor_sim::cli
