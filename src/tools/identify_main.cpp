@@ -74,7 +74,7 @@ Options parse_args(int argc, char** argv) {
   if (o.csv.empty() == o.bag.empty()) bad("give one of --csv FILE and --bag FILE.bag");
   if (!o.ns.empty() && o.bag.empty()) bad("--namespace goes with --bag");
 #ifndef QS_IDENTIFY_BAG
-  if (!o.bag.empty()) bad("--bag: this build has no rosbag support (build it with catkin)");
+  if (!o.bag.empty()) bad("--bag " + o.bag + ": this build has no rosbag support (build it with catkin)");
 #endif
   return o;
 }

@@ -93,7 +93,8 @@ TEST(IdentifyTool, BadInputExitsTwoWithOneLine) {
       {"--airframe /nonexistent.yaml --csv " + short_log, "/nonexistent.yaml"},
       {"--airframe " + kAero + " --csv /nonexistent.csv", "/nonexistent.csv: cannot open"},
       {"--airframe " + kAero + " --csv " + short_log, "the log has 1 samples; at least 26 are needed"},
-      {"--airframe " + kAero + " --bag /nonexistent.bag", "--bag"},
+      // Plain build: no rosbag support; catkin build: the file cannot be read.
+      {"--airframe " + kAero + " --bag /nonexistent.bag", "/nonexistent.bag"},
   };
   for (const auto& c : cases) {
     const ProgramResult r = identify(c.args);
