@@ -134,7 +134,14 @@ Eigen::Vector3d ParamReader::vector3(const std::string& name, const Eigen::Vecto
 std::optional<YAML::Node> ParamReader::yaml(const std::string& name) {
   XmlRpc::XmlRpcValue v;
   if (!get(name, v)) return std::nullopt;
-  return to_yaml(v);
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeString) return to_yaml(v);
+  // A string is YAML text: roscpp sets `_name:={a: 1}` on the command line
+  // as the string "{a: 1}", where roslaunch's rosparam gives a mapping.
+  try {
+    return YAML::Load(static_cast<std::string>(v));
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error("parameter ~" + name + " is not valid YAML: " + e.msg);
+  }
 }
 
 void ParamReader::reject_unknown() const {

@@ -57,12 +57,11 @@ Leg random_leg(std::mt19937& rng, double z) {
 qs::FlightLog record_flight(const LogNoise& noise, unsigned seed, int legs) {
   const qs::Airframe truth = shipped("hummingbird_x_aero");
   qs::WorldOptions wo;
-  wo.imu_rate = 0.0;
+  wo.imu_rate = 100.0;  // with the odometry: the exact specific force, noise added below
   wo.status_rate = 0.0;
   qs::World world(wo);
   qs::VehicleOptions vo;
-  vo.imu_noise.accel_noise = noise.accel;
-  vo.imu_noise.seed = seed;
+  vo.sensors.noise = false;
   qs::Vehicle& vehicle = world.add_vehicle(truth, vo);
   const std::string config = std::string(QS_CONFIG_DIR) + "/controller.yaml";
   qs::ControllerParams gains = qs::load_controller_params(config);
@@ -97,7 +96,8 @@ qs::FlightLog record_flight(const LogNoise& noise, unsigned seed, int legs) {
     s.velocity = x.velocity + noisy(noise.velocity);
     s.body_rates = x.body_rates + noisy(noise.rates);
     s.has_specific_force = true;
-    s.specific_force = vehicle.sample_imu().linear_acceleration;
+    EXPECT_TRUE(vehicle.sensors().fresh(qs::Sensor::kImu));
+    s.specific_force = vehicle.sensors().imu().reading.linear_acceleration + noisy(noise.accel);
     log.samples.push_back(s);
   }
   return log;

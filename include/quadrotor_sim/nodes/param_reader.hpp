@@ -27,7 +27,8 @@ class ParamReader {
   bool boolean(const std::string& name, bool fallback);
   std::string text(const std::string& name, const std::string& fallback);
   Eigen::Vector3d vector3(const std::string& name, const Eigen::Vector3d& fallback);
-  /// Any value (a list, a mapping) as YAML, for a ROS-free parser; none if unset.
+  /// Any value (a list, a mapping, or YAML text in a string) as YAML, for a
+  /// ROS-free parser; none if unset.
   std::optional<YAML::Node> yaml(const std::string& name);
   bool has(const std::string& name) const { return pnh_.hasParam(name); }
   /// Marks names as known without reading them (set by others, such as
