@@ -75,7 +75,9 @@ AeroModel::AeroModel(const Airframe& a, bool ground_plane) {
   for (const Eigen::Vector3d& r_i : r_) {
     Eigen::Matrix3d r_x;
     r_x << 0.0, -r_i.z(), r_i.y(), r_i.z(), 0.0, -r_i.x(), -r_i.y(), r_i.x(), 0.0;
-    M_.push_back(r_x * k_rotor_.asDiagonal() * r_x);
+    const Eigen::Matrix3d M_i = r_x * k_rotor_.asDiagonal() * r_x;
+    rotor_numbers_.insert(rotor_numbers_.end(), {r_i.x(), r_i.y(), r_i.z(), M_i(0, 0), M_i(1, 1), M_i(2, 2),
+                                                 M_i(0, 1), M_i(0, 2), M_i(1, 2)});
   }
   active_ = rotor_drag_ || lift_ || flapping_ || parasitic_ || ground_;
 }
@@ -131,49 +133,68 @@ BodyWrench AeroModel::wrench(const Eigen::Matrix3d& R, const Eigen::Vector3d& v_
                              const RotorVector& eta) const {
   // The same terms as add_rotor() for every rotor, with the sums over the
   // rotors taken once (the terms linear in the hub air speed
-  // v_i = v_a + omega x r_i need only sum_i w_i and sum_i w_i r_i, with
-  // w_i = eta_i Omega_i); a test holds the two equal to 1e-12. Sums in
-  // locals: the result's storage could alias this object's members.
+  // v_i = v_a + omega x r_i need only S = sum_i w_i and P = sum_i w_i r_i,
+  // w_i = eta_i Omega_i), in plain numbers; a test holds the two equal to
+  // 1e-12.
   const int n = static_cast<int>(r_.size());
-  double S = 0.0;                                   // sum_i w_i
-  Eigen::Vector3d P = Eigen::Vector3d::Zero();      // sum_i w_i r_i
-  Eigen::Vector3d F = Eigen::Vector3d::Zero(), tau = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d M = Eigen::Matrix3d::Zero();      // sum_i w_i M_i
-  double T_sum = 0.0;                               // sum_i of the thrust added along e_z
-  Eigen::Vector2d T_r = Eigen::Vector2d::Zero();    // sum_i of it times (r_i,x, r_i,y)
-  const Eigen::Vector3d e_z_world_in_body = R.row(2).transpose();
+  const double* Om = Omega.data();
+  const double* et = eta.data();
+  const double* numbers = rotor_numbers_.data();
+  // Members in locals: the compiler cannot tell that the sums do not alias them.
+  const bool rotor_drag = rotor_drag_, thrust_terms = thrust_terms_, ground = ground_;
+  const double k_f = k_f_, k_h = k_h_, z_min = z_min_, R2_16 = R_squared_over_16_;
+  const double v_ax = v_a.x(), v_ay = v_a.y();
+  const double p = omega.x(), q = omega.y(), r = omega.z();
+  const double e_x = R(2, 0), e_y = R(2, 1), e_z = R(2, 2);  // world up in the body frame
+  double S = 0.0, P_x = 0.0, P_y = 0.0, P_z = 0.0;
+  double M_xx = 0.0, M_yy = 0.0, M_zz = 0.0, M_xy = 0.0, M_xz = 0.0, M_yz = 0.0;  // sum_i w_i M_i
+  double T_sum = 0.0, T_rx = 0.0, T_ry = 0.0;  // thrust added along e_z, and its moments
   for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d& r_i = r_[i];
-    const double w_i = eta(i) * Omega(i);
+    const double* c = numbers + 9 * i;
+    const double r_x = c[0], r_y = c[1], r_z = c[2];
+    const double w_i = et[i] * Om[i];
     S += w_i;
-    P += w_i * r_i;
-    if (rotor_drag_) M += w_i * M_[i];
-    if (thrust_terms_) {
+    P_x += w_i * r_x;
+    P_y += w_i * r_y;
+    P_z += w_i * r_z;
+    if (rotor_drag) {
+      M_xx += w_i * c[3];
+      M_yy += w_i * c[4];
+      M_zz += w_i * c[5];
+      M_xy += w_i * c[6];
+      M_xz += w_i * c[7];
+      M_yz += w_i * c[8];
+    }
+    if (thrust_terms) {
       // Translational lift and ground effect on rotor i, as in add_rotor():
-      // eta_i ((k_f Omega_i^2 + k_h (v_i,x^2 + v_i,y^2)) ratio_i - k_f Omega_i^2).
-      const double v_x = v_a.x() + omega.y() * r_i.z() - omega.z() * r_i.y();
-      const double v_y = v_a.y() + omega.z() * r_i.x() - omega.x() * r_i.z();
-      const double T_0 = k_f_ * Omega(i) * Omega(i);
-      const double T_lift = lift_ ? k_h_ * (v_x * v_x + v_y * v_y) : 0.0;
-      const double ratio = ground_ ? ground_effect_ratio(z + e_z_world_in_body.dot(r_i)) : 1.0;
-      const double T_i = eta(i) * ((T_0 + T_lift) * ratio - T_0);
+      // eta_i ((k_f Omega_i^2 + k_h (v_i,x^2 + v_i,y^2)) ratio_i - k_f Omega_i^2),
+      // the ratio as ground_effect_ratio() gives it.
+      const double v_x = v_ax + q * r_z - r * r_y;
+      const double v_y = v_ay + r * r_x - p * r_z;
+      const double T_0 = k_f * Om[i] * Om[i];
+      const double T_lift = k_h * (v_x * v_x + v_y * v_y);
+      double ratio = 1.0;
+      if (ground) {
+        const double z_i = std::max(z + e_x * r_x + e_y * r_y + e_z * r_z, z_min);
+        ratio = z_i * z_i / (z_i * z_i - R2_16);
+      }
+      const double T_i = et[i] * ((T_0 + T_lift) * ratio - T_0);
       T_sum += T_i;
-      T_r += T_i * r_i.head<2>();
-      // r_i x (T_i e_z) = T_i (r_i,y, -r_i,x, 0).
+      T_rx += T_i * r_x;  // r_i x (T_i e_z) = T_i (r_i,y, -r_i,x, 0)
+      T_ry += T_i * r_y;
     }
   }
-  if (thrust_terms_) {
-    F.z() += T_sum;
-    tau.x() += T_r.y();
-    tau.y() -= T_r.x();
-  }
+  const Eigen::Vector3d P(P_x, P_y, P_z);
+  Eigen::Vector3d F(0.0, 0.0, T_sum), tau(T_ry, -T_rx, 0.0);
   // sum_i w_i v_i = S v_a + omega x P.
   const Eigen::Vector3d wv = S * v_a + omega.cross(P);
   if (rotor_drag_) {
     // Rotor drag, sum_i H_i = -K sum_i w_i v_i; its torque
     // sum_i r_i x H_i = -P x (K v_a) + (sum_i w_i M_i) omega.
     F -= k_rotor_.cwiseProduct(wv);
-    tau += M * omega - P.cross(k_rotor_.cwiseProduct(v_a));
+    tau += Eigen::Vector3d(M_xx * p + M_xy * q + M_xz * r, M_xy * p + M_yy * q + M_yz * r,
+                           M_xz * p + M_yz * q + M_zz * r) -
+           P.cross(k_rotor_.cwiseProduct(v_a));
   }
   if (flapping_) {
     // Blade flapping, sum_i k_flap w_i (v_i x e_z) = k_flap (wv_y, -wv_x, 0).

@@ -82,7 +82,7 @@ Eigen::Vector3d Model::body_force(const Eigen::Matrix3d& R, const Eigen::Vector3
 BodyWrench Model::aero_wrench(const State& x, const Eigen::Matrix3d& R, const Input& in) const {
   // Body air speed v_a = R^T (v_world - wind) = v - R^T wind (Kai et al.
   // 2017; RotorPy), the centre of mass at height z above the ground plane.
-  const Eigen::Vector3d v_a = x.velocity - R.transpose() * in.wind;
+  const Eigen::Vector3d v_a = in.wind.isZero(0.0) ? x.velocity : Eigen::Vector3d(x.velocity - R.transpose() * in.wind);
   const double z = x.position.z() - airframe_.ground_height;
   return aero_.wrench(R, v_a, x.body_rates, z, x.rotor_speeds, efficiency_);
 }
@@ -121,11 +121,8 @@ State Model::derivative(const State& x, const Input& in) const {
     // Omega_dot_i = (Omega_cmd,i - Omega_i) / tau_i, tau_i = tau_m while the
     // rotor speeds up and tau_down while it slows down (the two constants of
     // the RotorS and PX4 motor models).
-    dx.rotor_speeds.resize(Omega.size());
-    for (int i = 0; i < Omega.size(); ++i) {
-      const double e_i = in.rotor_speed_commands(i) - Omega(i);
-      dx.rotor_speeds(i) = e_i * (e_i >= 0.0 ? inv_tau_up_ : inv_tau_down_);
-    }
+    const auto e = (in.rotor_speed_commands - Omega).array();
+    dx.rotor_speeds = (e >= 0.0).select(e * inv_tau_up_, e * inv_tau_down_).matrix();
   } else {
     // Omega_dot = (Omega_cmd - Omega) / tau_m     (motor lag)
     dx.rotor_speeds = (in.rotor_speed_commands - Omega) / tau_m;

@@ -219,11 +219,14 @@ void Vehicle::configure_sensors(const SensorsConfig& config, const SensorSchedul
 void Vehicle::sample_sensors(long k) {
   SensorTruth truth;
   truth.state = &state();
-  truth.specific_force = sim_.specific_force(input_);
-  // The angular acceleration only for an IMU off the centre of mass; at
-  // rest on the ground the body does not turn.
-  if (sensors_.due(Sensor::kImu, k) && sensors_.imu_lever_arm() && !on_ground()) {
-    truth.angular_acceleration = model().derivative(state(), input_).body_rates;
+  // Only the IMU reads the specific force (a model evaluation): only on its steps.
+  if (sensors_.due(Sensor::kImu, k)) {
+    truth.specific_force = sim_.specific_force(input_);
+    // The angular acceleration only for an IMU off the centre of mass; at
+    // rest on the ground the body does not turn.
+    if (sensors_.imu_lever_arm() && !on_ground()) {
+      truth.angular_acceleration = model().derivative(state(), input_).body_rates;
+    }
   }
   sensors_.sample(k, truth);
 }

@@ -77,9 +77,11 @@ class AeroModel {
  private:
   void add_rotor(const Eigen::Vector3d& r_i, const Eigen::Vector3d& v_i, double Omega_i, double z_i,
                  double eta_i, Eigen::Vector3d& F, Eigen::Vector3d& tau) const;
-  /// M_i = [r_i]x diag(k_d, k_d, k_z) [r_i]x, symmetric: the rotor drag's
-  /// torque from the rates, r_i x (K (omega x r_i)) = -M_i omega.
-  std::vector<Eigen::Matrix3d> M_;
+  /// Per rotor, in plain numbers for the summed loop of wrench(): r_i (3)
+  /// and the 6 entries (xx, yy, zz, xy, xz, yz) of the symmetric
+  /// M_i = [r_i]x diag(k_d, k_d, k_z) [r_i]x: the rotor drag's torque from
+  /// the rates, r_i x (K (omega x r_i)) = M_i omega.
+  std::vector<double> rotor_numbers_;
 
   std::vector<Eigen::Vector3d> r_;  ///< r_i, rotor positions, body, m
   double k_f_ = 0.0;
