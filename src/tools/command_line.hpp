@@ -43,4 +43,19 @@ inline std::string option_at(char** argv, int i, const char* usage) {
   return opt;
 }
 
+/// main() of a tool: `run()`'s exit code, or 2 with one line on stderr for
+/// a bad argument or a file that cannot be used (every error of the
+/// libraries is a std::exception that names the file and the key).
+template <typename Run>
+int guarded_main(const char* tool, Run&& run) {
+  try {
+    return run();
+  } catch (const UsageError& e) {
+    std::cerr << tool << ": " << e.message << " (see --help)\n";
+  } catch (const std::exception& e) {
+    std::cerr << tool << ": " << e.what() << '\n';
+  }
+  return 2;
+}
+
 }  // namespace quadrotor_sim::cli

@@ -119,14 +119,5 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(parse_args(argc, argv));
-  } catch (const UsageError& e) {
-    std::cerr << "quadrotor_sim_identify: " << e.message << " (see --help)\n";
-  } catch (const qs::AirframeError& e) {
-    std::cerr << "quadrotor_sim_identify: " << e.what() << '\n';
-  } catch (const qs::IdentificationError& e) {
-    std::cerr << "quadrotor_sim_identify: " << e.what() << '\n';
-  }
-  return 2;
+  return quadrotor_sim::cli::guarded_main("quadrotor_sim_identify", [&] { return run(parse_args(argc, argv)); });
 }

@@ -369,19 +369,5 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(parse_args(argc, argv));
-  } catch (const UsageError& e) {
-    std::cerr << "quadrotor_sim_offline: " << e.message << " (see --help)\n";
-    return 2;
-  } catch (const qs::AirframeError& e) {
-    std::cerr << "quadrotor_sim_offline: " << e.what() << '\n';
-    return 2;
-  } catch (const qs::ControllerParamsError& e) {
-    std::cerr << "quadrotor_sim_offline: " << e.what() << '\n';
-    return 2;
-  } catch (const qs::ConfigError& e) {
-    std::cerr << "quadrotor_sim_offline: " << e.what() << '\n';
-    return 2;
-  }
+  return quadrotor_sim::cli::guarded_main("quadrotor_sim_offline", [&] { return run(parse_args(argc, argv)); });
 }
