@@ -99,8 +99,10 @@ class IdentifyBag(unittest.TestCase):
             m = re.search(r"^%s +\S+ +(\S+) +(\S+) .*excited: fitted$" % name, run.stdout, re.M)
             self.assertIsNotNone(m, name + " not fitted:\n" + run.stdout)
             self.assertAlmostEqual(float(m.group(1)), truth, delta=0.02 * truth, msg=name)
-        self.assertIn("thrust_coefficient: " + re.search(r"^k_f +\S+ +(\S+)", run.stdout, re.M).group(1),
-                      open(fitted).read())
+        # The file carries the fitted value (to more digits than the table).
+        printed = float(re.search(r"^k_f +\S+ +(\S+)", run.stdout, re.M).group(1))
+        written = float(re.search(r"thrust_coefficient: (\S+)", open(fitted).read()).group(1))
+        self.assertAlmostEqual(written, printed, delta=1e-5 * printed)
 
         # A bag without the commands is refused with one line, exit 2.
         run = subprocess.run(["rosrun", "quadrotor_sim", "quadrotor_sim_identify", "--airframe", prior,
