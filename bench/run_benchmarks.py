@@ -19,8 +19,8 @@ Starts its own roscore on a free port and stops everything it started.
   command_to_odom_latency_us_p50  wall time from a command to the odometry that reflects
   command_to_odom_latency_us_p99  it (lockstep, so the next odometry does)
   drones_realtime                 drones one simulator process steps at 1 kHz in real time,
-                                  publishing odometry and TF for each at 50 Hz, on every core
-                                  (~threads), sensors off
+                                  publishing odometry and TF for each at 50 Hz, on as many
+                                  threads as cores (~threads), sensors off
   drones_realtime_one_thread      the same on one thread (~threads 1), in the same run
   drones_realtime_thread_speedup  their ratio
 """

@@ -31,7 +31,7 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
   // Overrides each airframe's sensors.imu.rate when given; 0: no IMU.
   world.imu_rate = params.has("imu_rate") ? params.non_negative("imu_rate", 0.0) : -1.0;
   world.status_rate = params.positive("status_rate", 10.0);
-  world.threads = params.integer("threads", WorkerPool::hardware_threads(), 1);
+  world.threads = params.integer("threads", 1, 1);  // more: docs/benchmarks.md
   world.collisions = params.boolean("collisions/enabled", false);
   world.spheres.radius = params.number("collisions/radius", 0.25);
   world.spheres.restitution = params.number("collisions/restitution", 0.5);
