@@ -75,11 +75,11 @@ class Mission(object):
         self.rotors = None
         self.reference = None
         self.rows = []
-        self.pending_odom, self.pending_rotors = {}, {}
+        self.rows_by_stamp = flight_log.StampPairs()  # odometry and rotor speeds
         self.last_pair = None
         self.leg = None
         self.on_path = False  # the error is then the distance from the moving reference
-        self.path_refs, self.path_odom = {}, {}
+        self.refs_by_stamp = flight_log.StampPairs()  # odometry positions and references
         self.worst = 0.0
         self.csv_path = rospy.get_param("~csv", "")
         self.pose_pub = rospy.Publisher("command/pose", PoseStamped, queue_size=10, latch=True)
@@ -92,49 +92,37 @@ class Mission(object):
     def on_rotors(self, msg):
         with self.lock:
             self.rotors = list(msg.angular_velocities)
-            self.pending_rotors[msg.header.stamp] = self.rotors
-            self.pair()
+            self.record(self.rows_by_stamp.add(1, msg.header.stamp, self.rotors))
 
-    def pair(self):
-        """The simulator sends odometry and rotor speeds with the same stamp,
-        on two topics that may arrive in either order: a row pairs them."""
-        for stamp in sorted(set(self.pending_odom) & set(self.pending_rotors)):
-            odom = self.pending_odom.pop(stamp)
-            rotors = self.pending_rotors.pop(stamp)
-            self.last_pair = (odom, rotors)
-            if self.csv_path:
-                self.rows.append(flight_log.row(odom, rotors, self.reference or as_pose(odom)))
-        for pending in (self.pending_odom, self.pending_rotors):
-            while len(pending) > 200:
-                del pending[min(pending)]
+    def record(self, pair):
+        """A row for each odometry and the rotor speeds of its stamp."""
+        if pair is None:
+            return
+        _, odom, rotors = pair
+        self.last_pair = (odom, rotors)
+        if self.csv_path:
+            self.rows.append(flight_log.row(odom, rotors, self.reference or as_pose(odom)))
 
     def on_reference(self, msg):
         with self.lock:
             self.reference = msg
-            self.path_refs[msg.header.stamp] = msg.pose.position
-            self.path_error()
+            self.path_error(self.refs_by_stamp.add(1, msg.header.stamp, msg.pose.position))
 
-    def path_error(self):
+    def path_error(self, pair):
         """On a path: the distance of the drone from the reference of the
         same stamp (the two topics may arrive in either order)."""
-        for stamp in sorted(set(self.path_refs) & set(self.path_odom)):
-            r, p = self.path_refs.pop(stamp), self.path_odom.pop(stamp)
-            if self.on_path:
-                self.worst = max(self.worst, math.sqrt((p.x - r.x) ** 2 + (p.y - r.y) ** 2 + (p.z - r.z) ** 2))
-        for pending in (self.path_refs, self.path_odom):
-            while len(pending) > 200:
-                del pending[min(pending)]
+        if pair is not None and self.on_path:
+            _, p, r = pair
+            self.worst = max(self.worst, math.sqrt((p.x - r.x) ** 2 + (p.y - r.y) ** 2 + (p.z - r.z) ** 2))
 
     def on_odom(self, msg):
         with self.lock:
             self.odom = msg
-            self.pending_odom[msg.header.stamp] = msg
-            self.pair()
+            self.record(self.rows_by_stamp.add(0, msg.header.stamp, msg))
             p = msg.pose.pose.position
             if self.leg is not None:
                 self.worst = max(self.worst, segment_distance((p.x, p.y, p.z), *self.leg))
-            self.path_odom[msg.header.stamp] = p
-            self.path_error()
+            self.path_error(self.refs_by_stamp.add(0, msg.header.stamp, p))
 
     def wait(self, predicate, what):
         while not predicate():

@@ -41,6 +41,42 @@ def row(odom, rotor_speeds, reference=None, commands=None):
     return values
 
 
+class StampPairs(object):
+    """Pairs the messages of two topics by header stamp: each topic arrives
+    in stamp order (one connection each), but one may fall any distance
+    behind the other. A message waits until its partner comes, and is dropped
+    only once the other topic has passed its stamp (the partner will not
+    come), so no pair is lost however far apart the two run. A stamp that
+    was paired before (a repeated message) pairs no more."""
+
+    MAX_PENDING = 100000
+
+    def __init__(self):
+        self.pending = ({}, {})  # stamp -> message, in arrival (= stamp) order
+        self.last = None
+
+    def add(self, side, stamp, message):
+        """Message of topic `side` (0 or 1); returns (stamp, first, second)
+        when it completes a pair, else None."""
+        mine, other = self.pending[side], self.pending[1 - side]
+        # The other topic's messages before this stamp will never be paired.
+        while other:
+            oldest = next(iter(other))
+            if oldest >= stamp:
+                break
+            del other[oldest]
+        if stamp in other:
+            partner = other.pop(stamp)
+            if self.last is not None and stamp <= self.last:
+                return None
+            self.last = stamp
+            return (stamp, message, partner) if side == 0 else (stamp, partner, message)
+        mine[stamp] = message
+        if len(mine) > self.MAX_PENDING:  # the other topic is not coming at all
+            del mine[next(iter(mine))]
+        return None
+
+
 def write_csv(path, columns, rows):
     with open(path, "w") as f:
         f.write(",".join(columns) + "\n")

@@ -40,6 +40,10 @@ class Demo(unittest.TestCase):
         print(said)
         self.assertLess(wall, 60.0, said)
         _, c = flight_log.read_csv(csv)
+        # Every odometry of the flight is a row: the stamps step evenly, with
+        # no gaps (a recorder that fell behind would drop rows).
+        steps = sorted(set(round(b - a, 4) for a, b in zip(c["t"], c["t"][1:])))
+        self.assertEqual(len(steps), 1, "%d rows; stamp steps %s" % (len(c["t"]), steps[:10]))
         # It ended on the ground with the rotors stopped.
         self.assertEqual(c["z"][-1], 0.0, "%d rows; last z %g" % (len(c["x"]), c["z"][-1]))
         self.assertLess(c["rotor1"][-1], 1.0, "%d rows" % len(c["x"]))
@@ -74,6 +78,33 @@ class Demo(unittest.TestCase):
         for corner in ((2, 0), (2, 2), (0, 2)):
             d = self.closest_to(c, *corner)
             self.assertLess(d, 0.1, "%d rows; closest to %s: %.3f m" % (len(c["x"]), corner, d))
+
+    # The demo's recorder pairs odometry and rotor speeds by stamp.
+
+    def test_no_pair_is_lost_however_far_one_topic_falls_behind(self):
+        # A regression: pairs were dropped once one topic ran 200 stamps
+        # ahead, which an unpaced flight reaches in milliseconds.
+        pairs = flight_log.StampPairs()
+        got = [pairs.add(0, k, "odom%d" % k) for k in range(1000)]
+        got += [pairs.add(1, k, "rotors%d" % k) for k in range(1000)]
+        got = [g for g in got if g is not None]
+        self.assertEqual(len(got), 1000)
+        self.assertEqual(got[123], (123, "odom123", "rotors123"))
+        self.assertEqual(len(pairs.pending[0]) + len(pairs.pending[1]), 0)
+
+    def test_a_message_whose_partner_never_comes_is_dropped_once_passed(self):
+        pairs = flight_log.StampPairs()
+        for k in range(10):
+            pairs.add(0, k, k)
+        got = [pairs.add(1, k, -k) for k in (0, 1, 5, 9)]
+        self.assertEqual([g[0] for g in got], [0, 1, 5, 9])
+        self.assertEqual(len(pairs.pending[0]), 0)  # 2, 3, 4, 6, 7, 8 are gone
+
+    def test_a_repeated_message_pairs_once(self):
+        pairs = flight_log.StampPairs()
+        self.assertIsNotNone(pairs.add(0, 5, "a") or pairs.add(1, 5, "b"))
+        self.assertIsNone(pairs.add(0, 5, "a") or pairs.add(1, 5, "b"))
+        self.assertEqual(pairs.add(1, 6, "d") or pairs.add(0, 6, "c"), (6, "c", "d"))
 
 
 if __name__ == "__main__":
