@@ -120,11 +120,17 @@ foreach(probe closed_loop_probe transport_pingpong)
   add_dependencies(${probe} ${${PROJECT_NAME}_EXPORTED_TARGETS})
 endforeach()
 
+# The latency probe as a nodelet, to load into the simulator's manager.
+add_library(quadrotor_sim_bench_nodelets bench/latency_nodelet.cpp)
+target_include_directories(quadrotor_sim_bench_nodelets PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(quadrotor_sim_bench_nodelets quadrotor_sim_nodes ${catkin_LIBRARIES})
+add_dependencies(quadrotor_sim_bench_nodelets ${${PROJECT_NAME}_EXPORTED_TARGETS})
+
 # ---------------------------------------------------------------------------
 # Install: everything runs from the install space as from devel.
 install(TARGETS quadrotor_sim_core quadrotor_sim_control quadrotor_sim_params quadrotor_sim_nodes
   quadrotor_sim_controller_node
-  quadrotor_sim_nodelets
+  quadrotor_sim_nodelets quadrotor_sim_bench_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}

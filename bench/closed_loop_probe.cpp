@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "latency_probe.hpp"
 #include "quadrotor_sim/RotorSpeeds.h"
 #include "quadrotor_sim/SimulatorStatus.h"
 
@@ -68,45 +69,10 @@ int measure_rtf(ros::NodeHandle& nh, double seconds) {
 }
 
 int measure_latency(ros::NodeHandle& nh, int periods) {
-  ros::Publisher command = nh.advertise<quadrotor_sim::RotorSpeeds>("command/rotor_speeds", 10);
-  std::vector<double> speeds;
-  std::vector<double> latencies;
-  Clock::time_point sent;
-  bool waiting = false;
-  ros::Subscriber rotors = nh.subscribe<quadrotor_sim::RotorSpeeds>(
-      "rotor_speeds", 10, [&](const quadrotor_sim::RotorSpeeds::ConstPtr& m) {
-        if (speeds.empty()) speeds = m->angular_velocities;  // start_at_hover: the hover speeds
-      });
-  ros::Subscriber odom = nh.subscribe<nav_msgs::Odometry>(
-      "odom", 10,
-      [&](const nav_msgs::Odometry::ConstPtr& o) {
-        const Clock::time_point now = Clock::now();
-        if (waiting) {
-          latencies.push_back(std::chrono::duration<double, std::micro>(now - sent).count());
-          waiting = false;
-        }
-        if (speeds.empty()) return;
-        quadrotor_sim::RotorSpeeds c;
-        c.header.stamp = o->header.stamp;
-        c.angular_velocities = speeds;
-        sent = Clock::now();
-        waiting = true;
-        command.publish(c);
-      },
-      ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+  quadrotor_sim::bench::LatencyProbe probe(nh, periods);
   const Clock::time_point give_up = Clock::now() + std::chrono::seconds(300);
-  while (ros::ok() && static_cast<int>(latencies.size()) < periods && Clock::now() < give_up) {
-    ros::spinOnce();
-  }
-  if (latencies.size() < 100) {
-    std::fprintf(stderr, "closed_loop_probe: too few answers (%zu)\n", latencies.size());
-    return 1;
-  }
-  latencies.erase(latencies.begin(), latencies.begin() + 50);  // connection warm-up
-  std::sort(latencies.begin(), latencies.end());
-  std::printf("latency_us_p50 %.0f\n", latencies[latencies.size() / 2]);
-  std::printf("latency_us_p99 %.0f\n", latencies[latencies.size() * 99 / 100]);
-  return 0;
+  while (ros::ok() && !probe.done() && Clock::now() < give_up) ros::spinOnce();
+  return probe.report(stdout) ? 0 : 1;
 }
 
 }  // namespace

@@ -18,6 +18,9 @@ Starts its own roscore on a free port and stops everything it started.
   closed_loop_rtf_nodelets        the same as nodelets in one manager
   command_to_odom_latency_us_p50  wall time from a command to the odometry that reflects
   command_to_odom_latency_us_p99  it (lockstep, so the next odometry does)
+  command_to_odom_latency_nodelets_us_p50  the same with the probe as a nodelet in the
+  command_to_odom_latency_nodelets_us_p99  simulator's manager, served in its thread
+  command_to_odom_latency_nodelets_p99_over_p50  their ratio
   drones_realtime                 drones one simulator process steps at 1 kHz in real time,
                                   publishing odometry and TF for each at 50 Hz, on as many
                                   threads as cores (~threads), sensors off
@@ -28,6 +31,7 @@ import argparse
 import os
 import subprocess
 import sys
+import tempfile
 import time
 
 import rospy
@@ -124,6 +128,33 @@ def latency(periods):
         return value(out, "latency_us_p50"), value(out, "latency_us_p99")
     finally:
         stop(p)
+
+
+def latency_nodelets(periods):
+    """The same probe as a nodelet in the simulator's manager, its callbacks
+    served in the simulator's thread (~shared_queue, as sim_nodelets.launch
+    serves the controller's)."""
+    clean_params()
+    out = os.path.join(tempfile.mkdtemp(), "latency.txt")
+    manager = start(["rosrun", "nodelet", "nodelet", "manager", "__name:=manager"])
+    sim = start(["rosrun", "nodelet", "nodelet", "load", "quadrotor_sim/Simulator", "manager", "__name:=simulator",
+                 "_lockstep:=true", "_publish_clock:=true", "_real_time_factor:=0", "_odom_rate:=250",
+                 "_start_at_hover:=true", "_initial_position:=[0,0,1]", "_shared_queue:=true"])
+    try:
+        wait_for_topic("/status")
+        probe = start(["rosrun", "nodelet", "nodelet", "load", "quadrotor_sim/LatencyProbe", "manager",
+                       "__name:=latency_probe", "_periods:=%d" % periods, "_output:=" + out, "_shared_queue:=true"])
+        deadline = time.monotonic() + 300.0
+        while not os.path.exists(out) or "latency_us_max" not in open(out).read():
+            if time.monotonic() > deadline or manager.poll() is not None:
+                raise RuntimeError("the latency probe nodelet wrote no figures")
+            time.sleep(0.2)
+        text = open(out).read()
+        stop(probe)
+        return value(text, "latency_us_p50"), value(text, "latency_us_p99")
+    finally:
+        stop(sim)
+        stop(manager)
 
 
 def swarm_rtf(n, paced, settle, threads):
@@ -241,6 +272,10 @@ def main():
             p50, p99 = latency(2000 if args.quick else 5000)
             figure("command_to_odom_latency_us_p50", p50)
             figure("command_to_odom_latency_us_p99", p99)
+            p50, p99 = latency_nodelets(2000 if args.quick else 5000)
+            figure("command_to_odom_latency_nodelets_us_p50", p50, "%.1f")
+            figure("command_to_odom_latency_nodelets_us_p99", p99, "%.1f")
+            figure("command_to_odom_latency_nodelets_p99_over_p50", p99 / p50, "%.2f")
 
         if "drones" in only:
             # Side by side in one run: every core, then one thread.
