@@ -76,6 +76,7 @@ add_library(quadrotor_sim_nodes
   src/nodes/battery_publisher.cpp
   src/nodes/sensor_publishers.cpp
   src/nodes/simulator_node.cpp
+  src/nodes/simulator_params.cpp
 )
 target_include_directories(quadrotor_sim_nodes PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(quadrotor_sim_nodes quadrotor_sim_core quadrotor_sim_params ${catkin_LIBRARIES})

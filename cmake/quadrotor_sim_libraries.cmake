@@ -93,6 +93,7 @@ set(QS_LIBRARY_TESTS
   test/core/test_world.cpp
   test/core/test_wind.cpp
   test/core/test_worker_pool.cpp
+  test/core/test_pacing.cpp
   test/core/test_battery.cpp
   test/core/test_identification.cpp
   test/core/test_identify_tool.cpp

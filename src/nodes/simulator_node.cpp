@@ -25,35 +25,13 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
   nh.setCallbackQueue(queue_);
   pnh.setCallbackQueue(queue_);
 
-  WorldOptions world;
-  world.dt = params.positive("dt", 0.001);
-  world.odom_rate = params.positive("odom_rate", 100.0);
-  // Overrides each airframe's sensors.imu.rate when given; 0: no IMU.
-  world.imu_rate = params.has("imu_rate") ? params.non_negative("imu_rate", 0.0) : -1.0;
-  world.status_rate = params.positive("status_rate", 10.0);
-  world.threads = params.integer("threads", 1, 1);  // more: docs/benchmarks.md
-  world.collisions = params.boolean("collisions/enabled", false);
-  world.spheres.radius = params.number("collisions/radius", 0.25);
-  world.spheres.restitution = params.number("collisions/restitution", 0.5);
-  loop_.lockstep = params.boolean("lockstep", false);
-  loop_.lockstep_poll = params.non_negative("lockstep_poll", 0.002);
-  // In lockstep a controller acts on the odometry's stamps, not on /clock,
-  // and every /clock message wakes every node: 50 Hz of sim time is enough.
-  loop_.clock_rate = params.positive("clock_rate", loop_.lockstep ? 50.0 : 1000.0);
-  loop_.command_timeout = params.positive("command_timeout", 0.5);
-  loop_.real_time_factor = params.non_negative("real_time_factor", 1.0);  // 0: as fast as possible
-  bool use_sim_time = false;
-  ros::param::param("/use_sim_time", use_sim_time, false);
-  const bool publish_clock = params.boolean("publish_clock", use_sim_time);
-  loop_.time_source = publish_clock  ? TimeSource::kOwnClock
-                      : use_sim_time ? TimeSource::kFollowClock
-                                     : TimeSource::kWallClock;
-  if (loop_.lockstep && loop_.time_source != TimeSource::kOwnClock) {
-    ROS_WARN("~lockstep needs the simulator to own sim time (~publish_clock true, its default when "
-             "/use_sim_time is true): running without lockstep");
-    loop_.lockstep = false;
-  }
+  const WorldOptions world = read_world_options(params);
+  loop_ = read_loop_config(params);
   pacer_ = Pacer(loop_.time_source == TimeSource::kWallClock ? 1.0 : loop_.real_time_factor);
+  // Faster than real time, /clock goes at most ~clock_wall_rate a wall second.
+  if (loop_.real_time_factor == 0.0 || loop_.real_time_factor > 1.0) {
+    clock_throttle_ = ClockThrottle(loop_.clock_wall_rate);
+  }
   try {
     world_ = std::make_unique<World>(world);
     clock_every_ = steps_per_event(std::min(loop_.clock_rate, 1.0 / world.dt), world.dt, "clock_rate");
@@ -143,6 +121,19 @@ void SimulatorNode::pace(long steps) {
   if (ahead > 0.0005) queue_->callAvailable(ros::WallDuration(ahead));
 }
 
+void SimulatorNode::publish_clock(const ros::Time& stamp) {
+  rosgraph_msgs::Clock clock;
+  clock.clock = stamp;
+  clock_pub_.publish(clock);
+}
+
+void SimulatorNode::flush_clock() {
+  if (clock_throttle_.flush(ros::WallTime::now().toSec())) {
+    ros::Time held;
+    publish_clock(held.fromNSec(static_cast<std::uint64_t>(clock_throttle_.held_stamp())));
+  }
+}
+
 void SimulatorNode::wait_for_commands(const ros::Time& stamp) {
   // The lockstep protocol: see quadrotor_sim/core/lockstep.hpp.
   const std::int64_t stamp_ns = static_cast<std::int64_t>(stamp.toNSec());
@@ -171,6 +162,7 @@ void SimulatorNode::wait_for_commands(const ros::Time& stamp) {
       case lockstep::Decision::kWait:
         break;
     }
+    flush_clock();
     // Poll for a moment before sleeping on the queue: the answer usually
     // comes within tens of microseconds, and waking a thread costs as much.
     if ((ros::WallTime::now() - polled_since).toSec() < loop_.lockstep_poll) {
@@ -215,6 +207,7 @@ void SimulatorNode::run() {
     if (paused_) {
       // Hold sim time; pacing starts again from here.
       queue->callAvailable(ros::WallDuration(0.01));
+      flush_clock();
       pacer_.restart(k, ros::WallTime::now().toSec());
       continue;
     }
@@ -231,10 +224,9 @@ void SimulatorNode::run() {
       }
     }
     const ros::Time stamp = stamp_at(world.step_count());
-    if (loop_.time_source == TimeSource::kOwnClock && world.step_count() % clock_every_ == 0) {
-      rosgraph_msgs::Clock clock;
-      clock.clock = stamp;
-      clock_pub_.publish(clock);
+    if (loop_.time_source == TimeSource::kOwnClock && world.step_count() % clock_every_ == 0 &&
+        clock_throttle_.tick(static_cast<std::int64_t>(stamp.toNSec()), ros::WallTime::now().toSec())) {
+      publish_clock(stamp);
     }
     for (auto& v : vehicles_) v->publish_sensors(origin_, world.dt());
     if (world.odometry_due()) {

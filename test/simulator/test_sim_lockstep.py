@@ -3,11 +3,14 @@
 speeds: hover holds, bad commands are rejected, apply_wrench and wind push
 the drone as the closed forms say (airframe with linear drag d = 0.3 N/(m/s))."""
 import math
+import time
 import unittest
 
 import rospy
 import rostest
 from geometry_msgs.msg import Pose, Twist, Vector3Stamped, Wrench
+from rosgraph_msgs.msg import Clock
+from std_srvs.srv import Empty
 
 from quadrotor_sim.msg import RotorSpeeds
 from quadrotor_sim.srv import ApplyWrench, SetPose, SetRotorEfficiency
@@ -168,6 +171,29 @@ class SimLockstep(unittest.TestCase):
         self.assertGreater(w.x, 0.0)
         self.assertGreater(w.y, 0.0)
         self.assertLess(self.rec.odom[-1].pose.pose.position.z, Z0)
+
+    def test_8_clock_goes_at_most_its_wall_rate_and_shows_where_sim_time_holds(self):
+        # The launch limits /clock to 100 a wall second (~clock_wall_rate);
+        # unthrottled, 50 Hz of sim time would be several hundred.
+        ticks = []
+        sub = rospy.Subscriber("/clock", Clock, lambda m: ticks.append((time.monotonic(), m.clock.to_sec())),
+                               queue_size=10000)
+        try:
+            wait_until(lambda: len(ticks) > 10, 30.0, "/clock")
+            time.sleep(2.0)
+            t_wall, t_sim = ticks[-1][0] - ticks[0][0], ticks[-1][1] - ticks[0][1]
+            self.assertGreater(t_sim / t_wall, 4.0, "the test needs sim time faster than 2 x 50 Hz")
+            self.assertLessEqual(len(ticks) - 1, 100 * t_wall + 1, "%d ticks in %.2f s (wall)" % (len(ticks), t_wall))
+            # Paused, sim time holds: its last tick is sent (held ticks are
+            # flushed), so /clock shows the last odometry's time.
+            rospy.ServiceProxy("pause", Empty)()
+            time.sleep(0.5)
+            held = self.rec.odom[-1].header.stamp.to_sec()
+            self.assertLessEqual(ticks[-1][1], held + 1e-9)
+            self.assertGreater(ticks[-1][1], held - 0.02 - 1e-9, "last /clock %.3f, odometry %.3f" % (ticks[-1][1], held))
+        finally:
+            rospy.ServiceProxy("unpause", Empty)()
+            sub.unregister()
 
 
 if __name__ == "__main__":

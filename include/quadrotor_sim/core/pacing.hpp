@@ -3,6 +3,9 @@
 // times are seconds on any monotonic clock the caller reads.
 #pragma once
 
+#include <cstdint>
+#include <limits>
+
 namespace quadrotor_sim {
 
 class Pacer {
@@ -50,6 +53,46 @@ class RealTimeMeter {
   long k0_ = 0;
   double wall0_ = 0.0;
   double factor_ = 0.0;
+};
+
+/// Ticks of a clock that runs on sim time, at most `wall_rate` a wall second
+/// (0: no limit). Unpaced, a simulator runs hundreds of times faster than
+/// real time, and 50 Hz of sim time would then send every node tens of
+/// thousands of /clock messages a wall second: more than they can read, and
+/// work that takes the cores the simulation runs on. A tick due too soon
+/// after the last one sent is held; a later tick replaces it, and flush()
+/// sends it once the interval has passed, so that where sim time holds
+/// (paused, waiting in lockstep) the clock shows it.
+class ClockThrottle {
+ public:
+  explicit ClockThrottle(double wall_rate = 0.0) : interval_(wall_rate > 0.0 ? 1.0 / wall_rate : 0.0) {}
+
+  /// A tick of sim time `stamp_ns` fell due at wall time `now`: true if it
+  /// is to be sent now.
+  bool tick(std::int64_t stamp_ns, double now) {
+    if (now - sent_ >= interval_) {
+      sent_ = now;
+      held_ = false;
+      return true;
+    }
+    held_ = true;
+    held_stamp_ = stamp_ns;
+    return false;
+  }
+  /// True if the held tick (held_stamp()) is to be sent now.
+  bool flush(double now) {
+    if (!held_ || now - sent_ < interval_) return false;
+    sent_ = now;
+    held_ = false;
+    return true;
+  }
+  std::int64_t held_stamp() const { return held_stamp_; }
+
+ private:
+  double interval_;
+  double sent_ = -std::numeric_limits<double>::infinity();
+  bool held_ = false;
+  std::int64_t held_stamp_ = 0;
 };
 
 }  // namespace quadrotor_sim

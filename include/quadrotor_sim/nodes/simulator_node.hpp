@@ -37,6 +37,8 @@ enum class TimeSource {
 
 struct LoopConfig {
   double clock_rate = 1000.0;
+  /// /clock messages a wall second at most, faster than real time (0: no limit).
+  double clock_wall_rate = 1000.0;
   double real_time_factor = 1.0;
   bool lockstep = false;
   /// s of wall time a lockstep wait polls for the command before it sleeps:
@@ -55,6 +57,10 @@ struct LoopConfig {
   }
 };
 
+/// The simulator's world and loop parameters (ParamReader: strict, typed).
+WorldOptions read_world_options(class ParamReader& params);
+LoopConfig read_loop_config(class ParamReader& params);
+
 class SimulatorNode {
  public:
   /// Reads the private parameters; throws std::runtime_error with a clear
@@ -72,6 +78,9 @@ class SimulatorNode {
   void publish_odometry(const ros::Time& stamp);
   void wait_for_commands(const ros::Time& stamp);
   void pace(long steps);
+  /// Sends a held /clock tick once its wall interval has passed (sim time holding).
+  void flush_clock();
+  void publish_clock(const ros::Time& stamp);
   ros::Time stamp_at(long steps) const;
   bool on_pause(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   bool on_unpause(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
@@ -94,6 +103,7 @@ class SimulatorNode {
   ros::Time origin_;
   Pacer pacer_;
   long clock_every_ = 1;
+  ClockThrottle clock_throttle_;
   WallThrottle lockstep_log_{5.0};
 };
 
