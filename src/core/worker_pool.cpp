@@ -65,17 +65,23 @@ void WorkerPool::run(int n, const std::function<void(int, int)>& fn) {
   fn_ = &fn;
   error_ = nullptr;
   pending_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    generation_.fetch_add(1, std::memory_order_release);
+  // The lock and the wake-up only for workers that went to sleep: the new
+  // generation is stored before the sleepers are counted (both seq_cst), and
+  // a worker counts itself before it looks at the generation, so one of the
+  // two always sees the other.
+  generation_.fetch_add(1);
+  if (sleepers_.load() > 0) {
+    { std::lock_guard<std::mutex> lock(mutex_); }
+    start_cv_.notify_all();
   }
-  start_cv_.notify_all();
   run_chunk(0);
   // Wait for the workers: spin first, then sleep.
   for (int i = 0; i < kSpins && pending_.load(std::memory_order_acquire) > 0; ++i) relax();
   if (pending_.load(std::memory_order_acquire) > 0) {
     std::unique_lock<std::mutex> lock(mutex_);
-    done_cv_.wait(lock, [this] { return pending_.load(std::memory_order_acquire) == 0; });
+    caller_sleeps_.store(true);
+    done_cv_.wait(lock, [this] { return pending_.load() == 0; });
+    caller_sleeps_.store(false);
   }
   fn_ = nullptr;
   if (error_) std::rethrow_exception(error_);
@@ -92,14 +98,16 @@ void WorkerPool::work(int w) {
     }
     if (g == seen) {
       std::unique_lock<std::mutex> lock(mutex_);
-      start_cv_.wait(lock, [&] { return generation_.load(std::memory_order_acquire) != seen; });
+      sleepers_.fetch_add(1);
+      start_cv_.wait(lock, [&] { return generation_.load() != seen; });
+      sleepers_.fetch_sub(1);
       g = generation_.load(std::memory_order_acquire);
     }
     seen = g;
     if (stop_.load(std::memory_order_acquire)) return;
     run_chunk(w);
-    if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
-      std::lock_guard<std::mutex> lock(mutex_);
+    if (pending_.fetch_sub(1) == 1 && caller_sleeps_.load()) {
+      { std::lock_guard<std::mutex> lock(mutex_); }
       done_cv_.notify_one();
     }
   }

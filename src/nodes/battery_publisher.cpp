@@ -38,7 +38,7 @@ void BatteryPublishers::add(ros::NodeHandle nh, const Vehicle& vehicle, double d
   if (!battery) return;
   const long every = steps_per_event(battery->config().rate, dt, vehicle.airframe().source + ": key 'battery.rate'");
   if (every == 0) return;  // rate 0: no messages
-  entries_.push_back({&vehicle, every, frame, nh.advertise<sensor_msgs::BatteryState>("battery_state", 10)});
+  entries_.push_back({&vehicle, every, frame, ListenedPublisher::advertise<sensor_msgs::BatteryState>(nh, "battery_state", 10)});
 }
 
 void BatteryPublishers::publish_due(long steps, const ros::Time& stamp) {
@@ -53,7 +53,7 @@ void BatteryPublishers::publish_due(long steps, const ros::Time& stamp) {
     if (r.cut_off && !e.cut_off_told) {
       ROS_WARN("%s: the pack is below its cut-off (%.2f V under load, %.0f %% charge): the ESCs stopped the rotors "
                "until a reset",
-               e.pub.getTopic().c_str(), r.voltage, 100.0 * r.state_of_charge);
+               e.pub.topic().c_str(), r.voltage, 100.0 * r.state_of_charge);
     }
     e.cut_off_told = r.cut_off;
   }

@@ -82,18 +82,18 @@ SensorPublishers::SensorPublishers(ros::NodeHandle nh, const Vehicle& vehicle, s
   const auto enabled = [&](Sensor s) { return on.every[static_cast<int>(s)] > 0; };
   // Relative names (RotorS's where it has one): a namespace gives a second vehicle.
   // `imu` always, as before the other sensors (a subscriber may wait for it).
-  imu_pub_ = nh.advertise<sensor_msgs::Imu>("imu", 10);
+  imu_pub_ = ListenedPublisher::advertise<sensor_msgs::Imu>(nh, "imu", 10);
   if (enabled(Sensor::kGps)) {
-    gps_pub_ = nh.advertise<sensor_msgs::NavSatFix>("gps", 10);
-    ground_speed_pub_ = nh.advertise<geometry_msgs::TwistStamped>("ground_speed", 10);
+    gps_pub_ = ListenedPublisher::advertise<sensor_msgs::NavSatFix>(nh, "gps", 10);
+    ground_speed_pub_ = ListenedPublisher::advertise<geometry_msgs::TwistStamped>(nh, "ground_speed", 10);
   }
-  if (enabled(Sensor::kMagnetometer)) mag_pub_ = nh.advertise<sensor_msgs::MagneticField>("magnetic_field", 10);
+  if (enabled(Sensor::kMagnetometer)) mag_pub_ = ListenedPublisher::advertise<sensor_msgs::MagneticField>(nh, "magnetic_field", 10);
   if (enabled(Sensor::kBarometer)) {
-    pressure_pub_ = nh.advertise<sensor_msgs::FluidPressure>("air_pressure", 10);
-    temperature_pub_ = nh.advertise<sensor_msgs::Temperature>("temperature", 10);
+    pressure_pub_ = ListenedPublisher::advertise<sensor_msgs::FluidPressure>(nh, "air_pressure", 10);
+    temperature_pub_ = ListenedPublisher::advertise<sensor_msgs::Temperature>(nh, "temperature", 10);
   }
-  if (enabled(Sensor::kRangefinder)) range_pub_ = nh.advertise<sensor_msgs::Range>("range", 10);
-  if (enabled(Sensor::kNoisyOdometry)) noisy_odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom/noisy", 10);
+  if (enabled(Sensor::kRangefinder)) range_pub_ = ListenedPublisher::advertise<sensor_msgs::Range>(nh, "range", 10);
+  if (enabled(Sensor::kNoisyOdometry)) noisy_odom_pub_ = ListenedPublisher::advertise<nav_msgs::Odometry>(nh, "odom/noisy", 10);
 }
 
 std::vector<geometry_msgs::TransformStamped> SensorPublishers::static_transforms() const {
@@ -117,12 +117,19 @@ void SensorPublishers::publish(const ros::Time& origin, double dt) {
   const SensorSuite& s = suite();
   // One function per sensor; each stamped at the step it was measured at.
   const auto stamp = [&](long step) { return origin + ros::Duration(static_cast<double>(step) * dt); };
-  if (s.fresh(Sensor::kImu)) publish_imu(stamp(s.imu().step));
-  if (s.fresh(Sensor::kGps)) publish_gps(stamp(s.gps().step));
-  if (s.fresh(Sensor::kMagnetometer)) publish_magnetic_field(stamp(s.magnetic_field().step));
-  if (s.fresh(Sensor::kBarometer)) publish_air_pressure(stamp(s.barometer().step));
-  if (s.fresh(Sensor::kRangefinder)) publish_range(stamp(s.range().step));
-  if (s.fresh(Sensor::kNoisyOdometry)) publish_noisy_odometry(stamp(s.odometry().step));
+  // A message nobody listens to is not built (swarms).
+  if (s.fresh(Sensor::kImu) && imu_pub_.listened()) publish_imu(stamp(s.imu().step));
+  if (s.fresh(Sensor::kGps) && (gps_pub_.listened() || ground_speed_pub_.listened())) {
+    publish_gps(stamp(s.gps().step));
+  }
+  if (s.fresh(Sensor::kMagnetometer) && mag_pub_.listened()) publish_magnetic_field(stamp(s.magnetic_field().step));
+  if (s.fresh(Sensor::kBarometer) && (pressure_pub_.listened() || temperature_pub_.listened())) {
+    publish_air_pressure(stamp(s.barometer().step));
+  }
+  if (s.fresh(Sensor::kRangefinder) && range_pub_.listened()) publish_range(stamp(s.range().step));
+  if (s.fresh(Sensor::kNoisyOdometry) && noisy_odom_pub_.listened()) {
+    publish_noisy_odometry(stamp(s.odometry().step));
+  }
 }
 
 void SensorPublishers::publish_imu(const ros::Time& stamp) {

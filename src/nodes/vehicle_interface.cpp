@@ -16,13 +16,13 @@ VehicleInterface::VehicleInterface(ros::NodeHandle nh, Vehicle& vehicle, int ind
       sensors_(nh, vehicle, frames_.world, frames_.body) {
   status_.vehicle = vehicle_.options().name;
   // Relative names: a namespace gives a second vehicle.
-  odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 10);
-  if (options.rotors_topics) rotors_odom_pub_ = nh.advertise<nav_msgs::Odometry>("odometry", 10);
-  wind_actual_pub_ = nh.advertise<geometry_msgs::Vector3Stamped>("wind/actual", 10);
-  rotor_pub_ = nh.advertise<RotorSpeeds>("rotor_speeds", 10);
-  status_pub_ = nh.advertise<SimulatorStatus>("status", 10);
+  odom_pub_ = ListenedPublisher::advertise<nav_msgs::Odometry>(nh, "odom", 10);
+  if (options.rotors_topics) rotors_odom_pub_ = ListenedPublisher::advertise<nav_msgs::Odometry>(nh, "odometry", 10);
+  wind_actual_pub_ = ListenedPublisher::advertise<geometry_msgs::Vector3Stamped>(nh, "wind/actual", 10);
+  rotor_pub_ = ListenedPublisher::advertise<RotorSpeeds>(nh, "rotor_speeds", 10);
+  status_pub_ = ListenedPublisher::advertise<SimulatorStatus>(nh, "status", 10);
   // Tells controllers that the vehicle went back to its initial state.
-  reset_pub_ = nh.advertise<std_msgs::Header>("reset_events", 10);
+  reset_pub_ = ListenedPublisher::advertise<std_msgs::Header>(nh, "reset_events", 10);
   const int queue = options.command_queue_size;
   command_sub_ = nh.subscribe("command/rotor_speeds", queue, &VehicleInterface::on_rotor_speeds, this,
                               ros::TransportHints().tcpNoDelay());
@@ -136,39 +136,44 @@ void VehicleInterface::report_step() {
 
 geometry_msgs::TransformStamped VehicleInterface::publish_odometry(const ros::Time& stamp) {
   const State& x = vehicle_.state();
-  // Published by pointer: a nodelet in the same process gets it without a copy.
-  const nav_msgs::Odometry::Ptr odom = boost::make_shared<nav_msgs::Odometry>();
-  odom->header.stamp = stamp;
-  odom->header.frame_id = frames_.world;
-  odom->child_frame_id = frames_.body;
-  odom->pose.pose.position = to_point_msg(x.position);
-  odom->pose.pose.orientation = to_quaternion_msg(x.attitude);
-  // nav_msgs/Odometry: the twist is in the child (body) frame.
-  odom->twist.twist.linear = to_vector3_msg(x.velocity);
-  odom->twist.twist.angular = to_vector3_msg(x.body_rates);
-  odom_pub_.publish(odom);
-  if (rotors_odom_pub_) rotors_odom_pub_.publish(odom);
-
-  const RotorSpeeds::Ptr speeds = boost::make_shared<RotorSpeeds>();
-  speeds->header.stamp = stamp;
-  speeds->header.frame_id = frames_.body;
-  speeds->angular_velocities = to_std_vector(x.rotor_speeds);
-  rotor_pub_.publish(speeds);
-
-  // The wind that acted (mean, turbulence, gusts), with the odometry; built
-  // only when someone listens (swarms).
-  if (wind_actual_pub_.getNumSubscribers() > 0) {
+  std_msgs::Header header;
+  header.stamp = stamp;
+  header.frame_id = frames_.world;
+  const geometry_msgs::Quaternion attitude = to_quaternion_msg(x.attitude);
+  // Each message built only when someone listens (swarms), and published by
+  // pointer: a nodelet in the same process gets it without a copy.
+  if (odom_pub_.listened() || rotors_odom_pub_.listened()) {
+    const nav_msgs::Odometry::Ptr odom = boost::make_shared<nav_msgs::Odometry>();
+    odom->header = header;
+    odom->child_frame_id = frames_.body;
+    odom->pose.pose.position = to_point_msg(x.position);
+    odom->pose.pose.orientation = attitude;
+    // nav_msgs/Odometry: the twist is in the child (body) frame.
+    odom->twist.twist.linear = to_vector3_msg(x.velocity);
+    odom->twist.twist.angular = to_vector3_msg(x.body_rates);
+    odom_pub_.publish(odom);
+    if (rotors_odom_pub_) rotors_odom_pub_.publish(odom);
+  }
+  if (rotor_pub_.listened()) {
+    const RotorSpeeds::Ptr speeds = boost::make_shared<RotorSpeeds>();
+    speeds->header.stamp = stamp;
+    speeds->header.frame_id = frames_.body;
+    speeds->angular_velocities = to_std_vector(x.rotor_speeds);
+    rotor_pub_.publish(speeds);
+  }
+  // The wind that acted (mean, turbulence, gusts), with the odometry.
+  if (wind_actual_pub_.listened()) {
     const geometry_msgs::Vector3Stamped::Ptr wind = boost::make_shared<geometry_msgs::Vector3Stamped>();
-    wind->header = odom->header;
+    wind->header = header;
     wind->vector = to_vector3_msg(vehicle_.wind());
     wind_actual_pub_.publish(wind);
   }
 
   geometry_msgs::TransformStamped tf;
-  tf.header = odom->header;
+  tf.header = header;
   tf.child_frame_id = frames_.body;
   tf.transform.translation = to_vector3_msg(x.position);
-  tf.transform.rotation = odom->pose.pose.orientation;
+  tf.transform.rotation = attitude;
   return tf;
 }
 

@@ -46,6 +46,8 @@ class WorkerPool {
   std::atomic<long> generation_{0};
   std::atomic<int> pending_{0};
   std::atomic<bool> stop_{false};
+  std::atomic<int> sleepers_{0};          ///< workers asleep on start_cv_
+  std::atomic<bool> caller_sleeps_{false};  ///< run() asleep on done_cv_
   int n_ = 0;
   const std::function<void(int, int)>* fn_ = nullptr;
   std::exception_ptr error_;

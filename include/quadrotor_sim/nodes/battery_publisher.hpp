@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "quadrotor_sim/core/vehicle.hpp"
+#include "quadrotor_sim/nodes/listened_publisher.hpp"
 
 namespace quadrotor_sim {
 
@@ -32,7 +33,7 @@ class BatteryPublishers {
     const Vehicle* vehicle;
     long every;  ///< steps between messages
     std::string frame;
-    ros::Publisher pub;
+    ListenedPublisher pub;
     bool cut_off_told = false;
   };
   std::vector<Entry> entries_;

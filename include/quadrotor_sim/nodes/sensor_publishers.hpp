@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "quadrotor_sim/core/vehicle.hpp"
+#include "quadrotor_sim/nodes/listened_publisher.hpp"
 
 namespace quadrotor_sim {
 
@@ -49,7 +50,7 @@ class SensorPublishers {
   const Vehicle& vehicle_;
   std::string world_frame_, body_frame_;
   std::vector<std::string> frames_;
-  ros::Publisher imu_pub_, gps_pub_, ground_speed_pub_, mag_pub_, pressure_pub_, temperature_pub_, range_pub_,
+  ListenedPublisher imu_pub_, gps_pub_, ground_speed_pub_, mag_pub_, pressure_pub_, temperature_pub_, range_pub_,
       noisy_odom_pub_;
 };
 

@@ -22,6 +22,7 @@
 #include "quadrotor_sim/core/command_sources.hpp"
 #include "quadrotor_sim/core/lockstep.hpp"
 #include "quadrotor_sim/core/vehicle.hpp"
+#include "quadrotor_sim/nodes/listened_publisher.hpp"
 #include "quadrotor_sim/nodes/node_util.hpp"
 #include "quadrotor_sim/nodes/sensor_publishers.hpp"
 
@@ -90,7 +91,7 @@ class VehicleInterface {
   WallThrottle reject_log_, clamp_log_, input_log_, sources_log_;
   ros::Subscriber command_sub_, motor_speed_sub_, wind_sub_;
   SensorPublishers sensors_;
-  ros::Publisher odom_pub_, rotors_odom_pub_, rotor_pub_, status_pub_, reset_pub_, wind_actual_pub_;
+  ListenedPublisher odom_pub_, rotors_odom_pub_, rotor_pub_, status_pub_, reset_pub_, wind_actual_pub_;
   ros::ServiceServer reset_srv_, set_pose_srv_, wrench_srv_, efficiency_srv_;
 };
 
