@@ -111,6 +111,27 @@ add_dependencies(quadrotor_sim_identify ${${PROJECT_NAME}_EXPORTED_TARGETS} ${ca
 # Core benchmark (prints figures; not a test).
 add_executable(quadrotor_sim_bench bench/core_bench.cpp)
 target_link_libraries(quadrotor_sim_bench quadrotor_sim_core)
+# The World stepping M vehicles, commanded every step: the C++ side of the
+# Python batch benchmark (bench/python_batch_bench.py).
+add_executable(quadrotor_sim_batch_bench bench/batch_bench.cpp)
+target_link_libraries(quadrotor_sim_batch_bench quadrotor_sim_core)
+
+# ---------------------------------------------------------------------------
+# The Python module quadrotor_sim.core (src/python: glue over core and
+# control, no ROS), built into the package's Python folder of the devel
+# space, beside the generated message modules, so that `import
+# quadrotor_sim.core` works once devel/setup.bash is sourced.
+find_package(pybind11 REQUIRED)  # Debian's pybind11-dev
+pybind11_add_module(quadrotor_sim_python_core
+  src/python/module.cpp
+  src/python/world_binding.cpp
+  src/python/control_binding.cpp
+)
+target_link_libraries(quadrotor_sim_python_core PRIVATE quadrotor_sim_control)
+set_target_properties(quadrotor_sim_python_core PROPERTIES
+  OUTPUT_NAME core
+  LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION}
+)
 
 # ROS-level benchmark probes (bench/run_benchmarks.sh drives them).
 foreach(probe closed_loop_probe transport_pingpong)
@@ -129,7 +150,8 @@ install(TARGETS quadrotor_sim_core quadrotor_sim_control quadrotor_sim_params qu
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
 )
-install(TARGETS quadrotor_sim_offline quadrotor_sim_identify quadrotor_sim_bench simulator_node controller_node visualizer_node
+install(TARGETS quadrotor_sim_python_core LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
+install(TARGETS quadrotor_sim_offline quadrotor_sim_identify quadrotor_sim_bench quadrotor_sim_batch_bench simulator_node controller_node visualizer_node
   closed_loop_probe transport_pingpong
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
@@ -144,6 +166,7 @@ catkin_install_python(PROGRAMS
   scripts/demo_mission.py
   scripts/plot_flight.py
   scripts/reproduce_seed001.py
+  scripts/hover_env.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 
@@ -186,4 +209,6 @@ if(CATKIN_ENABLE_TESTING)
     DEPENDENCIES simulator_node controller_node quadrotor_sim_identify)
   add_rostest(test/integration/offline_equals_lockstep.test
     DEPENDENCIES simulator_node controller_node quadrotor_sim_offline)
+  # quadrotor_sim.core against the offline runner, and its refusals.
+  add_rostest(test/python/python_core.test DEPENDENCIES quadrotor_sim_python_core quadrotor_sim_offline)
 endif()

@@ -14,6 +14,9 @@
   <buildtool_depend>python3-setuptools</buildtool_depend>
 
   <build_depend>message_generation</build_depend>
+  <!-- quadrotor_sim.core, the Python module (src/python) -->
+  <build_depend>pybind11-dev</build_depend>
+  <build_depend>python3-dev</build_depend>
   <depend>dynamic_reconfigure</depend>
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>

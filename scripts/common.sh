@@ -13,7 +13,7 @@ QS_JOBS="${QUADROTOR_SIM_JOBS:-2}"
 
 # Everything the package needs to build, run and test, from Debian 12.
 QS_DEBIAN_PACKAGES=(
-  build-essential cmake
+  build-essential cmake pybind11-dev python3-dev
   catkin ros-base-dev ros-message-generation ros-message-runtime
   libroscpp-dev libroslib-dev libstd-msgs-dev libstd-srvs-dev libgeometry-msgs-dev
   libnav-msgs-dev libsensor-msgs-dev libros-rosgraph-msgs-dev libtf2-ros-dev

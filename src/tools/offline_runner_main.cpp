@@ -188,8 +188,10 @@ void write_row(std::ostream& out, double t, const qs::State& x, const qs::RotorV
     e = qs::euler_from_quaternion(x.attitude);
   }
   char buf[64];
+  // 17 significant digits: every double reads back as the same bits, so a
+  // run can be compared with another front end's (Python's) to the last bit.
   auto put = [&](double v) {
-    std::snprintf(buf, sizeof buf, ",%.12g", v);
+    std::snprintf(buf, sizeof buf, ",%.17g", v);
     out << buf;
   };
   std::snprintf(buf, sizeof buf, "%.9g", t);

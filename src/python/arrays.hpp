@@ -1,0 +1,94 @@
+// The numpy side of quadrotor_sim.core: batches as (rows x columns) float64
+// arrays, checked whole before anything is applied, and output buffers
+// filled in place. Glue only: no simulation logic, no ROS.
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "quadrotor_sim/core/airframe.hpp"
+
+namespace quadrotor_sim::python {
+
+namespace py = pybind11;
+
+/// A float64 C-order array; other number types convert (one copy of the whole batch).
+using InArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+using OutArray = py::array_t<double, py::array::c_style>;
+
+/// The columns of a batch, by name, for messages and for Python's *_COLUMNS.
+using Columns = std::vector<const char*>;
+
+/// rotor1 ... rotorN, N up to the core's kMaxRotors.
+inline Columns rotor_columns(py::ssize_t n) {
+  static const char* const names[] = {"rotor1",  "rotor2",  "rotor3",  "rotor4",  "rotor5",  "rotor6",
+                                      "rotor7",  "rotor8",  "rotor9",  "rotor10", "rotor11", "rotor12",
+                                      "rotor13", "rotor14", "rotor15", "rotor16"};
+  static_assert(sizeof names / sizeof names[0] == kMaxRotors);
+  return Columns(names, names + n);
+}
+
+/// Rows of `columns.size()` numbers, one per vehicle, read from a checked input.
+class Rows {
+ public:
+  /// `a` must be (rows, columns) or (columns,) (one row for every vehicle),
+  /// every number finite; otherwise ValueError naming `what`, the shape, the
+  /// row and the column.
+  Rows(const InArray& a, py::ssize_t rows, const Columns& columns, const std::string& what) : a_(a) {
+    const auto cols = static_cast<py::ssize_t>(columns.size());
+    const bool one_row = a.ndim() == 1 && a.shape(0) == cols;
+    if (!one_row && !(a.ndim() == 2 && a.shape(0) == rows && a.shape(1) == cols)) {
+      throw py::value_error(what + ": expected an array of shape (" + std::to_string(rows) + ", " +
+                            std::to_string(cols) + ") or (" + std::to_string(cols) + ",), columns " +
+                            join(columns) + "; got shape " + shape_of(a));
+    }
+    stride_ = one_row ? 0 : cols;
+    const double* p = a.data();
+    const py::ssize_t n = one_row ? cols : rows * cols;
+    for (py::ssize_t i = 0; i < n; ++i) {
+      if (!std::isfinite(p[i])) {
+        throw py::value_error(what + ": row " + std::to_string(i / cols) + ", column " + columns[i % cols] +
+                              " is not finite; nothing was applied");
+      }
+    }
+  }
+  const double* operator[](py::ssize_t row) const { return a_.data() + row * stride_; }
+
+  static std::string join(const Columns& columns) {
+    std::string out;
+    for (const char* c : columns) out += (out.empty() ? "" : ",") + std::string(c);
+    return out;
+  }
+
+ private:
+  static std::string shape_of(const py::array& a) {
+    std::string s = "(";
+    for (py::ssize_t d = 0; d < a.ndim(); ++d) s += (d ? ", " : "") + std::to_string(a.shape(d));
+    return s + (a.ndim() == 1 ? ",)" : ")");
+  }
+  InArray a_;
+  py::ssize_t stride_ = 0;
+};
+
+/// The buffer a batch is written to: `out` if given (float64, C order,
+/// writeable, shape (rows, cols), else ValueError naming `what`), a new
+/// array otherwise.
+inline OutArray output(const py::object& out, py::ssize_t rows, py::ssize_t cols, const std::string& what) {
+  if (out.is_none()) return OutArray({rows, cols});
+  if (!OutArray::check_(out)) {
+    throw py::value_error(what + ": out must be a C-contiguous float64 numpy array");
+  }
+  OutArray a = py::reinterpret_borrow<OutArray>(out);
+  if (a.ndim() != 2 || a.shape(0) != rows || a.shape(1) != cols) {
+    throw py::value_error(what + ": out must have shape (" + std::to_string(rows) + ", " + std::to_string(cols) +
+                          ")");
+  }
+  if (!a.writeable()) throw py::value_error(what + ": out is read-only");
+  return a;
+}
+
+}  // namespace quadrotor_sim::python

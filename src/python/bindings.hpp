@@ -1,0 +1,54 @@
+// What the parts of quadrotor_sim.core share: the World's Python face and
+// the functions that add each part to the module. Glue only, no ROS.
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <optional>
+#include <string>
+
+#include "arrays.hpp"
+#include "quadrotor_sim/core/world.hpp"
+
+namespace quadrotor_sim::python {
+
+/// The columns of a state row: world position, attitude (body -> world),
+/// body velocity, body rates (the offline runner's CSV columns, without
+/// the Euler angles).
+extern const Columns kStateColumns;
+
+/// A World and its batches (world_binding.cpp).
+class PyWorld {
+ public:
+  explicit PyWorld(const WorldOptions& options) : world_(options) {}
+
+  py::array_t<long> add_vehicles(const Airframe& airframe, const InArray& positions,
+                                 const std::optional<InArray>& yaws, const VehicleOptions& common,
+                                 const SensorOverrides& sensors);
+  void command_rotor_speeds(const InArray& speeds);
+  void set_wind(const InArray& wind);
+  void place(const InArray& states, const std::optional<InArray>& rotor_speeds);
+  void step(long steps);
+  void reset();
+
+  OutArray states(const py::object& out) const;
+  OutArray rotor_speeds(const py::object& out) const;
+  OutArray sensor(const std::string& name, const py::object& out) const;
+  py::array_t<bool> sensor_fresh(const std::string& name) const;
+  py::array_t<bool> failed() const;
+
+  /// The vehicles' common rotor count, or ValueError naming `what`.
+  py::ssize_t rotor_count(const std::string& what) const;
+  World& world() { return world_; }
+  const World& world() const { return world_; }
+
+ private:
+  World world_;
+};
+
+void bind_airframe(py::module_& m);
+void bind_world(py::module_& m);
+void bind_control(py::module_& m);
+
+}  // namespace quadrotor_sim::python

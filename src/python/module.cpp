@@ -1,0 +1,44 @@
+// quadrotor_sim.core: the vehicle runtime for batch flights from Python:
+// airframes, the World and its vehicles, the controllers and the sensors,
+// batches as numpy arrays. Glue only over the core and control libraries.
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include "bindings.hpp"
+#include "quadrotor_sim/core/airframe.hpp"
+#include "quadrotor_sim/core/allocation.hpp"
+#include "quadrotor_sim/core/world.hpp"
+
+namespace quadrotor_sim::python {
+
+void bind_airframe(py::module_& m) {
+  py::register_exception<AirframeError>(m, "AirframeError", PyExc_ValueError);
+  py::register_exception<ConfigError>(m, "ConfigError", PyExc_ValueError);
+  py::class_<Airframe>(m, "Airframe", "An airframe file, loaded and checked (load_airframe).")
+      .def_readonly("source", &Airframe::source)
+      .def_readonly("mass", &Airframe::mass)
+      .def_readonly("gravity", &Airframe::gravity)
+      .def_readonly("inertia", &Airframe::inertia)
+      .def_readonly("ground_height", &Airframe::ground_height)
+      .def_readonly("min_speed", &Airframe::min_speed)
+      .def_readonly("max_speed", &Airframe::max_speed)
+      .def_property_readonly("rotor_count", &Airframe::rotor_count)
+      .def(
+          "hover_speeds", [](const Airframe& a) { return Eigen::VectorXd(Allocation(a).hover_speeds(a)); },
+          "Rotor speeds (rad/s) for thrust m g and no torque.");
+  m.def("load_airframe", &load_airframe, py::arg("path"),
+        "Reads an airframe YAML file; AirframeError (a ValueError) names the file and the key.");
+  m.def("parse_airframe", &parse_airframe, py::arg("yaml_text"), py::arg("source"),
+        "The same from YAML text; `source` names it in errors.");
+}
+
+}  // namespace quadrotor_sim::python
+
+PYBIND11_MODULE(core, m) {
+  m.doc() = "The quadrotor_sim vehicle runtime for batch flights: M vehicles, numpy batches.";
+  namespace qp = quadrotor_sim::python;
+  qp::bind_airframe(m);
+  qp::bind_world(m);
+  qp::bind_control(m);
+}

@@ -1,0 +1,332 @@
+// quadrotor_sim.core's World: M vehicles stepped by the core's one loop
+// (World::step), their commands set and their states and sensors read as
+// (M x n) numpy arrays, each batch checked whole before any vehicle sees it
+// and written into one buffer in C++. Glue only: no ROS, no physics here.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "arrays.hpp"
+#include "bindings.hpp"
+#include "quadrotor_sim/core/airframe.hpp"
+#include "quadrotor_sim/core/world.hpp"
+
+namespace quadrotor_sim::python {
+
+const Columns kStateColumns = {"x", "y", "z", "qw", "qx", "qy", "qz", "u", "v", "w", "p", "q", "r"};
+
+namespace {
+
+const Columns kPositionColumns = {"x", "y", "z"};
+const Columns kVectorColumns = {"x", "y", "z"};
+
+/// A vehicle's state as a row of kStateColumns (world position, attitude
+/// body -> world, body velocity, body rates), and back.
+void write_state(const State& x, double* row) {
+  for (int k = 0; k < 3; ++k) row[k] = x.position(k);
+  row[3] = x.attitude.w();
+  row[4] = x.attitude.x();
+  row[5] = x.attitude.y();
+  row[6] = x.attitude.z();
+  for (int k = 0; k < 3; ++k) row[7 + k] = x.velocity(k);
+  for (int k = 0; k < 3; ++k) row[10 + k] = x.body_rates(k);
+}
+
+/// Each sensor's reading as a row: its time first, then its values.
+struct SensorRow {
+  const char* name;
+  Sensor sensor;
+  Columns columns;
+  void (*write)(const SensorSuite& s, double dt, double* row);
+};
+
+template <typename S>
+double stamp(const S& sample, double dt) {
+  return static_cast<double>(sample.step) * dt;
+}
+
+const std::vector<SensorRow>& sensor_rows() {
+  static const std::vector<SensorRow> rows = {
+      {"imu", Sensor::kImu, {"t", "ax", "ay", "az", "gx", "gy", "gz"},
+       [](const SensorSuite& s, double dt, double* r) {
+         r[0] = stamp(s.imu(), dt);
+         for (int k = 0; k < 3; ++k) r[1 + k] = s.imu().reading.linear_acceleration(k);
+         for (int k = 0; k < 3; ++k) r[4 + k] = s.imu().reading.angular_velocity(k);
+       }},
+      {"gps", Sensor::kGps, {"t", "latitude", "longitude", "altitude", "ve", "vn", "vu"},
+       [](const SensorSuite& s, double dt, double* r) {
+         const GpsReading& g = s.gps().reading;
+         r[0] = stamp(s.gps(), dt);
+         r[1] = g.latitude;
+         r[2] = g.longitude;
+         r[3] = g.altitude;
+         for (int k = 0; k < 3; ++k) r[4 + k] = g.velocity(k);
+       }},
+      {"magnetometer", Sensor::kMagnetometer, {"t", "bx", "by", "bz"},
+       [](const SensorSuite& s, double dt, double* r) {
+         r[0] = stamp(s.magnetic_field(), dt);
+         for (int k = 0; k < 3; ++k) r[1 + k] = s.magnetic_field().reading(k);
+       }},
+      {"barometer", Sensor::kBarometer, {"t", "pressure", "temperature"},
+       [](const SensorSuite& s, double dt, double* r) {
+         r[0] = stamp(s.barometer(), dt);
+         r[1] = s.barometer().reading.pressure;
+         r[2] = s.barometer().reading.temperature;
+       }},
+      {"rangefinder", Sensor::kRangefinder, {"t", "range"},
+       [](const SensorSuite& s, double dt, double* r) {
+         r[0] = stamp(s.range(), dt);
+         r[1] = s.range().reading.range;
+       }},
+      {"odometry", Sensor::kNoisyOdometry, {"t", "x", "y", "z", "qw", "qx", "qy", "qz", "u", "v", "w", "p", "q", "r"},
+       [](const SensorSuite& s, double dt, double* r) {
+         const OdometryReading& o = s.odometry().reading;
+         r[0] = stamp(s.odometry(), dt);
+         for (int k = 0; k < 3; ++k) r[1 + k] = o.position(k);
+         r[4] = o.orientation.w();
+         r[5] = o.orientation.x();
+         r[6] = o.orientation.y();
+         r[7] = o.orientation.z();
+         for (int k = 0; k < 3; ++k) r[8 + k] = o.velocity(k);
+         for (int k = 0; k < 3; ++k) r[11 + k] = o.angular_velocity(k);
+       }},
+  };
+  return rows;
+}
+
+const SensorRow& sensor_row(const std::string& name) {
+  std::string known;
+  for (const SensorRow& s : sensor_rows()) {
+    if (name == s.name) return s;
+    known += (known.empty() ? "" : ", ") + std::string(s.name);
+  }
+  throw py::value_error("unknown sensor '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace
+
+py::ssize_t PyWorld::rotor_count(const std::string& what) const {
+  if (world_.size() == 0) throw py::value_error(what + ": the world has no vehicles");
+  const int n = world_.vehicle(0).airframe().rotor_count();
+  for (int i = 1; i < world_.size(); ++i) {
+    if (world_.vehicle(i).airframe().rotor_count() != n) {
+      throw py::value_error(what + ": the vehicles have different rotor counts (vehicle 0: " + std::to_string(n) +
+                            ", vehicle " + std::to_string(i) + ": " +
+                            std::to_string(world_.vehicle(i).airframe().rotor_count()) + ")");
+    }
+  }
+  return n;
+}
+
+py::array_t<long> PyWorld::add_vehicles(const Airframe& airframe, const InArray& positions,
+                                        const std::optional<InArray>& yaws, const VehicleOptions& common,
+                                        const SensorOverrides& sensors) {
+  const py::ssize_t count = positions.ndim() == 2 ? positions.shape(0) : 1;
+  const Rows p(positions, count, kPositionColumns, "add_vehicles: positions");
+  // yaws: one per row of positions, or one for all.
+  std::vector<double> psi(static_cast<std::size_t>(count), 0.0);
+  if (yaws) {
+    if (yaws->ndim() != 1 || (yaws->shape(0) != count && yaws->shape(0) != 1)) {
+      throw py::value_error("add_vehicles: yaws: expected " + std::to_string(count) + " values (one per position)");
+    }
+    for (py::ssize_t i = 0; i < count; ++i) {
+      psi[i] = yaws->at(yaws->shape(0) == 1 ? 0 : i);
+      if (!std::isfinite(psi[i])) throw py::value_error("add_vehicles: yaws: value " + std::to_string(i) + " is not finite");
+    }
+  }
+  // Every vehicle's options first: a rate the World refuses (ConfigError,
+  // naming the airframe file and the key) is found at the first vehicle.
+  py::array_t<long> added(count);
+  for (py::ssize_t i = 0; i < count; ++i) {
+    VehicleOptions o = common;
+    o.name = "vehicle" + std::to_string(world_.size());
+    o.initial_position = Eigen::Vector3d(p[i][0], p[i][1], p[i][2]);
+    o.initial_yaw = psi[i];
+    o.sensors = sensors;
+    o.sensors.seed_offset = static_cast<std::uint32_t>(world_.size());
+    added.mutable_at(i) = world_.size();
+    world_.add_vehicle(airframe, o);
+  }
+  return added;
+}
+
+void PyWorld::command_rotor_speeds(const InArray& speeds) {
+  const py::ssize_t n = rotor_count("command_rotor_speeds");
+  const Rows u(speeds, world_.size(), rotor_columns(n), "command_rotor_speeds");
+  RotorVector command(n);
+  for (int i = 0; i < world_.size(); ++i) {
+    for (py::ssize_t k = 0; k < n; ++k) command(k) = u[i][k];
+    world_.vehicle(i).command(command);
+  }
+}
+
+void PyWorld::set_wind(const InArray& wind) {
+  const Rows w(wind, world_.size(), kVectorColumns, "set_wind");
+  for (int i = 0; i < world_.size(); ++i) world_.vehicle(i).set_wind(Eigen::Vector3d(w[i][0], w[i][1], w[i][2]));
+}
+
+void PyWorld::place(const InArray& states, const std::optional<InArray>& rotor_speeds) {
+  const Rows x(states, world_.size(), kStateColumns, "place: states");
+  for (int i = 0; i < world_.size(); ++i) {
+    const double norm = Eigen::Vector4d(x[i][3], x[i][4], x[i][5], x[i][6]).norm();
+    if (std::abs(norm - 1.0) > 1e-6) {
+      throw py::value_error("place: states row " + std::to_string(i) + ": the quaternion (qw, qx, qy, qz) has norm " +
+                            std::to_string(norm) + ", not 1; nothing was applied");
+    }
+  }
+  std::optional<Rows> w;
+  if (rotor_speeds) {
+    const py::ssize_t n = rotor_count("place: rotor_speeds");
+    w.emplace(*rotor_speeds, world_.size(), rotor_columns(n), "place: rotor_speeds");
+  }
+  for (int i = 0; i < world_.size(); ++i) {
+    Vehicle& v = world_.vehicle(i);
+    State s = v.state();
+    s.position = Eigen::Vector3d(x[i][0], x[i][1], x[i][2]);
+    s.attitude = Eigen::Quaterniond(x[i][3], x[i][4], x[i][5], x[i][6]).normalized();
+    s.velocity = Eigen::Vector3d(x[i][7], x[i][8], x[i][9]);
+    s.body_rates = Eigen::Vector3d(x[i][10], x[i][11], x[i][12]);
+    if (w) {
+      for (int k = 0; k < s.rotor_speeds.size(); ++k) s.rotor_speeds(k) = (*w)[i][k];
+    }
+    v.place(s);
+  }
+}
+
+void PyWorld::step(long steps) {
+  if (steps < 0) throw py::value_error("step: steps must be >= 0, got " + std::to_string(steps));
+  py::gil_scoped_release unlocked;
+  for (long k = 0; k < steps; ++k) world_.step();
+}
+
+OutArray PyWorld::states(const py::object& out) const {
+  OutArray a = output(out, world_.size(), static_cast<py::ssize_t>(kStateColumns.size()), "states");
+  double* row = a.mutable_data();
+  for (int i = 0; i < world_.size(); ++i, row += kStateColumns.size()) write_state(world_.vehicle(i).state(), row);
+  return a;
+}
+
+OutArray PyWorld::rotor_speeds(const py::object& out) const {
+  const py::ssize_t n = rotor_count("rotor_speeds");
+  OutArray a = output(out, world_.size(), n, "rotor_speeds");
+  double* row = a.mutable_data();
+  for (int i = 0; i < world_.size(); ++i, row += n) {
+    const RotorVector& omega = world_.vehicle(i).state().rotor_speeds;
+    for (py::ssize_t k = 0; k < n; ++k) row[k] = omega(k);
+  }
+  return a;
+}
+
+OutArray PyWorld::sensor(const std::string& name, const py::object& out) const {
+  const SensorRow& s = sensor_row(name);
+  const auto cols = static_cast<py::ssize_t>(s.columns.size());
+  OutArray a = output(out, world_.size(), cols, "sensor('" + name + "')");
+  double* row = a.mutable_data();
+  for (int i = 0; i < world_.size(); ++i, row += cols) s.write(world_.vehicle(i).sensors(), world_.dt(), row);
+  return a;
+}
+
+py::array_t<bool> PyWorld::sensor_fresh(const std::string& name) const {
+  const SensorRow& s = sensor_row(name);
+  py::array_t<bool> a(world_.size());
+  for (int i = 0; i < world_.size(); ++i) a.mutable_at(i) = world_.vehicle(i).sensors().fresh(s.sensor);
+  return a;
+}
+
+py::array_t<bool> PyWorld::failed() const {
+  py::array_t<bool> a(world_.size());
+  for (int i = 0; i < world_.size(); ++i) a.mutable_at(i) = world_.vehicle(i).last_step().failed;
+  return a;
+}
+
+void PyWorld::reset() {
+  for (int i = 0; i < world_.size(); ++i) world_.vehicle(i).reset();
+}
+
+void bind_world(py::module_& m) {
+  py::list state_columns;
+  for (const char* c : kStateColumns) state_columns.append(c);
+  m.attr("STATE_COLUMNS") = py::tuple(state_columns);
+  py::dict sensor_columns;
+  for (const SensorRow& s : sensor_rows()) {
+    py::list c;
+    for (const char* name : s.columns) c.append(name);
+    sensor_columns[s.name] = py::tuple(c);
+  }
+  m.attr("SENSOR_COLUMNS") = sensor_columns;
+
+  py::class_<PyWorld>(m, "World", R"(M vehicles on one step clock t = k dt, stepped by the core's World.
+
+Every batch is an array with a row per vehicle (or one row for all); it is
+checked whole (shape, finite numbers) before any vehicle sees it: a bad one
+raises ValueError and changes nothing.)")
+      .def(py::init([](double dt, double odom_rate, double imu_rate, double status_rate, bool collisions,
+                       int threads) {
+             WorldOptions o;
+             o.dt = dt;
+             o.odom_rate = odom_rate;
+             o.imu_rate = imu_rate;
+             o.status_rate = status_rate;
+             o.collisions = collisions;
+             if (threads < 1) throw py::value_error("World: threads must be >= 1, got " + std::to_string(threads));
+             o.threads = threads;
+             return std::make_unique<PyWorld>(o);
+           }),
+           py::arg("dt") = 0.001, py::arg("odom_rate") = 0.0, py::arg("imu_rate") = -1.0,
+           py::arg("status_rate") = 0.0, py::arg("collisions") = false, py::arg("threads") = 1,
+           "dt: physics step (s). Rates (Hz) must divide 1/dt (ConfigError otherwise); imu_rate < 0: each "
+           "airframe's own, 0: none. collisions: sphere collisions between vehicles. threads: stepping threads.")
+      .def(
+          "add_vehicles",
+          [](PyWorld& w, const Airframe& airframe, const InArray& positions, const std::optional<InArray>& yaws,
+             bool start_at_hover, double command_timeout, bool restart_on_failure, bool ground, bool sensors,
+             std::optional<bool> noise, std::optional<std::uint32_t> seed) {
+            VehicleOptions o;
+            o.start_at_hover = start_at_hover;
+            o.command_timeout = command_timeout;
+            o.restart_on_failure = restart_on_failure;
+            o.simulator.ground = ground;
+            SensorOverrides s;
+            s.enabled = sensors;
+            s.noise = noise;
+            s.seed = seed;
+            if (!(command_timeout > 0.0)) throw py::value_error("add_vehicles: command_timeout must be > 0 s");
+            return w.add_vehicles(airframe, positions, yaws, o, s);
+          },
+          py::arg("airframe"), py::arg("positions"), py::arg("yaws") = py::none(), py::arg("start_at_hover") = false,
+          py::arg("command_timeout") = 0.5, py::arg("restart_on_failure") = true, py::arg("ground") = true,
+          py::arg("sensors") = true, py::arg("noise") = py::none(), py::arg("seed") = py::none(),
+          "Adds a vehicle per row of positions (K x 3, world ENU, m), with yaws (K,) in rad; returns their "
+          "indices. command_timeout: s without a command before the rotors stop. sensors False: none sampled; "
+          "noise False: exact readings; seed: the sensors' seed (vehicle i draws seed + i).")
+      .def("command_rotor_speeds", &PyWorld::command_rotor_speeds, py::arg("speeds"),
+           "Rotor speeds (M x n, rad/s), limited to each airframe's range, held until the next command or the "
+           "command timeout.")
+      .def("set_wind", &PyWorld::set_wind, py::arg("wind"), "Mean wind per vehicle (M x 3, world, m/s).")
+      .def("place", &PyWorld::place, py::arg("states"), py::arg("rotor_speeds") = py::none(),
+           "Puts every vehicle in a state (M x 13, STATE_COLUMNS; the quaternion must be unit) and optionally "
+           "its rotors at speeds (M x n); the time stays.")
+      .def("step", &PyWorld::step, py::arg("steps") = 1, "Steps every vehicle `steps` times (World::step).")
+      .def("states", &PyWorld::states, py::arg("out") = py::none(),
+           "Every vehicle's state, M x 13 (STATE_COLUMNS: world position, attitude body -> world, body "
+           "velocity, body rates), written into out if given.")
+      .def("rotor_speeds", &PyWorld::rotor_speeds, py::arg("out") = py::none(), "Rotor speeds, M x n, rad/s.")
+      .def("sensor", &PyWorld::sensor, py::arg("name"), py::arg("out") = py::none(),
+           "The latest reading of a sensor (SENSOR_COLUMNS[name]; t is when it was measured), M x k.")
+      .def("sensor_fresh", &PyWorld::sensor_fresh, py::arg("name"),
+           "Which vehicles got a new reading of the sensor in the last step (M bools).")
+      .def("failed", &PyWorld::failed, "Which vehicles' last step was refused (non-finite state), M bools.")
+      .def("reset", &PyWorld::reset, "Every vehicle back to its initial state and command; the time stays.")
+      .def_property_readonly("size", [](const PyWorld& w) { return w.world().size(); })
+      .def("__len__", [](const PyWorld& w) { return w.world().size(); })
+      .def_property_readonly("dt", [](const PyWorld& w) { return w.world().dt(); })
+      .def_property_readonly("time", [](const PyWorld& w) { return w.world().time(); })
+      .def_property_readonly("step_count", [](const PyWorld& w) { return w.world().step_count(); });
+}
+
+}  // namespace quadrotor_sim::python

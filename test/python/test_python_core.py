@@ -1,0 +1,233 @@
+#!/usr/bin/env python3
+"""quadrotor_sim.core, the Python module: a batch hover flown from Python
+matches the offline runner's CSV (printed to 17 digits) to 1e-12, the
+controllers reach a setpoint, the sensors read what a vehicle at rest feels,
+and bad input raises ValueError naming what is wrong without changing any
+vehicle."""
+import csv
+import os
+import subprocess
+import tempfile
+import unittest
+
+import numpy as np
+import rospkg
+import rostest
+
+from quadrotor_sim import core
+
+REPO = rospkg.RosPack().get_path("quadrotor_sim")
+AIRFRAME = os.path.join(REPO, "config", "airframes", "hummingbird_x.yaml")
+CONTROLLER = os.path.join(REPO, "config", "controller.yaml")
+DT = 0.001
+
+
+def offline_runner():
+    out = subprocess.run(["catkin_find", "--first-only", "--libexec", "quadrotor_sim", "quadrotor_sim_offline"],
+                         stdout=subprocess.PIPE, universal_newlines=True, check=True)
+    return out.stdout.strip()
+
+
+def csv_list(values):
+    return ",".join(repr(float(v)) for v in values)
+
+
+def hover_world(m, velocity, rates, speeds):
+    """M vehicles at (0, 0, 1), each placed with the same velocity, rates and rotor speeds, commanded those."""
+    airframe = core.load_airframe(AIRFRAME)
+    world = core.World(dt=DT)
+    world.add_vehicles(airframe, np.tile([0.0, 0.0, 1.0], (m, 1)), command_timeout=1e300, sensors=False)
+    x = world.states()
+    x[:, 7:10] = velocity
+    x[:, 10:13] = rates
+    world.place(x, rotor_speeds=np.tile(speeds, (m, 1)))
+    world.command_rotor_speeds(speeds)
+    return world
+
+
+class HoverMatchesOfflineRunner(unittest.TestCase):
+    def test_a_batch_hover_matches_the_runner_csv(self):
+        airframe = core.load_airframe(AIRFRAME)
+        speeds = airframe.hover_speeds()
+        self.assertEqual(speeds.shape, (4,))
+        # T = k_f sum w^2 = m g: the hover speeds are what the file's numbers say.
+        self.assertAlmostEqual(4 * 8.54858e-06 * speeds[0] ** 2, airframe.mass * airframe.gravity, places=9)
+        velocity, rates = [0.3, -0.2, 0.1], [0.02, -0.01, 0.03]
+        duration, m = 2.0, 3
+        with tempfile.NamedTemporaryFile(suffix=".csv") as out:
+            subprocess.run([offline_runner(), "--airframe", AIRFRAME, "--duration", repr(duration),
+                            "--initial-position", "0,0,1", "--initial-velocity", csv_list(velocity),
+                            "--initial-rates", csv_list(rates), "--rotor-speeds", csv_list(speeds),
+                            "--output", out.name], check=True)
+            with open(out.name) as f:
+                rows = list(csv.DictReader(f))
+        self.assertEqual(len(rows), 2001)
+        names = list(core.STATE_COLUMNS) + ["rotor%d" % i for i in range(1, 5)]
+        expected = np.array([[float(r[c]) for c in names] for r in rows])
+
+        world = hover_world(m, velocity, rates, speeds)
+        flown = np.empty((len(rows), m, len(names)))
+        states, omega = np.empty((m, 13)), np.empty((m, 4))
+        for k in range(len(rows)):
+            if k:
+                world.step()
+            self.assertIs(world.states(out=states), states)  # filled in place, not copied
+            world.rotor_speeds(out=omega)
+            flown[k, :, :13], flown[k, :, 13:] = states, omega
+        self.assertAlmostEqual(world.time, duration, places=12)
+        worst = np.max(np.abs(flown[:, 0, :] - expected))
+        print("python vs offline runner: %d rows, largest difference %.3g" % (len(rows), worst))
+        self.assertLess(worst, 1e-12)
+        # Every vehicle of the batch flew the same flight, bit for bit.
+        for i in range(1, m):
+            np.testing.assert_array_equal(flown[:, i, :], flown[:, 0, :])
+        # It moved (a hover with a push), so the comparison could fail.
+        self.assertGreater(np.linalg.norm(flown[-1, 0, :3] - flown[0, 0, :3]), 0.5)
+
+
+class Controllers(unittest.TestCase):
+    def test_position_level_reaches_the_setpoint(self):
+        airframe = core.load_airframe(AIRFRAME)
+        world = core.World(dt=DT)
+        m = 4
+        world.add_vehicles(airframe, np.array([[2.0 * i, 0.0, 1.0] for i in range(m)]), start_at_hover=True,
+                           sensors=False)
+        ctl = core.Controllers(world, core.load_controller_params(CONTROLLER))
+        self.assertEqual(len(ctl), m)
+        goal = np.array([[2.0 * i + 1.0, -0.5, 1.5, 0.5] for i in range(m)])
+        for _ in range(800):  # 8 s at 100 Hz
+            u = ctl.update("position", goal, 0.01)
+            self.assertEqual(u.shape, (m, 4))
+            world.step(10)
+        x = world.states()
+        np.testing.assert_allclose(x[:, :3], goal[:, :3], atol=0.02)
+        yaw = 2.0 * np.arctan2(x[:, 6], x[:, 3])  # a level body: q = (cos psi/2, 0, 0, sin psi/2)
+        np.testing.assert_allclose(yaw, 0.5, atol=0.01)
+        np.testing.assert_allclose(x[:, 7:], 0.0, atol=0.02)
+
+    def test_wrench_level_of_the_weight_holds_a_hover(self):
+        airframe = core.load_airframe(AIRFRAME)
+        world = core.World(dt=DT)
+        world.add_vehicles(airframe, np.array([[0.0, 0.0, 1.0]]), start_at_hover=True, sensors=False)
+        ctl = core.Controllers(world, core.load_controller_params(CONTROLLER))
+        weight = airframe.mass * airframe.gravity
+        u = ctl.update("wrench", np.array([weight, 0.0, 0.0, 0.0]), 0.01)
+        np.testing.assert_allclose(u[0], airframe.hover_speeds(), rtol=1e-12)
+        u = ctl.update("wrench", np.array([1.1 * weight, 0.0, 0.0, 0.0]), 0.01)
+        world.step(1000)
+        # 10 % more thrust than the weight: climbing at about 0.1 g after 1 s (rotor lag, drag aside).
+        vz = world.states()[0, 9]
+        self.assertGreater(vz, 0.8)
+        self.assertLess(vz, 0.99)
+
+
+class Sensors(unittest.TestCase):
+    def test_imu_at_rest_reads_g_up_on_its_steps(self):
+        airframe = core.load_airframe(AIRFRAME)
+        world = core.World(dt=DT, imu_rate=250.0)
+        world.add_vehicles(airframe, np.array([[0.0, 0.0, 0.0], [3.0, 0.0, 0.0]]), noise=False)
+        fresh = 0
+        for _ in range(100):
+            world.step()
+            fresh += world.sensor_fresh("imu").astype(int)
+        np.testing.assert_array_equal(fresh, [25, 25])  # 250 Hz of 1 kHz
+        imu = world.sensor("imu")
+        self.assertEqual(core.SENSOR_COLUMNS["imu"], ("t", "ax", "ay", "az", "gx", "gy", "gz"))
+        np.testing.assert_allclose(imu[:, 0], 0.1, atol=1e-12)  # the last sample, at step 100
+        np.testing.assert_allclose(imu[:, 1:4], [[0.0, 0.0, airframe.gravity]] * 2, atol=1e-9)
+        np.testing.assert_allclose(imu[:, 4:], 0.0, atol=1e-12)
+
+
+class BadInput(unittest.TestCase):
+    def twins(self):
+        """Two equal worlds of three hovering vehicles: one gets the bad input, the other nothing."""
+        airframe = core.load_airframe(AIRFRAME)
+        worlds = []
+        for _ in range(2):
+            w = core.World(dt=DT)
+            w.add_vehicles(airframe, np.array([[0.0, 0.0, 1.0], [2.0, 0.0, 1.0], [4.0, 0.0, 1.0]]),
+                           start_at_hover=True, sensors=False)
+            w.command_rotor_speeds(1.01 * airframe.hover_speeds())
+            worlds.append(w)
+        return worlds
+
+    def assert_untouched(self, bad, good):
+        bad.step(50)
+        good.step(50)
+        np.testing.assert_array_equal(bad.states(), good.states())
+        np.testing.assert_array_equal(bad.rotor_speeds(), good.rotor_speeds())
+
+    def test_wrong_shapes_raise_and_change_nothing(self):
+        bad, good = self.twins()
+        for speeds in (np.ones((3, 3)), np.ones((2, 4)), np.ones(5), np.ones((3, 4, 1))):
+            with self.assertRaisesRegex(ValueError, r"command_rotor_speeds: expected an array of shape \(3, 4\)"):
+                bad.command_rotor_speeds(500.0 * speeds)
+        with self.assertRaisesRegex(ValueError, r"place: states: expected an array of shape \(3, 13\)"):
+            bad.place(np.zeros((3, 12)))
+        with self.assertRaisesRegex(ValueError, "set_wind"):
+            bad.set_wind(np.zeros((4, 3)))
+        self.assert_untouched(bad, good)
+
+    def test_nan_raises_naming_row_and_column_and_changes_nothing(self):
+        bad, good = self.twins()
+        speeds = np.full((3, 4), 500.0)
+        speeds[2, 1] = np.nan
+        with self.assertRaisesRegex(ValueError, "row 2, column rotor2 is not finite; nothing was applied"):
+            bad.command_rotor_speeds(speeds)
+        x = bad.states()
+        x[1, 8] = np.inf
+        with self.assertRaisesRegex(ValueError, "row 1, column v is not finite"):
+            bad.place(x)
+        x = bad.states()
+        x[0, 3:7] = [1.0, 1.0, 0.0, 0.0]
+        with self.assertRaisesRegex(ValueError, "row 0: the quaternion .* has norm 1.414"):
+            bad.place(x)
+        ctl = core.Controllers(bad, core.load_controller_params(CONTROLLER))
+        ref = np.zeros((3, 4))
+        ref[0, 3] = np.nan
+        with self.assertRaisesRegex(ValueError, r"update\('position'\): row 0, column yaw is not finite"):
+            ctl.update("position", ref, 0.01)
+        with self.assertRaisesRegex(ValueError, "unknown level 'altitude' .*position, velocity"):
+            ctl.update("altitude", ref, 0.01)
+        with self.assertRaisesRegex(ValueError, "quaternion is zero"):
+            ctl.update("attitude", np.zeros((3, 5)), 0.01)
+        with self.assertRaisesRegex(ValueError, "steps must be >= 0"):
+            bad.step(-1)
+        self.assert_untouched(bad, good)
+
+    def test_bad_buffers_and_names_raise(self):
+        world, _ = self.twins()
+        with self.assertRaisesRegex(ValueError, "out must be a C-contiguous float64"):
+            world.states(out=np.zeros((3, 13), dtype=np.float32))
+        with self.assertRaisesRegex(ValueError, r"out must have shape \(3, 13\)"):
+            world.states(out=np.zeros((3, 12)))
+        with self.assertRaisesRegex(ValueError, "out must be a C-contiguous float64"):
+            world.states(out=np.zeros((13, 3)).T)
+        read_only = np.zeros((3, 13))
+        read_only.flags.writeable = False
+        with self.assertRaisesRegex(ValueError, "read-only"):
+            world.states(out=read_only)
+        with self.assertRaisesRegex(ValueError, "unknown sensor 'lidar' .*imu, gps"):
+            world.sensor("lidar")
+
+    def test_file_errors_name_the_file_and_the_key(self):
+        with self.assertRaises(core.AirframeError) as e:
+            core.load_airframe("/nonexistent/frame.yaml")
+        self.assertIsInstance(e.exception, ValueError)
+        self.assertIn("/nonexistent/frame.yaml", str(e.exception))
+        with open(AIRFRAME) as f:
+            text = f.read().replace("mass:", "mas:", 1)
+        with self.assertRaisesRegex(ValueError, "typo.yaml.*mas.*mass"):
+            core.parse_airframe(text, "typo.yaml")
+        with self.assertRaisesRegex(core.ConfigError, "odom"):
+            core.World(dt=0.001, odom_rate=300.0)
+        with tempfile.NamedTemporaryFile("w", suffix=".yaml") as f:
+            f.write("position_p: [1, 1]\n")
+            f.flush()
+            with self.assertRaises(core.ControllerParamsError) as e:
+                core.load_controller_params(f.name)
+            self.assertIn(f.name, str(e.exception))
+
+
+if __name__ == "__main__":
+    rostest.rosrun("quadrotor_sim", "python_core", "__main__")  # every TestCase above
