@@ -121,7 +121,11 @@ target_link_libraries(quadrotor_sim_batch_bench quadrotor_sim_core)
 # control, no ROS), built into the package's Python folder of the devel
 # space, beside the generated message modules, so that `import
 # quadrotor_sim.core` works once devel/setup.bash is sourced.
-find_package(pybind11 REQUIRED)  # Debian's pybind11-dev
+# The interpreter catkin uses (PYTHON_EXECUTABLE), its headers (python3-dev),
+# then Debian's pybind11-dev, which builds on FindPython3.
+set(Python3_EXECUTABLE ${PYTHON_EXECUTABLE})
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 REQUIRED)
 pybind11_add_module(quadrotor_sim_python_core
   src/python/module.cpp
   src/python/world_binding.cpp

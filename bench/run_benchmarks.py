@@ -23,6 +23,12 @@ Starts its own roscore on a free port and stops everything it started.
                                   threads as cores (~threads), sensors off
   drones_realtime_one_thread      the same on one thread (~threads 1), in the same run
   drones_realtime_thread_speedup  their ratio
+  python_batch_vehicle_steps_per_second_m1     bench/python_batch_bench.py: vehicle-steps per
+  python_batch_vehicle_steps_per_second_m1000  second from Python (quadrotor_sim.core), 1 and
+                                               1,000 vehicles, commands and states as numpy arrays
+  core_batch_vehicle_steps_per_second_m1000    the same 1,000 flights stepped by the C++ World
+                                               (quadrotor_sim_batch_bench), in the same run
+  python_batch_share_of_core_m1000             the Python figure at 1,000 over the C++ one
 """
 import argparse
 import os
@@ -201,9 +207,10 @@ def main():
     parser.add_argument("--quick", action="store_true", help="shorter runs")
     parser.add_argument("--csv", help="write the drones / real-time factor points here")
     parser.add_argument("--plot", help="plot real-time factor against drone count here")
-    parser.add_argument("--only", help="comma-separated: core,transport,closed_loop,latency,drones")
+    parser.add_argument("--only", help="comma-separated: core,python,transport,closed_loop,latency,drones")
     args = parser.parse_args()
-    only = set(args.only.split(",")) if args.only else {"core", "transport", "closed_loop", "latency", "drones"}
+    only = set(args.only.split(",")) if args.only else {"core", "python", "transport", "closed_loop", "latency",
+                                                         "drones"}
 
     core = processes.start_roscore()
     try:
@@ -219,6 +226,14 @@ def main():
             figure("core_rk4_steps_per_second", value(out, "rk4_steps_per_second"))
             figure("core_aero_rk4_steps_per_second", value(out, "aero_rk4_steps_per_second"))
             figure("core_aero_speed_ratio", value(out, "aero_speed_ratio"), "%.2f")
+
+        if "python" in only:
+            out = output_of([sys.executable, os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                                          "python_batch_bench.py")] + (["--quick"] if args.quick else []))
+            for name in ("python_batch_vehicle_steps_per_second_m1", "python_batch_vehicle_steps_per_second_m1000",
+                         "core_batch_vehicle_steps_per_second_m1000"):
+                figure(name, value(out, name))
+            figure("python_batch_share_of_core_m1000", value(out, "python_batch_share_of_core_m1000"), "%.2f")
 
         if "transport" in only or "closed_loop" in only:
             # The machine's speed drifts: measure the limit and the loop in

@@ -108,17 +108,19 @@ class Controllers(unittest.TestCase):
     def test_wrench_level_of_the_weight_holds_a_hover(self):
         airframe = core.load_airframe(AIRFRAME)
         world = core.World(dt=DT)
-        world.add_vehicles(airframe, np.array([[0.0, 0.0, 1.0]]), start_at_hover=True, sensors=False)
+        world.add_vehicles(airframe, np.array([[0.0, 0.0, 1.0]]), start_at_hover=True, command_timeout=10.0,
+                           sensors=False)
         ctl = core.Controllers(world, core.load_controller_params(CONTROLLER))
         weight = airframe.mass * airframe.gravity
         u = ctl.update("wrench", np.array([weight, 0.0, 0.0, 0.0]), 0.01)
         np.testing.assert_allclose(u[0], airframe.hover_speeds(), rtol=1e-12)
         u = ctl.update("wrench", np.array([1.1 * weight, 0.0, 0.0, 0.0]), 0.01)
         world.step(1000)
-        # 10 % more thrust than the weight: climbing at about 0.1 g after 1 s (rotor lag, drag aside).
+        # 10 % more thrust than the weight: after 1 s climbing at 0.1 g t, less what the rotors' lag
+        # (tau_m about 1/80 s) costs, about 0.1 g tau_m.
         vz = world.states()[0, 9]
-        self.assertGreater(vz, 0.8)
-        self.assertLess(vz, 0.99)
+        self.assertGreater(vz, 0.1 * airframe.gravity * (1.0 - 0.05))
+        self.assertLess(vz, 0.1 * airframe.gravity)
 
 
 class Sensors(unittest.TestCase):
