@@ -13,13 +13,13 @@ info), and a vehicle whose episode ended starts a new one at once.
   action       one number per rotor in [-1, 1]: -1 the lowest rotor speed,
                +1 the highest (or, with level=..., a reference row of
                quadrotor_sim.core.REFERENCE_COLUMNS[level] for the cascade)
-  reward       -(|p - p*| + 0.1 |v| + 0.05 |omega|) per control step,
-               -10 on a crash (below 5 cm, farther than 3 m from p*, or tilted
+  reward       1 - (|p - p*| + 0.1 |v| + 0.05 |omega|) per control step (1
+               for each step aloft at the point, at rest), -10 on a crash (below 5 cm, farther than 3 m from p*, or tilted
                more than 80 degrees), which ends the episode
 
 Run as a script, it flies a few episodes with two policies, the cascade
 controller at position level (as a reference) and random rotor speeds, and
-prints each policy's mean return.
+prints each policy's mean return, episode length and share of crashes.
 """
 import argparse
 import os
@@ -93,7 +93,7 @@ class HoverEnv:
         error = np.linalg.norm(self.states[:, 0:3] - self.target, axis=1)
         speed = np.linalg.norm(self.states[:, 7:10], axis=1)
         spin = np.linalg.norm(self.states[:, 10:13], axis=1)
-        reward = -(error + 0.1 * speed + 0.05 * spin)
+        reward = 1.0 - (error + 0.1 * speed + 0.05 * spin)
         # The body z axis's vertical component, 1 - 2 (qx^2 + qy^2): cos of the tilt.
         up = 1.0 - 2.0 * (self.states[:, 4] ** 2 + self.states[:, 5] ** 2)
         crashed = (self.states[:, 2] < self.airframe.ground_height + 0.05) | (error > 3.0) | (up < np.cos(np.radians(80)))
@@ -116,21 +116,30 @@ class HoverEnv:
         self.world.states(out=self.states)
 
 
-def mean_return(env, policy, episodes):
-    """Mean return of the first `episodes` episodes of every vehicle."""
+def evaluate(env, policy, episodes):
+    """Mean return, length (control steps) and share of crashes over the
+    first `episodes` episodes of every vehicle."""
     obs = env.reset(seed=1)
     total = np.zeros(env.num_envs)
+    length = np.zeros(env.num_envs, dtype=int)
     finished = np.zeros(env.num_envs, dtype=int)
-    returns = []
-    while len(returns) < episodes * env.num_envs:
-        obs, reward, done, _ = env.step(policy(obs))
+    ended = []
+    while len(ended) < episodes * env.num_envs:
+        obs, reward, done, info = env.step(policy(obs))
         total += reward
+        length += 1
         for i in np.flatnonzero(done):
             if finished[i] < episodes:
-                returns.append(total[i])
+                ended.append((total[i], length[i], info["crashed"][i]))
                 finished[i] += 1
-            total[i] = 0.0
-    return float(np.mean(returns))
+            total[i], length[i] = 0.0, 0
+    returns, lengths, crashes = np.array(ended, dtype=float).T
+    return returns.mean(), lengths.mean(), crashes.mean()
+
+
+def scale(figures):
+    """(return, length, crash share) with the share in per cent."""
+    return figures[0], figures[1], 100.0 * figures[2]
 
 
 def main():
@@ -145,12 +154,13 @@ def main():
     # The cascade at position level: the action is the target itself (yaw 0).
     env = HoverEnv(args.airframe, args.envs, level="position", controller_path=args.controller)
     hold = np.tile(np.append(env.target, 0.0), (args.envs, 1))
-    print("cascade at position level: mean return %.1f" % mean_return(env, lambda obs: hold, args.episodes))
+    report = "%s: mean return %.1f, episode %.0f steps, %.0f %% crashed"
+    print(report % (("cascade at position level",) + scale(evaluate(env, lambda obs: hold, args.episodes))))
 
     env = HoverEnv(args.airframe, args.envs)
     rng = np.random.default_rng(2)
     random_policy = lambda obs: rng.uniform(-1.0, 1.0, (args.envs, env.airframe.rotor_count))  # noqa: E731
-    print("random rotor speeds: mean return %.1f" % mean_return(env, random_policy, args.episodes))
+    print(report % (("random rotor speeds",) + scale(evaluate(env, random_policy, args.episodes))))
 
 
 if __name__ == "__main__":
