@@ -24,7 +24,7 @@ import time
 import numpy as np
 import rospkg
 
-from quadrotor_sim import core
+from quadrotor_sim import core, processes
 
 M_LARGE = 1000
 
@@ -55,9 +55,7 @@ def python_rate(airframe, m, steps):
 
 
 def core_rate(airframe_path, m, steps):
-    exe = subprocess.run(["catkin_find", "--first-only", "--libexec", "quadrotor_sim", "quadrotor_sim_batch_bench"],
-                         check=True, capture_output=True, text=True).stdout.strip()
-    out = subprocess.run([exe, airframe_path, str(m), str(steps), "1"], check=True, capture_output=True,
+    out = subprocess.run([processes.program("quadrotor_sim_batch_bench"), airframe_path, str(m), str(steps), "1"], check=True, capture_output=True,
                          text=True).stdout
     key = "core_batch_vehicle_steps_per_second_m%d" % m
     for line in out.splitlines():

@@ -74,6 +74,34 @@ class Rows {
   py::ssize_t stride_ = 0;
 };
 
+/// The entry of `table` (each with a `name`) called `name`, or ValueError
+/// naming the `kind` and the known names.
+template <typename Entry>
+const Entry& named(const std::vector<Entry>& table, const std::string& name, const char* kind) {
+  std::string known;
+  for (const Entry& e : table) {
+    if (name == e.name) return e;
+    known += (known.empty() ? "" : ", ") + std::string(e.name);
+  }
+  throw py::value_error(std::string("unknown ") + kind + " '" + name + "' (known: " + known + ")");
+}
+
+/// Column names as a Python tuple.
+inline py::tuple as_tuple(const Columns& columns) {
+  py::list names;
+  for (const char* c : columns) names.append(c);
+  return py::tuple(names);
+}
+
+/// {name: columns} of a table whose entries have a name and columns (the
+/// module's SENSOR_COLUMNS, REFERENCE_COLUMNS).
+template <typename Entry>
+py::dict columns_by_name(const std::vector<Entry>& table) {
+  py::dict out;
+  for (const Entry& e : table) out[e.name] = as_tuple(e.columns);
+  return out;
+}
+
 /// The buffer a batch is written to: `out` if given (float64, C order,
 /// writeable, shape (rows, cols), else ValueError naming `what`), a new
 /// array otherwise.

@@ -62,15 +62,6 @@ const std::vector<LevelRow>& level_rows() {
   return rows;
 }
 
-const LevelRow& level_row(const std::string& name) {
-  std::string known;
-  for (const LevelRow& l : level_rows()) {
-    if (name == l.name) return l;
-    known += (known.empty() ? "" : ", ") + std::string(l.name);
-  }
-  throw py::value_error("unknown level '" + name + "' (known: " + known + ")");
-}
-
 /// A Cascade per vehicle of a World.
 class Controllers {
  public:
@@ -80,7 +71,7 @@ class Controllers {
 
   OutArray update(const std::string& level, const InArray& references, double dt, bool integrate, bool command,
                   const py::object& out) {
-    const LevelRow& l = level_row(level);
+    const LevelRow& l = named(level_rows(), level, "level");
     const auto m = static_cast<py::ssize_t>(cascades_.size());
     if (m != world_.world().size()) {
       throw py::value_error("update: the world has " + std::to_string(world_.world().size()) +
@@ -125,13 +116,7 @@ class Controllers {
 
 void bind_control(py::module_& m) {
   py::register_exception<ControllerParamsError>(m, "ControllerParamsError", PyExc_ValueError);
-  py::dict columns;
-  for (const LevelRow& l : level_rows()) {
-    py::list c;
-    for (const char* name : l.columns) c.append(name);
-    columns[l.name] = py::tuple(c);
-  }
-  m.attr("REFERENCE_COLUMNS") = columns;
+  m.attr("REFERENCE_COLUMNS") = columns_by_name(level_rows());
 
   py::class_<ControllerParams>(m, "ControllerParams", "The cascade's gains and limits (controller.yaml).");
   m.def("load_controller_params", &load_controller_params, py::arg("path"),

@@ -25,16 +25,22 @@ namespace {
 const Columns kPositionColumns = {"x", "y", "z"};
 const Columns kVectorColumns = {"x", "y", "z"};
 
+/// Position, attitude (qw, qx, qy, qz), velocity and rates as 13 numbers of a row.
+void write_pose_twist(const Eigen::Vector3d& p, const Eigen::Quaterniond& q, const Eigen::Vector3d& v,
+                      const Eigen::Vector3d& omega, double* row) {
+  for (int k = 0; k < 3; ++k) row[k] = p(k);
+  row[3] = q.w();
+  row[4] = q.x();
+  row[5] = q.y();
+  row[6] = q.z();
+  for (int k = 0; k < 3; ++k) row[7 + k] = v(k);
+  for (int k = 0; k < 3; ++k) row[10 + k] = omega(k);
+}
+
 /// A vehicle's state as a row of kStateColumns (world position, attitude
-/// body -> world, body velocity, body rates), and back.
+/// body -> world, body velocity, body rates).
 void write_state(const State& x, double* row) {
-  for (int k = 0; k < 3; ++k) row[k] = x.position(k);
-  row[3] = x.attitude.w();
-  row[4] = x.attitude.x();
-  row[5] = x.attitude.y();
-  row[6] = x.attitude.z();
-  for (int k = 0; k < 3; ++k) row[7 + k] = x.velocity(k);
-  for (int k = 0; k < 3; ++k) row[10 + k] = x.body_rates(k);
+  write_pose_twist(x.position, x.attitude, x.velocity, x.body_rates, row);
 }
 
 /// Each sensor's reading as a row: its time first, then its values.
@@ -87,25 +93,10 @@ const std::vector<SensorRow>& sensor_rows() {
        [](const SensorSuite& s, double dt, double* r) {
          const OdometryReading& o = s.odometry().reading;
          r[0] = stamp(s.odometry(), dt);
-         for (int k = 0; k < 3; ++k) r[1 + k] = o.position(k);
-         r[4] = o.orientation.w();
-         r[5] = o.orientation.x();
-         r[6] = o.orientation.y();
-         r[7] = o.orientation.z();
-         for (int k = 0; k < 3; ++k) r[8 + k] = o.velocity(k);
-         for (int k = 0; k < 3; ++k) r[11 + k] = o.angular_velocity(k);
+         write_pose_twist(o.position, o.orientation, o.velocity, o.angular_velocity, r + 1);
        }},
   };
   return rows;
-}
-
-const SensorRow& sensor_row(const std::string& name) {
-  std::string known;
-  for (const SensorRow& s : sensor_rows()) {
-    if (name == s.name) return s;
-    known += (known.empty() ? "" : ", ") + std::string(s.name);
-  }
-  throw py::value_error("unknown sensor '" + name + "' (known: " + known + ")");
 }
 
 }  // namespace
@@ -223,7 +214,7 @@ OutArray PyWorld::rotor_speeds(const py::object& out) const {
 }
 
 OutArray PyWorld::sensor(const std::string& name, const py::object& out) const {
-  const SensorRow& s = sensor_row(name);
+  const SensorRow& s = named(sensor_rows(), name, "sensor");
   const auto cols = static_cast<py::ssize_t>(s.columns.size());
   OutArray a = output(out, world_.size(), cols, "sensor('" + name + "')");
   double* row = a.mutable_data();
@@ -232,7 +223,7 @@ OutArray PyWorld::sensor(const std::string& name, const py::object& out) const {
 }
 
 py::array_t<bool> PyWorld::sensor_fresh(const std::string& name) const {
-  const SensorRow& s = sensor_row(name);
+  const SensorRow& s = named(sensor_rows(), name, "sensor");
   py::array_t<bool> a(world_.size());
   for (int i = 0; i < world_.size(); ++i) a.mutable_at(i) = world_.vehicle(i).sensors().fresh(s.sensor);
   return a;
@@ -249,16 +240,8 @@ void PyWorld::reset() {
 }
 
 void bind_world(py::module_& m) {
-  py::list state_columns;
-  for (const char* c : kStateColumns) state_columns.append(c);
-  m.attr("STATE_COLUMNS") = py::tuple(state_columns);
-  py::dict sensor_columns;
-  for (const SensorRow& s : sensor_rows()) {
-    py::list c;
-    for (const char* name : s.columns) c.append(name);
-    sensor_columns[s.name] = py::tuple(c);
-  }
-  m.attr("SENSOR_COLUMNS") = sensor_columns;
+  m.attr("STATE_COLUMNS") = as_tuple(kStateColumns);
+  m.attr("SENSOR_COLUMNS") = columns_by_name(sensor_rows());
 
   py::class_<PyWorld>(m, "World", R"(M vehicles on one step clock t = k dt, stepped by the core's World.
 

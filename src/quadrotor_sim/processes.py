@@ -15,6 +15,13 @@ def start(args, **popen):
     return subprocess.Popen(args, preexec_fn=os.setsid, **popen)
 
 
+def program(name):
+    """The path of one of the package's programs (devel or install space)."""
+    out = subprocess.run(["catkin_find", "--first-only", "--libexec", "quadrotor_sim", name],
+                         stdout=subprocess.PIPE, universal_newlines=True, check=True)
+    return out.stdout.strip()
+
+
 def start_roscore(timeout=30.0):
     """roscore on a free port, for runs that must not meet another master.
     Points ROS_MASTER_URI of this process (and what it starts) at it and

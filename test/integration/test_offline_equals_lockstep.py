@@ -13,16 +13,12 @@ import rospy
 import rostest
 from std_srvs.srv import Empty
 
+from quadrotor_sim import processes
+
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "simulator"))
 from sim_test_util import Recorder, wait_until  # noqa: E402
 
 DURATION = 15.0
-
-
-def offline_runner():
-    out = subprocess.run(["catkin_find", "--first-only", "--libexec", "quadrotor_sim", "quadrotor_sim_offline"],
-                         stdout=subprocess.PIPE, universal_newlines=True, check=True)
-    return out.stdout.strip()
 
 
 def package_file(relative):
@@ -47,7 +43,8 @@ class OfflineEqualsLockstep(unittest.TestCase):
             flown[m.header.stamp.to_nsec()] = (p.x, p.y, p.z)
 
         with tempfile.NamedTemporaryFile(suffix=".csv") as out:
-            subprocess.run([offline_runner(), "--airframe", package_file("config/airframes/hummingbird_x.yaml"),
+            subprocess.run([processes.program("quadrotor_sim_offline"),
+                            "--airframe", package_file("config/airframes/hummingbird_x.yaml"),
                             "--controller", package_file("config/controller.yaml"), "--setpoints", setpoints,
                             "--duration", repr(DURATION), "--every", "10", "--output", out.name], check=True)
             with open(out.name) as f:

@@ -14,18 +14,12 @@ import numpy as np
 import rospkg
 import rostest
 
-from quadrotor_sim import core
+from quadrotor_sim import core, processes
 
 REPO = rospkg.RosPack().get_path("quadrotor_sim")
 AIRFRAME = os.path.join(REPO, "config", "airframes", "hummingbird_x.yaml")
 CONTROLLER = os.path.join(REPO, "config", "controller.yaml")
 DT = 0.001
-
-
-def offline_runner():
-    out = subprocess.run(["catkin_find", "--first-only", "--libexec", "quadrotor_sim", "quadrotor_sim_offline"],
-                         stdout=subprocess.PIPE, universal_newlines=True, check=True)
-    return out.stdout.strip()
 
 
 def csv_list(values):
@@ -55,7 +49,8 @@ class HoverMatchesOfflineRunner(unittest.TestCase):
         velocity, rates = [0.3, -0.2, 0.1], [0.02, -0.01, 0.03]
         duration, m = 2.0, 3
         with tempfile.NamedTemporaryFile(suffix=".csv") as out:
-            subprocess.run([offline_runner(), "--airframe", AIRFRAME, "--duration", repr(duration),
+            subprocess.run([processes.program("quadrotor_sim_offline"), "--airframe", AIRFRAME,
+                            "--duration", repr(duration),
                             "--initial-position", "0,0,1", "--initial-velocity", csv_list(velocity),
                             "--initial-rates", csv_list(rates), "--rotor-speeds", csv_list(speeds),
                             "--output", out.name], check=True)
