@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -77,7 +78,7 @@ class Controllers {
       throw py::value_error("update: the world has " + std::to_string(world_.world().size()) +
                             " vehicles, the controllers were made for " + std::to_string(m));
     }
-    if (!(dt >= 0.0)) throw py::value_error("update: dt must be >= 0 s");
+    if (!(std::isfinite(dt) && dt >= 0.0)) throw py::value_error("update: dt must be finite and >= 0 s");
     const py::ssize_t n = world_.rotor_count("update");
     const Rows rows(references, m, l.columns, "update('" + level + "')");
     if (l.level == Level::kAttitude) {
