@@ -121,21 +121,8 @@ target_link_libraries(quadrotor_sim_batch_bench quadrotor_sim_core)
 # control, no ROS), built into the package's Python folder of the devel
 # space, beside the generated message modules, so that `import
 # quadrotor_sim.core` works once devel/setup.bash is sourced.
-# The interpreter catkin uses (PYTHON_EXECUTABLE), its headers (python3-dev),
-# then Debian's pybind11-dev, which builds on FindPython3.
-set(Python3_EXECUTABLE ${PYTHON_EXECUTABLE})
-find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
-find_package(pybind11 REQUIRED)
-pybind11_add_module(quadrotor_sim_python_core
-  src/python/module.cpp
-  src/python/world_binding.cpp
-  src/python/control_binding.cpp
-)
-target_link_libraries(quadrotor_sim_python_core PRIVATE quadrotor_sim_control)
-set_target_properties(quadrotor_sim_python_core PROPERTIES
-  OUTPUT_NAME core
-  LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION}
-)
+# (cmake/quadrotor_sim_libraries.cmake defines it for both builds.)
+qs_add_python_module(${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION} ${PYTHON_EXECUTABLE})
 
 # ROS-level benchmark probes (bench/run_benchmarks.sh drives them).
 foreach(probe closed_loop_probe transport_pingpong)

@@ -126,6 +126,27 @@ macro(qs_add_library_targets)
   target_link_libraries(quadrotor_sim_offline quadrotor_sim_control)
 endmacro()
 
+# The Python module quadrotor_sim.core (src/python: pybind11 glue over core
+# and control, no ROS), written to `output_dir`: the catkin build puts it in
+# the package's Python folder of the devel space; the plain build builds it
+# too, so that scripts/check_layers.py checks it for ROS like core and
+# control. Needs Debian's python3-dev and pybind11-dev; `python` is the
+# interpreter to build for.
+set(QS_PYTHON_SOURCES
+  src/python/module.cpp
+  src/python/world_binding.cpp
+  src/python/control_binding.cpp
+)
+list(TRANSFORM QS_PYTHON_SOURCES PREPEND "${QS_ROOT}/")
+macro(qs_add_python_module output_dir python)
+  set(Python3_EXECUTABLE ${python})
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 REQUIRED)  # builds on FindPython3
+  pybind11_add_module(quadrotor_sim_python_core ${QS_PYTHON_SOURCES})
+  target_link_libraries(quadrotor_sim_python_core PRIVATE quadrotor_sim_control)
+  set_target_properties(quadrotor_sim_python_core PROPERTIES OUTPUT_NAME core LIBRARY_OUTPUT_DIRECTORY ${output_dir})
+endmacro()
+
 # The target name of a gtest in QS_LIBRARY_TESTS.
 function(qs_library_test_name path out)
   get_filename_component(dir "${path}" DIRECTORY)

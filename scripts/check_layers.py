@@ -5,9 +5,10 @@ them (cmake/libraries): two checks, each a test case of the JUnit file that
 
 - includes: every file under include/quadrotor_sim/{core,control}, and every
   source the plain build compiles (src/core, src/control, the offline runner,
-  their gtests), is preprocessed again with its compile command (g++ -E -H)
-  and fails if any header it reaches belongs to a ROS package. Debian
-  installs ROS headers in /usr/include, so the build alone would not notice.
+  the Python module's glue in src/python, their gtests), is preprocessed
+  again with its compile command (g++ -E -H) and fails if any header it
+  reaches belongs to a ROS package. Debian installs ROS headers in
+  /usr/include, so the build alone would not notice.
   The message names the file that includes the ROS header.
 - links: no library or program of the plain build links a ROS library,
   directly (readelf NEEDED) or through another library (ldd).

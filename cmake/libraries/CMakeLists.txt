@@ -24,6 +24,10 @@ qs_add_library_targets()
 add_executable(quadrotor_sim_identify ${QS_ROOT}/src/tools/identify_main.cpp)
 target_link_libraries(quadrotor_sim_identify quadrotor_sim_core)
 
+# quadrotor_sim.core, for scripts/check_layers.py to check (the catkin build
+# is the one that installs it in the Python package).
+qs_add_python_module(${CMAKE_BINARY_DIR}/python/quadrotor_sim /usr/bin/python3)
+
 find_package(GTest REQUIRED)
 include(GoogleTest)
 enable_testing()
