@@ -80,6 +80,24 @@ class HoverMatchesOfflineRunner(unittest.TestCase):
         self.assertGreater(np.linalg.norm(flown[-1, 0, :3] - flown[0, 0, :3]), 0.5)
 
 
+class Threads(unittest.TestCase):
+    def test_two_threads_step_the_same_bits_as_one(self):
+        airframe = core.load_airframe(AIRFRAME)
+        m = 9
+        u = np.outer(1.0 + 0.002 * np.arange(m), airframe.hover_speeds())
+        u[:, 0] *= 1.003
+        flown = []
+        for threads in (1, 2):
+            world = core.World(dt=DT, threads=threads)
+            world.add_vehicles(airframe, np.column_stack([np.arange(m), np.zeros(m), np.ones(m)]),
+                               start_at_hover=True, sensors=False)
+            world.command_rotor_speeds(u)
+            world.step(300)
+            flown.append(world.states())
+        np.testing.assert_array_equal(flown[0], flown[1])
+        self.assertGreater(np.ptp(flown[0][:, 2]), 0.005)  # the vehicles flew different flights
+
+
 class Controllers(unittest.TestCase):
     def test_position_level_reaches_the_setpoint(self):
         airframe = core.load_airframe(AIRFRAME)
