@@ -55,8 +55,8 @@ def python_rate(airframe, m, steps):
 
 
 def core_rate(airframe_path, m, steps):
-    out = subprocess.run([processes.program("quadrotor_sim_batch_bench"), airframe_path, str(m), str(steps), "1"], check=True, capture_output=True,
-                         text=True).stdout
+    out = subprocess.run([processes.program("quadrotor_sim_batch_bench"), airframe_path, str(m), str(steps), "1"],
+                         check=True, capture_output=True, text=True).stdout
     key = "core_batch_vehicle_steps_per_second_m%d" % m
     for line in out.splitlines():
         if line.startswith(key + " "):

@@ -228,8 +228,8 @@ def main():
             figure("core_aero_speed_ratio", value(out, "aero_speed_ratio"), "%.2f")
 
         if "python" in only:
-            out = output_of([sys.executable, os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                                                          "python_batch_bench.py")] + (["--quick"] if args.quick else []))
+            bench = os.path.join(os.path.dirname(os.path.abspath(__file__)), "python_batch_bench.py")
+            out = output_of([sys.executable, bench] + (["--quick"] if args.quick else []))
             for name in ("python_batch_vehicle_steps_per_second_m1", "python_batch_vehicle_steps_per_second_m1000",
                          "core_batch_vehicle_steps_per_second_m1000"):
                 figure(name, value(out, name))

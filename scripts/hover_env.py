@@ -14,8 +14,9 @@ info), and a vehicle whose episode ended starts a new one at once.
                +1 the highest (or, with level=..., a reference row of
                quadrotor_sim.core.REFERENCE_COLUMNS[level] for the cascade)
   reward       1 - (|p - p*| + 0.1 |v| + 0.05 |omega|) per control step (1
-               for each step aloft at the point, at rest), -10 on a crash (below 5 cm, farther than 3 m from p*, or tilted
-               more than 80 degrees), which ends the episode
+               for each step aloft at the point, at rest), -10 on a crash
+               (below 5 cm, farther than 3 m from p*, or tilted more than 80
+               degrees), which ends the episode
 
 Run as a script, it flies a few episodes with two policies, the cascade
 controller at position level (as a reference) and random rotor speeds, and
@@ -96,7 +97,8 @@ class HoverEnv:
         reward = 1.0 - (error + 0.1 * speed + 0.05 * spin)
         # The body z axis's vertical component, 1 - 2 (qx^2 + qy^2): cos of the tilt.
         up = 1.0 - 2.0 * (self.states[:, 4] ** 2 + self.states[:, 5] ** 2)
-        crashed = (self.states[:, 2] < self.airframe.ground_height + 0.05) | (error > 3.0) | (up < np.cos(np.radians(80)))
+        low = self.states[:, 2] < self.airframe.ground_height + 0.05
+        crashed = low | (error > 3.0) | (up < np.cos(np.radians(80)))
         crashed |= self.world.failed()
         reward[crashed] -= 10.0
         done = crashed | (self.elapsed >= self.max_steps)

@@ -127,11 +127,14 @@ py::array_t<long> PyWorld::add_vehicles(const Airframe& airframe, const InArray&
     }
     for (py::ssize_t i = 0; i < count; ++i) {
       psi[i] = yaws->at(yaws->shape(0) == 1 ? 0 : i);
-      if (!std::isfinite(psi[i])) throw py::value_error("add_vehicles: yaws: value " + std::to_string(i) + " is not finite");
+      if (!std::isfinite(psi[i])) {
+        throw py::value_error("add_vehicles: yaws: value " + std::to_string(i) + " is not finite");
+      }
     }
   }
-  // Every vehicle's options first: a rate the World refuses (ConfigError,
-  // naming the airframe file and the key) is found at the first vehicle.
+  // All share the airframe and the options: a sensor rate the World refuses
+  // (ConfigError, naming the airframe file and the key) is refused at the
+  // first, before any vehicle is added.
   py::array_t<long> added(count);
   for (py::ssize_t i = 0; i < count; ++i) {
     VehicleOptions o = common;
