@@ -32,6 +32,7 @@ add_message_files(FILES
   ControllerStatus.msg
   RotorSpeeds.msg
   SimulatorStatus.msg
+  ShardState.msg
   # wire-identical to mav_msgs (RotorS), which quadrotor_sim does not depend on
   Actuators.msg
   AttitudeThrust.msg
@@ -76,6 +77,7 @@ add_library(quadrotor_sim_nodes
   src/nodes/battery_publisher.cpp
   src/nodes/sensor_publishers.cpp
   src/nodes/simulator_node.cpp
+  src/nodes/shard_link.cpp
 )
 target_include_directories(quadrotor_sim_nodes PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(quadrotor_sim_nodes quadrotor_sim_core quadrotor_sim_params ${catkin_LIBRARIES})

@@ -55,6 +55,7 @@ set(QS_CORE_SOURCES
   src/core/vehicle.cpp
   src/core/vehicle_list.cpp
   src/core/world.cpp
+  src/core/shard.cpp
   src/core/wind.cpp
   src/core/worker_pool.cpp
   src/core/identification.cpp
@@ -91,6 +92,7 @@ set(QS_LIBRARY_TESTS
   test/core/test_config_walk.cpp
   test/core/test_offline_runner.cpp
   test/core/test_world.cpp
+  test/core/test_shard.cpp
   test/core/test_wind.cpp
   test/core/test_worker_pool.cpp
   test/core/test_battery.cpp

@@ -89,7 +89,9 @@ std::vector<Vehicle*> add_vehicles(World& world, const std::vector<VehicleEntry>
     o.name = e.ns;
     o.initial_position = e.initial_position.value_or(Eigen::Vector3d(0.0, 0.0, airframe.ground_height));
     o.initial_yaw = e.initial_yaw;
-    if (seed_per_vehicle) o.sensors.seed_offset = common.sensors.seed_offset + static_cast<std::uint32_t>(i);
+    // The swarm-wide index (a shard's World starts at its block's first).
+    const int index = world.options().first_index + world.size();
+    if (seed_per_vehicle) o.sensors.seed_offset = common.sensors.seed_offset + static_cast<std::uint32_t>(index);
     out.push_back(&world.add_vehicle(airframe, o));
   }
   return out;

@@ -31,6 +31,9 @@ World::World(WorldOptions options) : options_(options) {
   odom_every_ = steps_per_event(options_.odom_rate, options_.dt, "odom_rate");
   if (options_.imu_rate >= 0.0) steps_per_event(options_.imu_rate, options_.dt, "imu_rate");
   status_every_ = steps_per_event(options_.status_rate, options_.dt, "status_rate");
+  if (options_.first_index < 0) {
+    throw ConfigError("first_index: must be >= 0, got " + std::to_string(options_.first_index));
+  }
   if (options_.threads < 1) {
     throw ConfigError("threads: must be >= 1, got " + std::to_string(options_.threads));
   }
@@ -42,7 +45,7 @@ World::World(WorldOptions options) : options_(options) {
 }
 
 Vehicle& World::add_vehicle(const Airframe& airframe, VehicleOptions options) {
-  options.wind_stream = static_cast<std::uint32_t>(vehicles_.size());
+  options.wind_stream = static_cast<std::uint32_t>(options_.first_index + size());
   // The schedule first: a bad rate adds no vehicle.
   const SensorsConfig sensors = apply_overrides(airframe.sensors, options.sensors, options_.imu_rate);
   const SensorSchedule schedule = schedule_sensors(sensors, options_.dt, airframe.source);
@@ -50,6 +53,11 @@ Vehicle& World::add_vehicle(const Airframe& airframe, VehicleOptions options) {
   vehicles_.back().configure_sensors(sensors, schedule);
   simulators_.push_back(&vehicles_.back().simulator());
   return vehicles_.back();
+}
+
+void World::start_at(long k) {
+  k_ = k;
+  for (Vehicle& v : vehicles_) v.start_at(time());
 }
 
 void World::for_each_vehicle(const std::function<void(int, int)>& fn) { pool_->run(size(), fn); }

@@ -37,15 +37,22 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
   world.spheres.restitution = params.number("collisions/restitution", 0.5);
   loop_.lockstep = params.boolean("lockstep", false);
   loop_.lockstep_poll = params.non_negative("lockstep_poll", 0.002);
+  loop_.command_timeout = params.positive("command_timeout", 0.5);
+  std::optional<ShardConfig> shard;
+  try {
+    shard = read_shard_config(params, world, loop_.command_timeout);
+  } catch (const ConfigError& e) {
+    throw std::runtime_error(std::string("parameter ~") + e.what());
+  }
   // In lockstep a controller acts on the odometry's stamps, not on /clock,
   // and every /clock message wakes every node: 50 Hz of sim time is enough.
-  loop_.clock_rate = params.positive("clock_rate", loop_.lockstep ? 50.0 : 1000.0);
-  loop_.command_timeout = params.positive("command_timeout", 0.5);
+  // A shard's /clock moves at window ends only.
+  loop_.clock_rate = params.positive("clock_rate", shard ? world.odom_rate : loop_.lockstep ? 50.0 : 1000.0);
   loop_.real_time_factor = params.non_negative("real_time_factor", 1.0);  // 0: as fast as possible
   bool use_sim_time = false;
   ros::param::param("/use_sim_time", use_sim_time, false);
   const bool publish_clock = params.boolean("publish_clock", use_sim_time);
-  loop_.time_source = publish_clock  ? TimeSource::kOwnClock
+  loop_.time_source = publish_clock || shard ? TimeSource::kOwnClock
                       : use_sim_time ? TimeSource::kFollowClock
                                      : TimeSource::kWallClock;
   if (loop_.lockstep && loop_.time_source != TimeSource::kOwnClock) {
@@ -57,17 +64,25 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
   try {
     world_ = std::make_unique<World>(world);
     clock_every_ = steps_per_event(std::min(loop_.clock_rate, 1.0 / world.dt), world.dt, "clock_rate");
+    if (shard && clock_every_ % shard->window_steps != 0) {
+      throw ConfigError("clock_rate: a shard's sim time moves at window ends: odom_rate divided by a whole number");
+    }
+    if (shard) shard_ = std::make_unique<ShardLink>(nh, *shard, queue_, [this] { return running(); });
   } catch (const ConfigError& e) {
     throw std::runtime_error(std::string("parameter ~") + e.what());
   }
   build_vehicles(nh, params);
   transforms_.reserve(vehicles_.size());
 
-  if (loop_.time_source == TimeSource::kOwnClock) clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
-  paused_ = params.boolean("start_paused", false);
+  // One clock, pause and unpause for a swarm in shards: shard 0's.
+  const bool one_clock = !shard_ || shard_->publishes_clock();
+  if (loop_.time_source == TimeSource::kOwnClock && one_clock) {
+    clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  }
+  paused_ = params.boolean("start_paused", false) && one_clock;
   params.reject_unknown();
-  pause_srv_ = nh.advertiseService("pause", &SimulatorNode::on_pause, this);
-  unpause_srv_ = nh.advertiseService("unpause", &SimulatorNode::on_unpause, this);
+  if (one_clock) pause_srv_ = nh.advertiseService("pause", &SimulatorNode::on_pause, this);
+  if (one_clock) unpause_srv_ = nh.advertiseService("unpause", &SimulatorNode::on_unpause, this);
   if (paused_) ROS_INFO("paused: call %s to start", unpause_srv_.getService().c_str());
   const std::string timing = loop_.describe();
   const std::string what = vehicles_.size() == 1 ? vehicles_[0]->frames().body
@@ -98,6 +113,10 @@ void SimulatorNode::build_vehicles(ros::NodeHandle& nh, ParamReader& params) {
     entries = parse_vehicle_list(*list, "~vehicles");  // throws ConfigError
   } else if (swarm_count > 0) {
     entries = swarm_grid(swarm_count, swarm_spacing);  // uav1 ... uavN
+    if (shard_) {  // its block of them
+      const ShardBlock b = shard_->barrier().block();
+      entries = std::vector<VehicleEntry>(entries.begin() + b.first, entries.begin() + b.first + b.size);
+    }
   } else {
     listed = false;
     VehicleEntry lone;
@@ -205,6 +224,7 @@ void SimulatorNode::run() {
   } else {
     origin_ = ros::Time(0, 0);
   }
+  if (shard_) shard_->join(world);  // every shard started, or the swarm's time
   pacer_.restart(world.step_count(), ros::WallTime::now().toSec());
   RealTimeMeter rtf;
   rtf.start(world.step_count(), ros::WallTime::now().toSec());
@@ -223,6 +243,7 @@ void SimulatorNode::run() {
       continue;
     }
     world.step();
+    if (shard_ && world.odometry_due()) shard_->end_window(world);  // the barrier: see core/lockstep.hpp
     for (auto& v : vehicles_) v->report_step();
     for (const auto& [a, b] : world.collisions()) {
       if (collision_log_.ready()) {
@@ -231,7 +252,7 @@ void SimulatorNode::run() {
       }
     }
     const ros::Time stamp = stamp_at(world.step_count());
-    if (loop_.time_source == TimeSource::kOwnClock && world.step_count() % clock_every_ == 0) {
+    if (clock_pub_ && world.step_count() % clock_every_ == 0) {
       rosgraph_msgs::Clock clock;
       clock.clock = stamp;
       clock_pub_.publish(clock);

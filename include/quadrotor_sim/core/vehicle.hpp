@@ -98,6 +98,11 @@ class Vehicle {
   void place(const State& x);
   /// Back to the initial state and command, every rotor healthy; the time stays.
   void reset();
+  /// Back to the initial state at time t (s): what reset() does, the clock set to t.
+  void start_at(double t) {
+    t_ = t;
+    reset();
+  }
 
   /// Step k: from sim time k dt to (k + 1) dt (the World calls this).
   void step(long k, double dt);
@@ -130,6 +135,7 @@ class Vehicle {
 
   /// For what acts between vehicles (the World's collisions).
   Simulator& simulator() { return sim_; }
+  const Simulator& simulator() const { return sim_; }
   void count_collision() { ++counters_.collisions; }
 
  private:

@@ -32,7 +32,8 @@ struct VehicleOptions;
 /// Adds the entries' vehicles to `world`, each with the `common` options but
 /// its own name, start pose and airframe (`default_airframe` for those that
 /// name none; each file loaded once, AirframeError if it does not load).
-/// With `seed_per_vehicle`, vehicle i's sensor seed is the common seed + i.
+/// With `seed_per_vehicle`, vehicle i's sensor seed is the common seed + its
+/// swarm-wide index (the world's first_index + i).
 std::vector<Vehicle*> add_vehicles(World& world, const std::vector<VehicleEntry>& entries,
                                    const std::string& default_airframe, const VehicleOptions& common,
                                    bool seed_per_vehicle);

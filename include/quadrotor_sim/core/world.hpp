@@ -44,6 +44,10 @@ struct WorldOptions {
   /// same bits whatever the count: each vehicle is stepped by one thread,
   /// and what acts between vehicles (collisions) runs after all of them.
   int threads = 1;
+  /// The swarm-wide index of this World's first vehicle (a shard of a
+  /// swarm: its block's first): vehicle i draws wind stream and sensor seed
+  /// first_index + i, so a vehicle's noise does not depend on the sharding.
+  int first_index = 0;
 };
 
 class World {
@@ -67,6 +71,10 @@ class World {
   /// fn(begin, end) over chunks of the vehicle indices [0, size()), on the
   /// World's threads (for a front end's per-vehicle work, such as building
   /// each vehicle's messages). Returns when all chunks are done.
+  /// Every vehicle back to its initial state at step k, t = k dt (a shard
+  /// that rejoins a running swarm starts at the swarm's time).
+  void start_at(long k);
+
   void for_each_vehicle(const std::function<void(int, int)>& fn);
   int threads() const { return pool_->size(); }
 

@@ -19,6 +19,7 @@
 #include "quadrotor_sim/core/pacing.hpp"
 #include "quadrotor_sim/core/world.hpp"
 #include "quadrotor_sim/nodes/battery_publisher.hpp"
+#include "quadrotor_sim/nodes/shard_link.hpp"
 #include "quadrotor_sim/nodes/vehicle_interface.hpp"
 
 namespace quadrotor_sim {
@@ -82,6 +83,7 @@ class SimulatorNode {
   LoopConfig loop_;
   std::unique_ptr<World> world_;
   std::unique_ptr<lockstep::Gate> gate_;
+  std::unique_ptr<ShardLink> shard_;  ///< one shard of a swarm split across processes
   std::vector<std::unique_ptr<VehicleInterface>> vehicles_;
   BatteryPublishers batteries_;
   tf2_ros::TransformBroadcaster tf_;
