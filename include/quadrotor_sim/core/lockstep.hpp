@@ -20,6 +20,48 @@
 //   the command timeout (wall time) for an answer, then warns and goes on
 //   with the last command; the vehicle's own command timeout (sim time) then
 //   spins its rotors down if no command comes at all.
+//
+// A swarm in K shards (simulator processes with ~shard_index s, ~shard_count
+// K, ~swarm_count N; core/shard.hpp keeps the books):
+//   Blocks: shard s steps a contiguous block of uav1 ... uavN (shard_block),
+//     each vehicle with its swarm-wide index's topics, frame, services, wind
+//     stream and sensor seed.
+//   Windows: a window is the odometry period (window_steps physics steps).
+//     At each window end t_w every shard publishes its ShardState on
+//     shard_barrier (stamp t_w, step w, the positions, world velocities and
+//     masses of its vehicles, whom it waits for) and holds until every
+//     shard it waits for has reported step w (or is past it). Only then does
+//     it resolve collisions, publish odometry (and, in lockstep, wait for
+//     the commands above) and step the next window. So no shard starts
+//     window w + 1 before all have finished window w, and sim time advances
+//     only when every shard has finished the window: shard 0 alone
+//     publishes /clock (at window ends only) and serves pause / unpause.
+//   Collisions: once per window, at its end, for every pair alike (within a
+//     shard too; one process steps them per physics step): every shard
+//     evaluates all pairs over every vehicle reported for w, in swarm-wide
+//     order, with the same code on the same numbers, so each gets the same
+//     bits, and writes only its own vehicles. A pair is owned (logged,
+//     counted in collision_pairs) by the shard of its lower-indexed vehicle;
+//     each vehicle counts its own contacts. No pair is missed or counted
+//     twice, and K = 1 and K = 2 give the same trajectories. Two vehicles
+//     closing at v may overlap by up to v * window before they are pushed
+//     apart (2 m/s at 50 Hz: 4 cm); a window must be shorter than 2 r / v
+//     for them not to pass through each other.
+//   Alive: a waiting shard sends its last report again every kFirstRepeat s
+//     of wall time (waiting for shards, commands, or paused).
+//   Timeouts: a shard waited for that says nothing for ~shard_timeout s of
+//     wall time (default ~command_timeout) is named in a rate-limited
+//     warning and no longer waited for; the others go on without its
+//     vehicles. Heard again, it is waited for again.
+//   Start and rejoin: the start (step 0) waits for every shard with no
+//     timeout: a swarm starts whole. A starting shard that hears a shard
+//     past step 0 that does not wait for it is a restart: it starts its
+//     vehicles at their initial states at that shard's step, the swarm's
+//     current sim time.
+//   Refused: a report from an unknown shard, a swarm of another size, a
+//     window of another length or an end off the window grid, a block that
+//     is not the sender's, or non-finite numbers: logged (rate-limited, with
+//     the topic and why) and counted (reports_rejected), never waited on.
 #pragma once
 
 #include <cstdint>
