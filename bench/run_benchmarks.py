@@ -23,6 +23,14 @@ Starts its own roscore on a free port and stops everything it started.
                                   threads as cores (~threads), sensors off
   drones_realtime_one_thread      the same on one thread (~threads 1), in the same run
   drones_realtime_thread_speedup  their ratio
+  swarm_rtf_shards_1              real-time factor of a swarm of 400 drones in one shard (one
+                                  simulator process, ~threads 1), the shard barrier on, unpaced,
+                                  1 kHz physics, odometry and TF at 50 Hz, sensors off
+  swarm_rtf_shards_2              the same swarm in two shards (two processes, one thread each),
+                                  measured in turns with the first in the same run (medians)
+  swarm_shard_speedup             their ratio
+  shard_barrier_overhead_us       the wall time a window costs more in two shards than in one,
+                                  for a swarm of two (one drone a shard): the barrier's exchange
 """
 import argparse
 import os
@@ -68,7 +76,7 @@ def value(text, key):
 
 def clean_params():
     """Forget the parameters of the previous run's nodes."""
-    for ns in ("/simulator", "/controller", "/visualizer", "/manager", "/swarm"):
+    for ns in ("/simulator", "/controller", "/visualizer", "/manager", "/swarm", "/swarm_shard0", "/swarm_shard1"):
         subprocess.run(["rosparam", "delete", ns], capture_output=True)
     subprocess.run(["rosparam", "set", "/use_sim_time", "true"], check=True)
 
@@ -126,6 +134,58 @@ def latency(periods):
         stop(p)
 
 
+def status_rtf(n, settle, paced=False):
+    """The real-time factor in /uav1/status once it settles (paced: the
+    worst of the last three samples; unpaced: their median)."""
+    samples = []
+    deadline = time.monotonic() + 120.0
+    while len(samples) < settle and time.monotonic() < deadline:
+        try:
+            s = rospy.wait_for_message("/uav1/status", SimulatorStatus, timeout=60.0)
+        except rospy.ROSException:
+            break
+        if s.real_time_factor > 0.0:
+            samples.append(s.real_time_factor)
+    if not samples:
+        raise RuntimeError("no status from a swarm of %d" % n)
+    # The first seconds include advertising every topic: use the last samples.
+    last = sorted(samples[-3:])
+    return last[0] if paced else last[len(last) // 2]
+
+
+def shard_rtf(n, shards, settle=6):
+    """Measured real-time factor of a swarm of n in `shards` simulator processes, one thread each."""
+    clean_params()
+    procs = [start(["rosrun", "quadrotor_sim", "simulator_node", "__name:=swarm_shard%d" % s,
+                    "_swarm_count:=%d" % n, "_shard_count:=%d" % shards, "_shard_index:=%d" % s,
+                    "_real_time_factor:=0", "_odom_rate:=50", "_sensors:=false", "_status_rate:=1",
+                    "_start_at_hover:=true", "_command_timeout:=1000", "_threads:=1"]) for s in range(shards)]
+    try:
+        return status_rtf(n, settle)
+    finally:
+        for p in procs:
+            stop(p)
+
+
+def shards(args):
+    """The swarm in one shard and in two, in turns; the barrier's cost per window."""
+    n, odom_rate = 400, 50.0
+    ones, twos = [], []
+    for _ in range(1 if args.quick else 3):
+        ones.append(shard_rtf(n, 1))
+        twos.append(shard_rtf(n, 2))
+        print("# %d drones: one shard %.2f, two shards %.2f" % (n, ones[-1], twos[-1]), file=sys.stderr)
+    one, two = median(ones), median(twos)
+    figure("swarm_rtf_shards_1", one, "%.2f")
+    figure("swarm_rtf_shards_2", two, "%.2f")
+    figure("swarm_shard_speedup", median([b / a for a, b in zip(ones, twos)]), "%.2f")
+    # A window is 1 / odom_rate s of sim time; at factor f it takes
+    # 1 / (f odom_rate) s of wall time.
+    small_one, small_two = shard_rtf(2, 1), shard_rtf(2, 2)
+    print("# 2 drones: one shard %.1f, two shards %.1f" % (small_one, small_two), file=sys.stderr)
+    figure("shard_barrier_overhead_us", 1e6 * (1.0 / small_two - 1.0 / small_one) / odom_rate)
+
+
 def swarm_rtf(n, paced, settle, threads):
     """Measured real-time factor of one simulator stepping n drones on `threads` threads."""
     clean_params()
@@ -133,21 +193,7 @@ def swarm_rtf(n, paced, settle, threads):
                "_real_time_factor:=%s" % ("1.0" if paced else "0"), "_odom_rate:=50", "_sensors:=false",
                "_status_rate:=1", "_start_at_hover:=true", "_threads:=%d" % threads])
     try:
-        samples = []
-        deadline = time.monotonic() + 120.0
-        while len(samples) < settle and time.monotonic() < deadline:
-            try:
-                s = rospy.wait_for_message("/uav1/status", SimulatorStatus, timeout=60.0)
-            except rospy.ROSException:
-                break
-            if s.real_time_factor > 0.0:
-                samples.append(s.real_time_factor)
-        if not samples:
-            raise RuntimeError("no status from a swarm of %d" % n)
-        # The first seconds include advertising every topic: use the last
-        # samples (paced: the worst of them; unpaced: their median).
-        last = sorted(samples[-3:])
-        return last[0] if paced else last[len(last) // 2]
+        return status_rtf(n, settle, paced)
     finally:
         stop(p)
 
@@ -201,9 +247,9 @@ def main():
     parser.add_argument("--quick", action="store_true", help="shorter runs")
     parser.add_argument("--csv", help="write the drones / real-time factor points here")
     parser.add_argument("--plot", help="plot real-time factor against drone count here")
-    parser.add_argument("--only", help="comma-separated: core,transport,closed_loop,latency,drones")
+    parser.add_argument("--only", help="comma-separated: core,transport,closed_loop,latency,drones,shards")
     args = parser.parse_args()
-    only = set(args.only.split(",")) if args.only else {"core", "transport", "closed_loop", "latency", "drones"}
+    only = set(args.only.split(",")) if args.only else {"core", "transport", "closed_loop", "latency", "drones", "shards"}
 
     core = processes.start_roscore()
     try:
@@ -250,6 +296,9 @@ def main():
             figure("drones_realtime", all_cores)
             figure("drones_realtime_one_thread", one)
             figure("drones_realtime_thread_speedup", all_cores / float(one), "%.2f")
+
+        if "shards" in only:
+            shards(args)
     finally:
         for p in list(PROCS):
             stop(p)

@@ -24,11 +24,6 @@ ShardReport from_msg(const ShardState& m) {
   r.first = m.first_vehicle;
   r.waits_for.assign(m.waits_for.begin(), m.waits_for.end());
   const std::size_t n = m.masses.size();
-  if (m.positions.size() != 3 * n || m.velocities.size() != 3 * n) {
-    r.bodies.clear();
-    r.first = -1;  // refused as a wrong block: the arrays do not match
-    return r;
-  }
   r.bodies.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     r.bodies[i].position = Eigen::Vector3d(m.positions[3 * i], m.positions[3 * i + 1], m.positions[3 * i + 2]);
@@ -103,7 +98,11 @@ void ShardLink::on_keep_alive(const ros::WallTimerEvent&) {
 
 void ShardLink::on_report(const ros::MessageEvent<const ShardState>& event) {
   if (event.getPublisherName() == ros::this_node::getName()) return;  // its own
-  const std::string why = barrier_.receive(from_msg(*event.getConstMessage()), ros::WallTime::now().toSec());
+  const ShardState& m = *event.getConstMessage();
+  const std::size_t n = m.masses.size();
+  const std::string why = m.positions.size() != 3 * n || m.velocities.size() != 3 * n
+                              ? barrier_.refuse("positions and velocities must hold 3 numbers per mass")
+                              : barrier_.receive(from_msg(m), ros::WallTime::now().toSec());
   if (!why.empty() && reject_log_.ready()) {
     ROS_WARN("%s: rejected a report from %s: %s (%ld rejected so far)", sub_.getTopic().c_str(),
              event.getPublisherName().c_str(), why.c_str(), barrier_.rejected());

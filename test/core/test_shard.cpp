@@ -3,6 +3,7 @@
 // between shards included.
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <memory>
 
 #include "quadrotor_sim/core/shard.hpp"
@@ -154,27 +155,20 @@ TEST(Shard, BadReportsAreRefusedNamedAndCounted) {
     const std::string got = s0.barrier->receive(r, 0.0);
     EXPECT_NE(got.find(why), std::string::npos) << got;
   };
-  qs::ShardReport r = good;
-  r.shard = 7;
-  refused(r, "unknown shard 7");
-  r = good;
-  r.shard = 0;
-  refused(r, "another process reports as this shard");
-  r = good;
-  r.window_steps = 20;
-  refused(r, "wrong window: 20 steps");
-  r = good;
-  r.step = 15;
-  refused(r, "wrong window end: step 15");
-  r = good;
-  r.bodies.pop_back();
-  refused(r, "shard 1 steps 3 + 2");
-  r = good;
-  r.bodies[0].velocity.x() = std::nan("");
-  refused(r, "non-finite");
-  r = good;
-  r.swarm = 6;
-  refused(r, "from a swarm of 6");
+  const std::vector<std::pair<std::function<void(qs::ShardReport&)>, std::string>> bad = {
+      {[](qs::ShardReport& r) { r.shard = 7; }, "unknown shard 7"},
+      {[](qs::ShardReport& r) { r.shard = 0; }, "another process reports as this shard"},
+      {[](qs::ShardReport& r) { r.window_steps = 20; }, "wrong window: 20 steps"},
+      {[](qs::ShardReport& r) { r.step = 15; }, "wrong window end: step 15"},
+      {[](qs::ShardReport& r) { r.bodies.pop_back(); }, "shard 1 steps 3 + 2"},
+      {[](qs::ShardReport& r) { r.bodies[0].velocity.x() = std::nan(""); }, "non-finite"},
+      {[](qs::ShardReport& r) { r.swarm = 6; }, "from a swarm of 6"},
+  };
+  for (const auto& [spoil, why] : bad) {
+    qs::ShardReport r = good;
+    spoil(r);
+    refused(r, why);
+  }
   EXPECT_EQ(s0.barrier->rejected(), 7);
   // None of them counts as shard 1 having finished the window.
   EXPECT_EQ(s0.barrier->decide(kWindow, 0.1, false), qs::ShardBarrier::Decision::kGiveUp);

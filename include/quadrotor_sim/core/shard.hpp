@@ -62,6 +62,13 @@ class ShardBarrier {
   /// refused, counted, and the reason returned ("" when accepted).
   std::string receive(const ShardReport& report, double now);
 
+  /// Counts a report refused before it could be read (arrays that do not
+  /// match); returns `why`.
+  std::string refuse(std::string why) {
+    ++rejected_;
+    return why;
+  }
+
   /// This shard's report for the window ending at `step`.
   ShardReport report(long step, const World& world) const;
 
