@@ -97,7 +97,8 @@ ShardReport ShardBarrier::report(long step, const World& world) const {
 long ShardBarrier::rejoin_step() const {
   long step = 0;
   for (int s = 0; s < config_.count; ++s) {
-    if (s != config_.index && newest_[s] > 0 && !counts_me_[s]) step = std::max(step, newest_[s]);
+    if (s == config_.index) continue;
+    if ((newest_[s] > 0 && !counts_me_[s]) || newest_[s] > config_.window_steps) step = std::max(step, newest_[s]);
   }
   return step;
 }
@@ -118,19 +119,25 @@ std::vector<int> ShardBarrier::missing(long step) const {
   return out;
 }
 
-ShardBarrier::Decision ShardBarrier::decide(long step, double now, bool start) const {
-  const std::vector<int> late = missing(step);
-  if (late.empty()) return Decision::kGo;
-  if (start) return Decision::kWait;
-  for (int s : late) {
-    if (now - heard_[s] >= config_.timeout) return Decision::kGiveUp;
+std::vector<int> ShardBarrier::silent(long step, double now) const {
+  std::vector<int> out;
+  for (int s : missing(step)) {
+    if (now - heard_[s] >= config_.timeout) out.push_back(s);
   }
-  return Decision::kWait;
+  return out;
 }
 
-void ShardBarrier::give_up(long step) {
-  for (int s : missing(step)) waited_[s] = 0;
-  ++timeouts_;
+ShardBarrier::Decision ShardBarrier::decide(long step, double now, bool start) const {
+  if (missing(step).empty()) return Decision::kGo;
+  if (start || silent(step, now).empty()) return Decision::kWait;
+  return Decision::kGiveUp;
+}
+
+std::vector<int> ShardBarrier::give_up(long step, double now) {
+  const std::vector<int> out = silent(step, now);
+  for (int s : out) waited_[s] = 0;
+  if (!out.empty()) ++timeouts_;
+  return out;
 }
 
 std::vector<std::pair<int, int>> ShardBarrier::collide(long step, World& world) {

@@ -35,7 +35,7 @@ ShardReport from_msg(const ShardState& m) {
 
 }  // namespace
 
-std::optional<ShardConfig> read_shard_config(ParamReader& params, WorldOptions& world, double timeout) {
+std::optional<ShardConfig> read_shard_config(ParamReader& params, WorldOptions& world, double timeout) try {
   if (!params.has("shard_count")) return std::nullopt;
   ShardConfig c;
   c.count = params.integer("shard_count", 1, 1);
@@ -50,6 +50,8 @@ std::optional<ShardConfig> read_shard_config(ParamReader& params, WorldOptions& 
   world.collisions = false;  // the barrier's, once per window
   world.first_index = shard_block(c.index, c.count, c.swarm).first;
   return c;
+} catch (const ConfigError& e) {
+  throw std::runtime_error(std::string("parameter ~") + e.what());
 }
 
 ShardLink::ShardLink(ros::NodeHandle nh, ShardConfig config, ros::CallbackQueue* queue,
@@ -114,14 +116,15 @@ bool ShardLink::wait(long step, bool start) {
     switch (barrier_.decide(step, ros::WallTime::now().toSec(), start)) {
       case ShardBarrier::Decision::kGo:
         return true;
-      case ShardBarrier::Decision::kGiveUp:
+      case ShardBarrier::Decision::kGiveUp: {
+        const std::vector<int> gone = barrier_.give_up(step, ros::WallTime::now().toSec());
         if (missing_log_.ready()) {
-          ROS_WARN("%s: shard %s said nothing for %.2f s (wall) at t = %.3f s: going on without it", 
-                   sub_.getTopic().c_str(), shard_list(barrier_.missing(step)).c_str(), barrier_.config().timeout,
+          ROS_WARN("%s: shard %s said nothing for %.2f s (wall) at t = %.3f s: going on without it",
+                   sub_.getTopic().c_str(), shard_list(gone).c_str(), barrier_.config().timeout,
                    static_cast<double>(step) * dt_);
         }
-        barrier_.give_up(step);
-        return true;
+        break;  // and on waiting for the others
+      }
       case ShardBarrier::Decision::kWait:
         if (start && start_log_.ready()) {
           ROS_INFO("%s: waiting for shard %s to start", sub_.getTopic().c_str(),

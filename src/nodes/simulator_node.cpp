@@ -38,12 +38,7 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
   loop_.lockstep = params.boolean("lockstep", false);
   loop_.lockstep_poll = params.non_negative("lockstep_poll", 0.002);
   loop_.command_timeout = params.positive("command_timeout", 0.5);
-  std::optional<ShardConfig> shard;
-  try {
-    shard = read_shard_config(params, world, loop_.command_timeout);
-  } catch (const ConfigError& e) {
-    throw std::runtime_error(std::string("parameter ~") + e.what());
-  }
+  const std::optional<ShardConfig> shard = read_shard_config(params, world, loop_.command_timeout);
   // In lockstep a controller acts on the odometry's stamps, not on /clock,
   // and every /clock message wakes every node: 50 Hz of sim time is enough.
   // A shard's /clock moves at window ends only.
@@ -113,10 +108,7 @@ void SimulatorNode::build_vehicles(ros::NodeHandle& nh, ParamReader& params) {
     entries = parse_vehicle_list(*list, "~vehicles");  // throws ConfigError
   } else if (swarm_count > 0) {
     entries = swarm_grid(swarm_count, swarm_spacing);  // uav1 ... uavN
-    if (shard_) {  // its block of them
-      const ShardBlock b = shard_->barrier().block();
-      entries = std::vector<VehicleEntry>(entries.begin() + b.first, entries.begin() + b.first + b.size);
-    }
+    if (shard_) entries = shard_->own(entries);  // its block of them
   } else {
     listed = false;
     VehicleEntry lone;

@@ -190,7 +190,7 @@ TEST(Shard, ADeadShardIsGivenUpAfterTheTimeoutAndRejoins) {
   EXPECT_EQ(b.decide(kWindow, 10.4, false), D::kWait);
   EXPECT_EQ(b.missing(kWindow), std::vector<int>{1});
   EXPECT_EQ(b.decide(kWindow, 10.5, false), D::kGiveUp);
-  b.give_up(kWindow);
+  EXPECT_EQ(b.give_up(kWindow, 10.5), std::vector<int>{1});
   EXPECT_EQ(b.timeouts(), 1);
   EXPECT_FALSE(b.waits_for(1));
   EXPECT_EQ(b.decide(kWindow, 10.5, false), D::kGo);
@@ -205,7 +205,11 @@ TEST(Shard, ADeadShardIsGivenUpAfterTheTimeoutAndRejoins) {
   counted.waits_for = {1, 1};
   Shard fresh = make_shard(1, 2);
   EXPECT_EQ(fresh.barrier->receive(counted, 20.0), "");
-  EXPECT_EQ(fresh.barrier->rejoin_step(), 0);
+  EXPECT_EQ(fresh.barrier->rejoin_step(), 30 * kWindow);  // counted, but 30 windows on: a quick restart
+  counted.step = kWindow;  // one window on, counting it: started together
+  Shard together = make_shard(1, 2);
+  EXPECT_EQ(together.barrier->receive(counted, 20.0), "");
+  EXPECT_EQ(together.barrier->rejoin_step(), 0);
   // It starts at the swarm's time.
   again.world->start_at(30 * kWindow);
   EXPECT_DOUBLE_EQ(again.world->vehicle(0).time(), 0.3);
@@ -214,6 +218,34 @@ TEST(Shard, ADeadShardIsGivenUpAfterTheTimeoutAndRejoins) {
   EXPECT_EQ(b.receive(again.barrier->report(30 * kWindow, *again.world), 21.0), "");
   EXPECT_TRUE(b.waits_for(1));
   EXPECT_EQ(b.decide(31 * kWindow, 21.1, false), D::kWait);
+}
+
+TEST(Shard, OnlyTheSilentShardIsGivenUp) {
+  using D = qs::ShardBarrier::Decision;
+  qs::ShardConfig c = config(0, 3);
+  qs::ShardBarrier b(c);
+  qs::ShardReport r1, r2;
+  r1.shard = 1;
+  r2.shard = 2;
+  for (qs::ShardReport* r : {&r1, &r2}) {
+    r->shards = 3;
+    r->swarm = kSwarm;
+    r->window_steps = kWindow;
+    r->waits_for = {1, 1, 1};
+    const qs::ShardBlock block = qs::shard_block(r->shard, 3, kSwarm);
+    r->first = block.first;
+    r->bodies.resize(block.size);
+    r->step = 0;
+  }
+  EXPECT_EQ(b.receive(r1, 0.0), "");
+  EXPECT_EQ(b.receive(r2, 0.3), "");  // 2 still says something (a heartbeat of its last window)
+  EXPECT_EQ(b.decide(kWindow, 0.6, false), D::kGiveUp);
+  EXPECT_EQ(b.give_up(kWindow, 0.6), std::vector<int>{1});
+  EXPECT_EQ(b.decide(kWindow, 0.6, false), D::kWait);  // 2 is waited for still
+  r2.step = kWindow;
+  EXPECT_EQ(b.receive(r2, 0.7), "");
+  EXPECT_EQ(b.decide(kWindow, 0.7, false), D::kGo);
+  EXPECT_EQ(b.timeouts(), 1);
 }
 
 TEST(Shard, ParametersThatCannotWorkAreNamed) {

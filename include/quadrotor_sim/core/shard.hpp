@@ -73,7 +73,9 @@ class ShardBarrier {
   ShardReport report(long step, const World& world) const;
 
   /// At the start (step 0): the step to rejoin at, when another shard is
-  /// past the start and does not wait for this one (a restart); else 0.
+  /// past the start and does not wait for this one, or is more than one
+  /// window past it (a restart: a shard starting with this one cannot be,
+  /// as it waits for this one's first window); else 0.
   long rejoin_step() const;
 
   enum class Decision {
@@ -86,8 +88,11 @@ class ShardBarrier {
   Decision decide(long step, double now, bool start) const;
   /// The shards waited for that have not finished the window.
   std::vector<int> missing(long step) const;
-  /// After kGiveUp: the missing shards are not waited for until heard again.
-  void give_up(long step);
+  /// Those of them silent for the timeout at `now`.
+  std::vector<int> silent(long step, double now) const;
+  /// After kGiveUp: the silent shards are not waited for until heard again;
+  /// returns them.
+  std::vector<int> give_up(long step, double now);
 
   /// The window's collisions, over every vehicle reported for `step` (this
   /// shard's from `world`) in swarm-wide order: every shard evaluates every

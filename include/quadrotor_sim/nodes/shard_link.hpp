@@ -24,7 +24,7 @@ class ParamReader;
 /// ~shard_count, ~shard_index, ~shard_timeout (default `timeout`) and
 /// ~swarm_count, when ~shard_count is set (else none). A shard's World
 /// gets its block's first index and leaves the collisions to the barrier
-/// (once per window); throws ConfigError naming the parameter.
+/// (once per window); throws std::runtime_error naming the parameter.
 std::optional<ShardConfig> read_shard_config(ParamReader& params, WorldOptions& world, double timeout);
 
 class ShardLink {
@@ -34,6 +34,12 @@ class ShardLink {
   ShardLink(ros::NodeHandle nh, ShardConfig config, ros::CallbackQueue* queue, std::function<bool()> running);
 
   const ShardBarrier& barrier() const { return barrier_; }
+  /// This shard's block of the swarm's entries (uav1 ... uavN).
+  template <typename Entry>
+  std::vector<Entry> own(const std::vector<Entry>& swarm) const {
+    const ShardBlock b = barrier_.block();
+    return std::vector<Entry>(swarm.begin() + b.first, swarm.begin() + b.first + b.size);
+  }
   /// Shard 0 publishes /clock; the others follow it.
   bool publishes_clock() const { return barrier_.config().index == 0; }
 
