@@ -29,6 +29,8 @@ Starts its own roscore on a free port and stops everything it started.
   swarm_rtf_shards_2              the same swarm in two shards (two processes, one thread each),
                                   measured in turns with the first in the same run (medians)
   swarm_shard_speedup             their ratio
+  swarm_shard_cpu_speedup         one shard's CPU seconds per sim second over the busier of two's:
+                                  the speedup a core per shard gives, whatever else the machine runs
   shard_barrier_overhead_us       the wall time a window costs more in two shards than in one,
                                   for a swarm of two (one drone a shard): the barrier's exchange
 """
@@ -153,15 +155,33 @@ def status_rtf(n, settle, paced=False):
     return last[0] if paced else last[len(last) // 2]
 
 
+def cpu_seconds(pid):
+    """User and system CPU time of a process so far (rosrun execs the node)."""
+    with open("/proc/%d/stat" % pid) as f:
+        fields = f.read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / float(os.sysconf("SC_CLK_TCK"))
+
+
 def shard_rtf(n, shards, settle=6):
-    """Measured real-time factor of a swarm of n in `shards` simulator processes, one thread each."""
+    """Measured real-time factor of a swarm of n in `shards` simulator
+    processes, one thread each, and the CPU seconds the busiest of them
+    spends per second of sim time (what it would take on a core of its own,
+    whatever else the machine runs)."""
     clean_params()
     procs = [start(["rosrun", "quadrotor_sim", "simulator_node", "__name:=swarm_shard%d" % s,
                     "_swarm_count:=%d" % n, "_shard_count:=%d" % shards, "_shard_index:=%d" % s,
                     "_real_time_factor:=0", "_odom_rate:=50", "_sensors:=false", "_status_rate:=1",
                     "_start_at_hover:=true", "_command_timeout:=1000", "_threads:=1"]) for s in range(shards)]
     try:
-        return status_rtf(n, settle)
+        rtf = status_rtf(n, settle)
+        marks = []
+        for _ in range(2):
+            s = rospy.wait_for_message("/uav1/status", SimulatorStatus, timeout=60.0)
+            marks.append((s.sim_time, [cpu_seconds(p.pid) for p in procs]))
+            if not marks[1:]:
+                time.sleep(3.0)
+        (t0, c0), (t1, c1) = marks
+        return rtf, max(b - a for a, b in zip(c0, c1)) / (t1 - t0)
     finally:
         for p in procs:
             stop(p)
@@ -174,14 +194,17 @@ def shards(args):
     for _ in range(1 if args.quick else 3):
         ones.append(shard_rtf(n, 1))
         twos.append(shard_rtf(n, 2))
-        print("# %d drones: one shard %.2f, two shards %.2f" % (n, ones[-1], twos[-1]), file=sys.stderr)
-    one, two = median(ones), median(twos)
-    figure("swarm_rtf_shards_1", one, "%.2f")
-    figure("swarm_rtf_shards_2", two, "%.2f")
-    figure("swarm_shard_speedup", median([b / a for a, b in zip(ones, twos)]), "%.2f")
+        print("# %d drones: one shard %.2f (%.3f CPU s per sim s), two shards %.2f (%.3f for the busier)"
+              % (n, ones[-1][0], ones[-1][1], twos[-1][0], twos[-1][1]), file=sys.stderr)
+    figure("swarm_rtf_shards_1", median([r for r, _ in ones]), "%.2f")
+    figure("swarm_rtf_shards_2", median([r for r, _ in twos]), "%.2f")
+    figure("swarm_shard_speedup", median([b[0] / a[0] for a, b in zip(ones, twos)]), "%.2f")
+    # Free of the machine's other load: one shard's CPU time per sim second
+    # over that of the busier of two, the speedup with a core each.
+    figure("swarm_shard_cpu_speedup", median([a[1] / b[1] for a, b in zip(ones, twos)]), "%.2f")
     # A window is 1 / odom_rate s of sim time; at factor f it takes
     # 1 / (f odom_rate) s of wall time.
-    small_one, small_two = shard_rtf(2, 1), shard_rtf(2, 2)
+    small_one, small_two = shard_rtf(2, 1)[0], shard_rtf(2, 2)[0]
     print("# 2 drones: one shard %.1f, two shards %.1f" % (small_one, small_two), file=sys.stderr)
     figure("shard_barrier_overhead_us", 1e6 * (1.0 / small_two - 1.0 / small_one) / odom_rate)
 
