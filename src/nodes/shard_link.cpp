@@ -99,8 +99,9 @@ void ShardLink::on_keep_alive(const ros::WallTimerEvent&) {
 }
 
 void ShardLink::on_report(const ros::MessageEvent<const ShardState>& event) {
-  if (event.getPublisherName() == ros::this_node::getName()) return;  // its own
   const ShardState& m = *event.getConstMessage();
+  // Its own (by index: shards as nodelets share a node name).
+  if (event.getPublisherName() == ros::this_node::getName() && m.shard == barrier_.config().index) return;
   const std::size_t n = m.masses.size();
   const std::string why = m.positions.size() != 3 * n || m.velocities.size() != 3 * n
                               ? barrier_.refuse("positions and velocities must hold 3 numbers per mass")
