@@ -32,6 +32,7 @@ add_message_files(FILES
   ControllerStatus.msg
   RotorSpeeds.msg
   SimulatorStatus.msg
+  ShardState.msg
   # wire-identical to mav_msgs (RotorS), which quadrotor_sim does not depend on
   Actuators.msg
   AttitudeThrust.msg
@@ -77,6 +78,7 @@ add_library(quadrotor_sim_nodes
   src/nodes/sensor_publishers.cpp
   src/nodes/simulator_node.cpp
   src/nodes/simulator_params.cpp
+  src/nodes/shard_link.cpp
 )
 target_include_directories(quadrotor_sim_nodes PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(quadrotor_sim_nodes quadrotor_sim_core quadrotor_sim_params ${catkin_LIBRARIES})
@@ -191,6 +193,10 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/simulator/sim_${t}.test DEPENDENCIES simulator_node)
   endforeach()
   add_rostest(test/simulator/sim_battery.test DEPENDENCIES simulator_node)
+  foreach(t shards shards_restart)
+    add_rostest(test/simulator/sim_${t}.test DEPENDENCIES simulator_node)
+  endforeach()
+  add_rostest(test/simulator/sim_shards_identity.test DEPENDENCIES simulator_node quadrotor_sim_nodelets)
   foreach(t flight takeoff_airframes demo gains levels levels_geometric)
     add_rostest(test/controller/${t}.test DEPENDENCIES simulator_node controller_node)
   endforeach()

@@ -32,6 +32,16 @@ Starts its own roscore on a free port and stops everything it started.
   core_batch_vehicle_steps_per_second_m1000    the same 1,000 flights stepped by the C++ World
                                                (quadrotor_sim_batch_bench), in the same run
   python_batch_share_of_core_m1000             the Python figure at 1,000 over the C++ one
+  swarm_rtf_shards_1              real-time factor of a swarm of 400 drones in one shard (one
+                                  simulator process, ~threads 1), the shard barrier on, unpaced,
+                                  1 kHz physics, odometry and TF at 50 Hz, sensors off
+  swarm_rtf_shards_2              the same swarm in two shards (two processes, one thread each),
+                                  measured in turns with the first in the same run (medians)
+  swarm_shard_speedup             their ratio
+  swarm_shard_cpu_speedup         one shard's CPU seconds per sim second over the busier of two's:
+                                  the speedup a core per shard gives, whatever else the machine runs
+  shard_barrier_overhead_us       the wall time a window costs more in two shards than in one,
+                                  for a swarm of two (one drone a shard): the barrier's exchange
 """
 import argparse
 import os
@@ -78,7 +88,7 @@ def value(text, key):
 
 def clean_params():
     """Forget the parameters of the previous run's nodes."""
-    for ns in ("/simulator", "/controller", "/visualizer", "/manager", "/swarm"):
+    for ns in ("/simulator", "/controller", "/visualizer", "/manager", "/swarm", "/swarm_shard0", "/swarm_shard1"):
         subprocess.run(["rosparam", "delete", ns], capture_output=True)
     subprocess.run(["rosparam", "set", "/use_sim_time", "true"], check=True)
 
@@ -163,6 +173,79 @@ def latency_nodelets(periods):
         stop(manager)
 
 
+def status_rtf(n, settle, paced=False):
+    """The real-time factor in /uav1/status once it settles (paced: the
+    worst of the last three samples; unpaced: their median)."""
+    samples = []
+    deadline = time.monotonic() + 120.0
+    while len(samples) < settle and time.monotonic() < deadline:
+        try:
+            s = rospy.wait_for_message("/uav1/status", SimulatorStatus, timeout=60.0)
+        except rospy.ROSException:
+            break
+        if s.real_time_factor > 0.0:
+            samples.append(s.real_time_factor)
+    if not samples:
+        raise RuntimeError("no status from a swarm of %d" % n)
+    # The first seconds include advertising every topic: use the last samples.
+    last = sorted(samples[-3:])
+    return last[0] if paced else last[len(last) // 2]
+
+
+def cpu_seconds(pid):
+    """User and system CPU time of a process so far (rosrun execs the node)."""
+    with open("/proc/%d/stat" % pid) as f:
+        fields = f.read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / float(os.sysconf("SC_CLK_TCK"))
+
+
+def shard_rtf(n, shards, settle=6):
+    """Measured real-time factor of a swarm of n in `shards` simulator
+    processes, one thread each, and the CPU seconds the busiest of them
+    spends per second of sim time (what it would take on a core of its own,
+    whatever else the machine runs)."""
+    clean_params()
+    procs = [start(["rosrun", "quadrotor_sim", "simulator_node", "__name:=swarm_shard%d" % s,
+                    "_swarm_count:=%d" % n, "_shard_count:=%d" % shards, "_shard_index:=%d" % s,
+                    "_real_time_factor:=0", "_odom_rate:=50", "_sensors:=false", "_status_rate:=1",
+                    "_start_at_hover:=true", "_command_timeout:=1000", "_threads:=1"]) for s in range(shards)]
+    try:
+        rtf = status_rtf(n, settle)
+        marks = []
+        for _ in range(2):
+            s = rospy.wait_for_message("/uav1/status", SimulatorStatus, timeout=60.0)
+            marks.append((s.sim_time, [cpu_seconds(p.pid) for p in procs]))
+            if not marks[1:]:
+                time.sleep(3.0)
+        (t0, c0), (t1, c1) = marks
+        return rtf, max(b - a for a, b in zip(c0, c1)) / (t1 - t0)
+    finally:
+        for p in procs:
+            stop(p)
+
+
+def shards(args):
+    """The swarm in one shard and in two, in turns; the barrier's cost per window."""
+    n, odom_rate = 400, 50.0
+    ones, twos = [], []
+    for _ in range(1 if args.quick else 3):
+        ones.append(shard_rtf(n, 1))
+        twos.append(shard_rtf(n, 2))
+        print("# %d drones: one shard %.2f (%.3f CPU s per sim s), two shards %.2f (%.3f for the busier)"
+              % (n, ones[-1][0], ones[-1][1], twos[-1][0], twos[-1][1]), file=sys.stderr)
+    figure("swarm_rtf_shards_1", median([r for r, _ in ones]), "%.2f")
+    figure("swarm_rtf_shards_2", median([r for r, _ in twos]), "%.2f")
+    figure("swarm_shard_speedup", median([b[0] / a[0] for a, b in zip(ones, twos)]), "%.2f")
+    # Free of the machine's other load: one shard's CPU time per sim second
+    # over that of the busier of two, the speedup with a core each.
+    figure("swarm_shard_cpu_speedup", median([a[1] / b[1] for a, b in zip(ones, twos)]), "%.2f")
+    # A window is 1 / odom_rate s of sim time; at factor f it takes
+    # 1 / (f odom_rate) s of wall time.
+    small_one, small_two = shard_rtf(2, 1)[0], shard_rtf(2, 2)[0]
+    print("# 2 drones: one shard %.1f, two shards %.1f" % (small_one, small_two), file=sys.stderr)
+    figure("shard_barrier_overhead_us", 1e6 * (1.0 / small_two - 1.0 / small_one) / odom_rate)
+
+
 def swarm_rtf(n, paced, settle, threads):
     """Measured real-time factor of one simulator stepping n drones on `threads` threads."""
     clean_params()
@@ -170,21 +253,7 @@ def swarm_rtf(n, paced, settle, threads):
                "_real_time_factor:=%s" % ("1.0" if paced else "0"), "_odom_rate:=50", "_sensors:=false",
                "_status_rate:=1", "_start_at_hover:=true", "_threads:=%d" % threads])
     try:
-        samples = []
-        deadline = time.monotonic() + 120.0
-        while len(samples) < settle and time.monotonic() < deadline:
-            try:
-                s = rospy.wait_for_message("/uav1/status", SimulatorStatus, timeout=60.0)
-            except rospy.ROSException:
-                break
-            if s.real_time_factor > 0.0:
-                samples.append(s.real_time_factor)
-        if not samples:
-            raise RuntimeError("no status from a swarm of %d" % n)
-        # The first seconds include advertising every topic: use the last
-        # samples (paced: the worst of them; unpaced: their median).
-        last = sorted(samples[-3:])
-        return last[0] if paced else last[len(last) // 2]
+        return status_rtf(n, settle, paced)
     finally:
         stop(p)
 
@@ -238,10 +307,10 @@ def main():
     parser.add_argument("--quick", action="store_true", help="shorter runs")
     parser.add_argument("--csv", help="write the drones / real-time factor points here")
     parser.add_argument("--plot", help="plot real-time factor against drone count here")
-    parser.add_argument("--only", help="comma-separated: core,python,transport,closed_loop,latency,drones")
+    parser.add_argument("--only", help="comma-separated: core,python,transport,closed_loop,latency,drones,shards")
     args = parser.parse_args()
     only = set(args.only.split(",")) if args.only else {"core", "python", "transport", "closed_loop", "latency",
-                                                         "drones"}
+                                                         "drones", "shards"}
 
     core = processes.start_roscore()
     try:
@@ -300,6 +369,9 @@ def main():
             figure("drones_realtime", all_cores)
             figure("drones_realtime_one_thread", one)
             figure("drones_realtime_thread_speedup", all_cores / float(one), "%.2f")
+
+        if "shards" in only:
+            shards(args)
     finally:
         for p in list(PROCS):
             stop(p)

@@ -25,8 +25,9 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
   nh.setCallbackQueue(queue_);
   pnh.setCallbackQueue(queue_);
 
-  const WorldOptions world = read_world_options(params);
-  loop_ = read_loop_config(params);
+  WorldOptions world = read_world_options(params);
+  std::optional<ShardConfig> shard;  // ~shard_count set: one shard of a swarm
+  loop_ = read_loop_config(params, world, shard);
   pacer_ = Pacer(loop_.time_source == TimeSource::kWallClock ? 1.0 : loop_.real_time_factor);
   // Faster than real time, /clock goes at most ~clock_wall_rate a wall second.
   if (loop_.real_time_factor == 0.0 || loop_.real_time_factor > 1.0) {
@@ -35,17 +36,25 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
   try {
     world_ = std::make_unique<World>(world);
     clock_every_ = steps_per_event(std::min(loop_.clock_rate, 1.0 / world.dt), world.dt, "clock_rate");
+    if (shard && clock_every_ % shard->window_steps != 0) {
+      throw ConfigError("clock_rate: a shard's sim time moves at window ends: odom_rate divided by a whole number");
+    }
+    if (shard) shard_ = std::make_unique<ShardLink>(nh, *shard, queue_, [this] { return running(); });
   } catch (const ConfigError& e) {
     throw std::runtime_error(std::string("parameter ~") + e.what());
   }
   build_vehicles(nh, params);
   transforms_.reserve(vehicles_.size());
 
-  if (loop_.time_source == TimeSource::kOwnClock) clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
-  paused_ = params.boolean("start_paused", false);
+  // One clock, pause and unpause for a swarm in shards: shard 0's.
+  const bool one_clock = !shard_ || shard_->publishes_clock();
+  if (loop_.time_source == TimeSource::kOwnClock && one_clock) {
+    clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  }
+  paused_ = params.boolean("start_paused", false) && one_clock;
   params.reject_unknown();
-  pause_srv_ = nh.advertiseService("pause", &SimulatorNode::on_pause, this);
-  unpause_srv_ = nh.advertiseService("unpause", &SimulatorNode::on_unpause, this);
+  if (one_clock) pause_srv_ = nh.advertiseService("pause", &SimulatorNode::on_pause, this);
+  if (one_clock) unpause_srv_ = nh.advertiseService("unpause", &SimulatorNode::on_unpause, this);
   if (paused_) ROS_INFO("paused: call %s to start", unpause_srv_.getService().c_str());
   const std::string timing = loop_.describe();
   const std::string what = vehicles_.size() == 1 ? vehicles_[0]->frames().body
@@ -76,6 +85,7 @@ void SimulatorNode::build_vehicles(ros::NodeHandle& nh, ParamReader& params) {
     entries = parse_vehicle_list(*list, "~vehicles");  // throws ConfigError
   } else if (swarm_count > 0) {
     entries = swarm_grid(swarm_count, swarm_spacing);  // uav1 ... uavN
+    if (shard_) entries = shard_->own(entries);  // its block of them
   } else {
     listed = false;
     VehicleEntry lone;
@@ -197,6 +207,7 @@ void SimulatorNode::run() {
   } else {
     origin_ = ros::Time(0, 0);
   }
+  if (shard_) shard_->join(world);  // every shard started, or the swarm's time
   pacer_.restart(world.step_count(), ros::WallTime::now().toSec());
   RealTimeMeter rtf;
   rtf.start(world.step_count(), ros::WallTime::now().toSec());
@@ -216,6 +227,7 @@ void SimulatorNode::run() {
       continue;
     }
     world.step();
+    if (shard_ && world.odometry_due()) shard_->end_window(world);  // the barrier: see core/lockstep.hpp
     for (auto& v : vehicles_) v->report_step();
     for (const auto& [a, b] : world.collisions()) {
       if (collision_log_.ready()) {
@@ -224,7 +236,7 @@ void SimulatorNode::run() {
       }
     }
     const ros::Time stamp = stamp_at(world.step_count());
-    if (loop_.time_source == TimeSource::kOwnClock && world.step_count() % clock_every_ == 0 &&
+    if (clock_pub_ && world.step_count() % clock_every_ == 0 &&
         clock_throttle_.tick(static_cast<std::int64_t>(stamp.toNSec()), ros::WallTime::now().toSec())) {
       publish_clock(stamp);
     }

@@ -18,22 +18,24 @@ WorldOptions read_world_options(ParamReader& params) {
   return world;
 }
 
-LoopConfig read_loop_config(ParamReader& params) {
+LoopConfig read_loop_config(ParamReader& params, WorldOptions& world, std::optional<ShardConfig>& shard) {
   LoopConfig loop;
   loop.lockstep = params.boolean("lockstep", false);
   loop.lockstep_poll = params.non_negative("lockstep_poll", 0.002);
+  loop.command_timeout = params.positive("command_timeout", 0.5);
+  shard = read_shard_config(params, world, loop.command_timeout);
   // In lockstep a controller acts on the odometry's stamps, not on /clock,
   // and every /clock message wakes every node: 50 Hz of sim time is enough.
-  loop.clock_rate = params.positive("clock_rate", loop.lockstep ? 50.0 : 1000.0);
+  // A shard's /clock moves at window ends only.
+  loop.clock_rate = params.positive("clock_rate", shard ? world.odom_rate : loop.lockstep ? 50.0 : 1000.0);
   loop.clock_wall_rate = params.non_negative("clock_wall_rate", 1000.0);
-  loop.command_timeout = params.positive("command_timeout", 0.5);
   loop.real_time_factor = params.non_negative("real_time_factor", 1.0);  // 0: as fast as possible
   bool use_sim_time = false;
   ros::param::param("/use_sim_time", use_sim_time, false);
   const bool publish_clock = params.boolean("publish_clock", use_sim_time);
-  loop.time_source = publish_clock  ? TimeSource::kOwnClock
-                     : use_sim_time ? TimeSource::kFollowClock
-                                    : TimeSource::kWallClock;
+  loop.time_source = publish_clock || shard ? TimeSource::kOwnClock
+                     : use_sim_time         ? TimeSource::kFollowClock
+                                            : TimeSource::kWallClock;
   if (loop.lockstep && loop.time_source != TimeSource::kOwnClock) {
     ROS_WARN("~lockstep needs the simulator to own sim time (~publish_clock true, its default when "
              "/use_sim_time is true): running without lockstep");

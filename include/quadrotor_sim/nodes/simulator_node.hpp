@@ -12,6 +12,7 @@
 
 #include <atomic>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,7 @@
 #include "quadrotor_sim/core/pacing.hpp"
 #include "quadrotor_sim/core/world.hpp"
 #include "quadrotor_sim/nodes/battery_publisher.hpp"
+#include "quadrotor_sim/nodes/shard_link.hpp"
 #include "quadrotor_sim/nodes/vehicle_interface.hpp"
 
 namespace quadrotor_sim {
@@ -58,8 +60,10 @@ struct LoopConfig {
 };
 
 /// The simulator's world and loop parameters (ParamReader: strict, typed).
+/// `shard`: the shard's part when ~shard_count is set (it takes over the
+/// world's collisions: see read_shard_config).
 WorldOptions read_world_options(class ParamReader& params);
-LoopConfig read_loop_config(class ParamReader& params);
+LoopConfig read_loop_config(class ParamReader& params, WorldOptions& world, std::optional<ShardConfig>& shard);
 
 class SimulatorNode {
  public:
@@ -91,6 +95,7 @@ class SimulatorNode {
   LoopConfig loop_;
   std::unique_ptr<World> world_;
   std::unique_ptr<lockstep::Gate> gate_;
+  std::unique_ptr<ShardLink> shard_;  ///< one shard of a swarm split across processes
   std::vector<std::unique_ptr<VehicleInterface>> vehicles_;
   BatteryPublishers batteries_;
   tf2_ros::TransformBroadcaster tf_;
