@@ -1,7 +1,6 @@
 #include "quadrotor_sim/nodes/simulator_node.hpp"
 
 #include <ros/callback_queue.h>
-#include <rosgraph_msgs/Clock.h>
 
 #include <algorithm>
 #include <cmath>
@@ -29,10 +28,6 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
   std::optional<ShardConfig> shard;  // ~shard_count set: one shard of a swarm
   loop_ = read_loop_config(params, world, shard);
   pacer_ = Pacer(loop_.time_source == TimeSource::kWallClock ? 1.0 : loop_.real_time_factor);
-  // Faster than real time, /clock goes at most ~clock_wall_rate a wall second.
-  if (loop_.real_time_factor == 0.0 || loop_.real_time_factor > 1.0) {
-    clock_throttle_ = ClockThrottle(loop_.clock_wall_rate);
-  }
   try {
     world_ = std::make_unique<World>(world);
     clock_every_ = steps_per_event(std::min(loop_.clock_rate, 1.0 / world.dt), world.dt, "clock_rate");
@@ -49,7 +44,9 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
   // One clock, pause and unpause for a swarm in shards: shard 0's.
   const bool one_clock = !shard_ || shard_->publishes_clock();
   if (loop_.time_source == TimeSource::kOwnClock && one_clock) {
-    clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+    // Faster than real time, /clock goes at most ~clock_wall_rate a wall second.
+    const bool faster = loop_.real_time_factor == 0.0 || loop_.real_time_factor > 1.0;
+    clock_.advertise(nh, faster ? loop_.clock_wall_rate : 0.0);
   }
   paused_ = params.boolean("start_paused", false) && one_clock;
   params.reject_unknown();
@@ -131,19 +128,6 @@ void SimulatorNode::pace(long steps) {
   if (ahead > 0.0005) queue_->callAvailable(ros::WallDuration(ahead));
 }
 
-void SimulatorNode::publish_clock(const ros::Time& stamp) {
-  rosgraph_msgs::Clock clock;
-  clock.clock = stamp;
-  clock_pub_.publish(clock);
-}
-
-void SimulatorNode::flush_clock() {
-  if (clock_throttle_.flush(ros::WallTime::now().toSec())) {
-    ros::Time held;
-    publish_clock(held.fromNSec(static_cast<std::uint64_t>(clock_throttle_.held_stamp())));
-  }
-}
-
 void SimulatorNode::wait_for_commands(const ros::Time& stamp) {
   // The lockstep protocol: see quadrotor_sim/core/lockstep.hpp.
   const std::int64_t stamp_ns = static_cast<std::int64_t>(stamp.toNSec());
@@ -172,7 +156,7 @@ void SimulatorNode::wait_for_commands(const ros::Time& stamp) {
       case lockstep::Decision::kWait:
         break;
     }
-    flush_clock();
+    clock_.flush();
     // Poll for a moment before sleeping on the queue: the answer usually
     // comes within tens of microseconds, and waking a thread costs as much.
     if ((ros::WallTime::now() - polled_since).toSec() < loop_.lockstep_poll) {
@@ -218,7 +202,7 @@ void SimulatorNode::run() {
     if (paused_) {
       // Hold sim time; pacing starts again from here.
       queue->callAvailable(ros::WallDuration(0.01));
-      flush_clock();
+      clock_.flush();
       pacer_.restart(k, ros::WallTime::now().toSec());
       continue;
     }
@@ -236,10 +220,7 @@ void SimulatorNode::run() {
       }
     }
     const ros::Time stamp = stamp_at(world.step_count());
-    if (clock_pub_ && world.step_count() % clock_every_ == 0 &&
-        clock_throttle_.tick(static_cast<std::int64_t>(stamp.toNSec()), ros::WallTime::now().toSec())) {
-      publish_clock(stamp);
-    }
+    if (world.step_count() % clock_every_ == 0) clock_.tick(stamp);
     for (auto& v : vehicles_) v->publish_sensors(origin_, world.dt());
     if (world.odometry_due()) {
       publish_odometry(stamp);

@@ -20,6 +20,7 @@
 #include "quadrotor_sim/core/pacing.hpp"
 #include "quadrotor_sim/core/world.hpp"
 #include "quadrotor_sim/nodes/battery_publisher.hpp"
+#include "quadrotor_sim/nodes/clock_publisher.hpp"
 #include "quadrotor_sim/nodes/shard_link.hpp"
 #include "quadrotor_sim/nodes/vehicle_interface.hpp"
 
@@ -82,9 +83,6 @@ class SimulatorNode {
   void publish_odometry(const ros::Time& stamp);
   void wait_for_commands(const ros::Time& stamp);
   void pace(long steps);
-  /// Sends a held /clock tick once its wall interval has passed (sim time holding).
-  void flush_clock();
-  void publish_clock(const ros::Time& stamp);
   ros::Time stamp_at(long steps) const;
   bool on_pause(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   bool on_unpause(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
@@ -102,13 +100,12 @@ class SimulatorNode {
   tf2_ros::StaticTransformBroadcaster static_tf_;
   std::vector<geometry_msgs::TransformStamped> transforms_;
   WallThrottle collision_log_;
-  ros::Publisher clock_pub_;
+  ClockPublisher clock_;
   ros::ServiceServer pause_srv_, unpause_srv_;
   bool paused_ = false;
   ros::Time origin_;
   Pacer pacer_;
   long clock_every_ = 1;
-  ClockThrottle clock_throttle_;
   WallThrottle lockstep_log_{5.0};
 };
 
