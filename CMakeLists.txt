@@ -108,10 +108,6 @@ target_include_directories(quadrotor_sim_identify PRIVATE ${catkin_INCLUDE_DIRS}
 target_link_libraries(quadrotor_sim_identify quadrotor_sim_core ${catkin_LIBRARIES})
 add_dependencies(quadrotor_sim_identify ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 
-# Core benchmark (prints figures; not a test).
-add_executable(quadrotor_sim_bench bench/core_bench.cpp)
-target_link_libraries(quadrotor_sim_bench quadrotor_sim_core)
-
 # ROS-level benchmark probes (bench/run_benchmarks.sh drives them).
 foreach(probe closed_loop_probe transport_pingpong)
   add_executable(${probe} bench/${probe}.cpp)

@@ -1,13 +1,17 @@
 // quadrotor_sim_bench: how fast the vehicle runtime steps the default airframe,
-// and optionally a second airframe (the one with every aerodynamic term on)
+// against a hand-written fixed-size RK4 of the same model (bench/fixed_rk4.hpp)
+// and optionally a second airframe (the one with every aerodynamic term on),
 // in the same run, their runs alternating. Prints one figure per line,
 // `name value`. A benchmark, not a test.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "fixed_rk4.hpp"
 #include "quadrotor_sim/core/airframe.hpp"
 #include "quadrotor_sim/core/world.hpp"
 
@@ -15,9 +19,21 @@ namespace qs = quadrotor_sim;
 
 namespace {
 
+using Clock = std::chrono::steady_clock;
+constexpr int kReferenceRotors = 4;  // the default airframe's
+using Reference = qs::bench::FixedRk4<kReferenceRotors>;
+
+/// The flight both are timed on: slightly unequal rotors around hover from
+/// rest at 1 m, a climbing, turning flight (no ground contact after lift-off).
+qs::RotorVector bench_command(const qs::Airframe& airframe) {
+  qs::RotorVector u = qs::Allocation(airframe).hover_speeds(airframe) * 1.02;
+  u(0) *= 1.001;
+  return u;
+}
+
 /// Steps per second of wall time over `steps` steps of one vehicle, or a
 /// negative value if a step failed.
-double steps_per_second(const qs::Airframe& airframe, long steps, double dt) {
+double core_steps_per_second(const qs::Airframe& airframe, long steps, double dt) {
   qs::WorldOptions options;
   options.dt = dt;
   options.odom_rate = options.imu_rate = options.status_rate = 0.0;  // stepping alone
@@ -25,15 +41,12 @@ double steps_per_second(const qs::Airframe& airframe, long steps, double dt) {
   vehicle_options.initial_position = Eigen::Vector3d(0, 0, 1);
   vehicle_options.command_timeout = 1e300;  // the command holds for the whole run
   vehicle_options.restart_on_failure = false;
+  vehicle_options.sensors.enabled = false;  // no GPS, magnetometer, barometer either
 
   qs::World world(options);
   qs::Vehicle& vehicle = world.add_vehicle(airframe, vehicle_options);
-  // Slightly unequal rotors around hover: a climbing, turning flight that
-  // exercises every term (no ground contact after lift-off).
-  qs::RotorVector u = vehicle.model().allocation().hover_speeds(airframe) * 1.02;
-  u(0) *= 1.001;
-  vehicle.command(u);
-  const auto start = std::chrono::steady_clock::now();
+  vehicle.command(bench_command(airframe));
+  const auto start = Clock::now();
   for (long k = 0; k < steps; ++k) {
     world.step();
     if (vehicle.last_step().failed) {
@@ -41,8 +54,27 @@ double steps_per_second(const qs::Airframe& airframe, long steps, double dt) {
       return -1.0;
     }
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return steps / seconds;
+  return steps / std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// The same flight with the fixed-size reference.
+double reference_steps_per_second(const qs::Airframe& airframe, long steps, double dt) {
+  Reference reference(airframe);
+  Reference::State x0;
+  x0.p = Eigen::Vector3d(0, 0, 1);
+  reference.reset(x0);
+  const Reference::Rotors u = bench_command(airframe).head<kReferenceRotors>();
+  const auto start = Clock::now();
+  for (long k = 0; k < steps; ++k) {
+    if (!reference.step(u, dt)) {
+      std::fprintf(stderr, "quadrotor_sim_bench: the reference gave a non-finite state\n");
+      return -1.0;
+    }
+  }
+  const double rate = steps / std::chrono::duration<double>(Clock::now() - start).count();
+  // Where it got to, so that no step can be left out.
+  if (!reference.state().p.allFinite()) return -1.0;
+  return rate;
 }
 
 }  // namespace
@@ -63,22 +95,43 @@ int main(int argc, char** argv) {
   }
   const long steps = argc > 2 ? std::stol(argv[2]) : 5000000;
   const double dt = 0.001;
+  // The reference models the default airframe only.
+  bool reference = true;
+  try {
+    Reference check(airframes[0]);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "quadrotor_sim_bench: no fixed-size reference: %s\n", e.what());
+    reference = false;
+  }
 
-  // Best of 3 each; with two airframes their runs alternate, so that both
-  // see the same drift of a shared machine.
-  std::vector<double> best(airframes.size(), 0.0);
-  for (int repeat = 0; repeat < 3; ++repeat) {
-    for (std::size_t i = 0; i < airframes.size(); ++i) {
-      const double rate = steps_per_second(airframes[i], steps, dt);
+  // The runs, in the order they alternate: the core on each airframe, and
+  // the reference after the default airframe's run.
+  std::vector<std::function<double()>> runs;
+  for (const qs::Airframe& a : airframes) runs.push_back([&a, steps, dt] { return core_steps_per_second(a, steps, dt); });
+  if (reference) {
+    runs.insert(runs.begin() + 1, [&airframes, steps, dt] { return reference_steps_per_second(airframes[0], steps, dt); });
+  }
+  // Best of 5 each; the runs alternate, so that all see the same drift of a
+  // shared machine.
+  std::vector<double> best(runs.size(), 0.0);
+  for (int repeat = 0; repeat < 5; ++repeat) {
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const double rate = runs[i]();
       if (rate < 0.0) return 1;
       best[i] = std::max(best[i], rate);
     }
   }
   std::printf("rk4_steps_per_second %.0f\n", best[0]);
   std::printf("simulated_seconds_per_wall_second %.0f\n", best[0] * dt);
+  std::size_t next = 1;
+  if (reference) {
+    std::printf("fixed_rk4_steps_per_second %.0f\n", best[next]);
+    std::printf("core_vs_fixed_rk4_ratio %.3f\n", best[0] / best[next]);
+    ++next;
+  }
   if (airframes.size() > 1) {
-    std::printf("aero_rk4_steps_per_second %.0f\n", best[1]);
-    std::printf("aero_speed_ratio %.3f\n", best[1] / best[0]);
+    std::printf("aero_rk4_steps_per_second %.0f\n", best[next]);
+    std::printf("aero_speed_ratio %.3f\n", best[next] / best[0]);
   }
   return 0;
 }

@@ -84,6 +84,7 @@ set(QS_LIBRARY_TESTS
   test/core/test_model.cpp
   test/core/test_aerodynamics.cpp
   test/core/test_integrator.cpp
+  test/core/test_fixed_rk4.cpp
   test/core/test_imu.cpp
   test/core/test_sensors.cpp
   test/core/test_sensor_config.cpp
@@ -106,8 +107,9 @@ list(TRANSFORM QS_CORE_SOURCES PREPEND "${QS_ROOT}/")
 list(TRANSFORM QS_CONTROL_SOURCES PREPEND "${QS_ROOT}/")
 list(TRANSFORM QS_LIBRARY_TESTS PREPEND "${QS_ROOT}/")
 
-# The libraries quadrotor_sim_core and quadrotor_sim_control and the offline
-# runner quadrotor_sim_offline (it flies the core without ROS).
+# The libraries quadrotor_sim_core and quadrotor_sim_control, the offline
+# runner quadrotor_sim_offline (it flies the core without ROS) and the core
+# benchmark quadrotor_sim_bench.
 macro(qs_add_library_targets)
   add_library(quadrotor_sim_core ${QS_CORE_SOURCES})
   target_include_directories(quadrotor_sim_core PUBLIC
@@ -124,6 +126,11 @@ macro(qs_add_library_targets)
 
   add_executable(quadrotor_sim_offline ${QS_ROOT}/src/tools/offline_runner_main.cpp)
   target_link_libraries(quadrotor_sim_offline quadrotor_sim_control)
+
+  # The core benchmark (prints figures; not a test), against its fixed-size
+  # reference bench/fixed_rk4.hpp.
+  add_executable(quadrotor_sim_bench ${QS_ROOT}/bench/core_bench.cpp)
+  target_link_libraries(quadrotor_sim_bench quadrotor_sim_core)
 endmacro()
 
 # The target name of a gtest in QS_LIBRARY_TESTS.
