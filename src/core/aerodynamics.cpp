@@ -72,12 +72,15 @@ AeroModel::AeroModel(const Airframe& a, bool ground_plane) {
   parasitic_ = !c_D_.isZero(0.0);
   ground_ = R > 0.0 && ground_plane && a.ground_enabled;
   thrust_terms_ = lift_ || ground_;
-  for (const Eigen::Vector3d& r_i : r_) {
+  n_ = static_cast<int>(r_.size());
+  for (int i = 0; i < n_; ++i) {
+    const Eigen::Vector3d& r_i = r_[i];
     Eigen::Matrix3d r_x;
     r_x << 0.0, -r_i.z(), r_i.y(), r_i.z(), 0.0, -r_i.x(), -r_i.y(), r_i.x(), 0.0;
     const Eigen::Matrix3d M_i = r_x * k_rotor_.asDiagonal() * r_x;
-    rotor_numbers_.insert(rotor_numbers_.end(), {r_i.x(), r_i.y(), r_i.z(), M_i(0, 0), M_i(1, 1), M_i(2, 2),
-                                                 M_i(0, 1), M_i(0, 2), M_i(1, 2)});
+    rotor_numbers_.col(i) << 1.0, r_i.x(), r_i.y(), r_i.z(), M_i(0, 0), M_i(1, 1), M_i(2, 2), M_i(0, 1),
+        M_i(0, 2), M_i(1, 2);
+    r_rows_.col(i) = r_i;
   }
   active_ = rotor_drag_ || lift_ || flapping_ || parasitic_ || ground_;
 }
@@ -131,66 +134,63 @@ BodyWrench AeroModel::rotor(int i, const Eigen::Vector3d& v_i, double Omega_i, d
 BodyWrench AeroModel::wrench(const Eigen::Matrix3d& R, const Eigen::Vector3d& v_a,
                              const Eigen::Vector3d& omega, double z, const RotorVector& Omega,
                              const RotorVector& eta) const {
+  return wrench<Eigen::Dynamic>(R, v_a, omega, z, Omega.data(), eta.data());
+}
+
+template <int N>
+BodyWrench AeroModel::wrench(const Eigen::Matrix3d& R, const Eigen::Vector3d& v_a,
+                             const Eigen::Vector3d& omega, double z, const double* Omega_in,
+                             const double* eta_in) const {
   // The same terms as add_rotor() for every rotor, with the sums over the
   // rotors taken once (the terms linear in the hub air speed
   // v_i = v_a + omega x r_i need only S = sum_i w_i and P = sum_i w_i r_i,
-  // w_i = eta_i Omega_i), in plain numbers; a test holds the two equal to
-  // 1e-12.
-  const int n = static_cast<int>(r_.size());
-  const double* Om = Omega.data();
-  const double* et = eta.data();
-  const double* numbers = rotor_numbers_.data();
-  // Members in locals: the compiler cannot tell that the sums do not alias them.
-  const bool rotor_drag = rotor_drag_, thrust_terms = thrust_terms_, ground = ground_;
-  const double k_f = k_f_, k_h = k_h_, z_min = z_min_, R2_16 = R_squared_over_16_;
-  const double v_ax = v_a.x(), v_ay = v_a.y();
+  // w_i = eta_i Omega_i), as arrays over the rotors; a test holds the two
+  // equal to 1e-12.
+  using Rotors = Eigen::Array<double, N, 1, 0, N == Eigen::Dynamic ? kMaxRotors : N, 1>;
+  const int n = n_;
+  const Eigen::Map<const Rotors> Omega(Omega_in, n), eta(eta_in, n);
+  const auto numbers = rotor_numbers_.template leftCols<N>(n);
+  const auto rotor_positions = r_rows_.template leftCols<N>(n);
+  const auto r_x = rotor_positions.row(0).transpose().array();
+  const auto r_y = rotor_positions.row(1).transpose().array();
+  const auto r_z = rotor_positions.row(2).transpose().array();
   const double p = omega.x(), q = omega.y(), r = omega.z();
-  const double e_x = R(2, 0), e_y = R(2, 1), e_z = R(2, 2);  // world up in the body frame
-  double S = 0.0, P_x = 0.0, P_y = 0.0, P_z = 0.0;
-  double M_xx = 0.0, M_yy = 0.0, M_zz = 0.0, M_xy = 0.0, M_xz = 0.0, M_yz = 0.0;  // sum_i w_i M_i
-  double T_sum = 0.0, T_rx = 0.0, T_ry = 0.0;  // thrust added along e_z, and its moments
-  for (int i = 0; i < n; ++i) {
-    const double* c = numbers + 9 * i;
-    const double r_x = c[0], r_y = c[1], r_z = c[2];
-    const double w_i = et[i] * Om[i];
-    S += w_i;
-    P_x += w_i * r_x;
-    P_y += w_i * r_y;
-    P_z += w_i * r_z;
-    if (rotor_drag) {
-      M_xx += w_i * c[3];
-      M_yy += w_i * c[4];
-      M_zz += w_i * c[5];
-      M_xy += w_i * c[6];
-      M_xz += w_i * c[7];
-      M_yz += w_i * c[8];
+
+  const Rotors w = eta * Omega;  // w_i = eta_i Omega_i
+  // (S, P, sum_i w_i M_i) at once: sum_i w_i (column i of the rotor numbers).
+  const Eigen::Matrix<double, kRows, 1> sums = numbers * w.matrix();
+  const double S = sums(kOne);
+  const Eigen::Vector3d P(sums(kRx), sums(kRy), sums(kRz));
+  Eigen::Vector3d F = Eigen::Vector3d::Zero(), tau = Eigen::Vector3d::Zero();
+  if (thrust_terms_) {
+    // Translational lift and ground effect on rotor i, as in add_rotor():
+    // T_i = eta_i ((k_f Omega_i^2 + k_h (v_i,x^2 + v_i,y^2)) ratio_i - k_f Omega_i^2),
+    // the ratio as ground_effect_ratio() gives it at the hub height
+    // z_i = z + e_z . r_i (e_z: world up in the body frame).
+    const Rotors v_x = v_a.x() + q * r_z - r * r_y;
+    const Rotors v_y = v_a.y() + r * r_x - p * r_z;
+    const Rotors T_0 = k_f_ * Omega * Omega;
+    const Rotors T_lift = k_h_ * (v_x * v_x + v_y * v_y);
+    Rotors T_i;
+    if (ground_) {
+      const Rotors z_i = (z + R(2, 0) * r_x + R(2, 1) * r_y + R(2, 2) * r_z).max(z_min_);
+      const Rotors ratio = z_i * z_i / (z_i * z_i - R_squared_over_16_);
+      T_i = eta * ((T_0 + T_lift) * ratio - T_0);
+    } else {
+      T_i = eta * ((T_0 + T_lift) - T_0);
     }
-    if (thrust_terms) {
-      // Translational lift and ground effect on rotor i, as in add_rotor():
-      // eta_i ((k_f Omega_i^2 + k_h (v_i,x^2 + v_i,y^2)) ratio_i - k_f Omega_i^2),
-      // the ratio as ground_effect_ratio() gives it.
-      const double v_x = v_ax + q * r_z - r * r_y;
-      const double v_y = v_ay + r * r_x - p * r_z;
-      const double T_0 = k_f * Om[i] * Om[i];
-      const double T_lift = k_h * (v_x * v_x + v_y * v_y);
-      double ratio = 1.0;
-      if (ground) {
-        const double z_i = std::max(z + e_x * r_x + e_y * r_y + e_z * r_z, z_min);
-        ratio = z_i * z_i / (z_i * z_i - R2_16);
-      }
-      const double T_i = et[i] * ((T_0 + T_lift) * ratio - T_0);
-      T_sum += T_i;
-      T_rx += T_i * r_x;  // r_i x (T_i e_z) = T_i (r_i,y, -r_i,x, 0)
-      T_ry += T_i * r_y;
-    }
+    // sum_i T_i e_z and sum_i r_i x (T_i e_z) = sum_i T_i (r_i,y, -r_i,x, 0).
+    F.z() = T_i.sum();
+    tau.x() = (T_i * r_y).sum();
+    tau.y() = -(T_i * r_x).sum();
   }
-  const Eigen::Vector3d P(P_x, P_y, P_z);
-  Eigen::Vector3d F(0.0, 0.0, T_sum), tau(T_ry, -T_rx, 0.0);
   // sum_i w_i v_i = S v_a + omega x P.
   const Eigen::Vector3d wv = S * v_a + omega.cross(P);
   if (rotor_drag_) {
     // Rotor drag, sum_i H_i = -K sum_i w_i v_i; its torque
     // sum_i r_i x H_i = -P x (K v_a) + (sum_i w_i M_i) omega.
+    const double M_xx = sums(kMxx), M_yy = sums(kMyy), M_zz = sums(kMzz);
+    const double M_xy = sums(kMxy), M_xz = sums(kMxz), M_yz = sums(kMyz);
     F -= k_rotor_.cwiseProduct(wv);
     tau += Eigen::Vector3d(M_xx * p + M_xy * q + M_xz * r, M_xy * p + M_yy * q + M_yz * r,
                            M_xz * p + M_yz * q + M_zz * r) -
@@ -211,5 +211,16 @@ BodyWrench AeroModel::wrench(const Eigen::Matrix3d& R, const Eigen::Vector3d& v_
   total.torque = tau;
   return total;
 }
+
+// The rotor counts Simulator::step knows at compile time, and any count.
+template BodyWrench AeroModel::wrench<4>(const Eigen::Matrix3d&, const Eigen::Vector3d&, const Eigen::Vector3d&,
+                                         double, const double*, const double*) const;
+template BodyWrench AeroModel::wrench<6>(const Eigen::Matrix3d&, const Eigen::Vector3d&, const Eigen::Vector3d&,
+                                         double, const double*, const double*) const;
+template BodyWrench AeroModel::wrench<8>(const Eigen::Matrix3d&, const Eigen::Vector3d&, const Eigen::Vector3d&,
+                                         double, const double*, const double*) const;
+template BodyWrench AeroModel::wrench<Eigen::Dynamic>(const Eigen::Matrix3d&, const Eigen::Vector3d&,
+                                                      const Eigen::Vector3d&, double, const double*,
+                                                      const double*) const;
 
 }  // namespace quadrotor_sim

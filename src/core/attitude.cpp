@@ -93,19 +93,6 @@ Eigen::Vector3d body_rate_from_euler_rate(const Euler& e,
   return {p, q, r};
 }
 
-Eigen::Quaterniond quaternion_derivative(const Eigen::Quaterniond& q,
-                                         const Eigen::Vector3d& omega) {
-  const double q0 = q.w(), q1 = q.x(), q2 = q.y(), q3 = q.z();
-  const double P = omega.x(), Q = omega.y(), R = omega.z();
-  // seed 001 eq. (7) is q_dot = M(q) (0, P, Q, R)^T; the seed omits the
-  // factor 1/2 of the quaternion kinematics q_dot = 1/2 q (x) (0, omega),
-  // which is restored here (without it the body turns twice as fast).
-  return Eigen::Quaterniond(0.5 * (-q1 * P - q2 * Q - q3 * R),
-                            0.5 * (q0 * P - q3 * Q + q2 * R),
-                            0.5 * (q3 * P + q0 * Q - q1 * R),
-                            0.5 * (-q2 * P + q1 * Q + q0 * R));
-}
-
 double wrap_angle(double angle) {
   const double two_pi = 2.0 * M_PI;
   double a = std::fmod(angle + M_PI, two_pi);

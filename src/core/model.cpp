@@ -9,19 +9,15 @@
 
 namespace quadrotor_sim {
 
-bool State::all_finite() const {
-  return position.allFinite() && velocity.allFinite() && attitude.coeffs().allFinite() &&
-         body_rates.allFinite() && rotor_speeds.allFinite() && euler.allFinite();
+namespace {
+
+/// Omega limited to [lo, hi], in the storage `Rotors`.
+template <typename Rotors, typename Derived>
+Rotors clamped(const Eigen::MatrixBase<Derived>& Omega, double lo, double hi) {
+  return Eigen::Map<const Rotors>(Omega.derived().data(), Omega.size()).cwiseMax(lo).cwiseMin(hi);
 }
 
-void add_scaled(State& y, const State& k, double h) {
-  y.position += h * k.position;
-  y.velocity += h * k.velocity;
-  y.attitude.coeffs() += h * k.attitude.coeffs();
-  y.body_rates += h * k.body_rates;
-  y.rotor_speeds += h * k.rotor_speeds;
-  y.euler += h * k.euler;
-}
+}  // namespace
 
 Model::Model(Airframe airframe, ModelOptions options)
     : airframe_(std::move(airframe)),
@@ -60,34 +56,39 @@ void Model::set_rotor_efficiency(int rotor, double efficiency) {
 }
 
 RotorVector Model::clamp_speeds(const RotorVector& Omega) const {
-  return Omega.cwiseMax(airframe_.min_speed).cwiseMin(airframe_.max_speed);
+  return clamped<RotorVector>(Omega, airframe_.min_speed, airframe_.max_speed);
 }
 
+template <typename Rotors>
 Eigen::Vector3d Model::body_force(const Eigen::Matrix3d& R, const Eigen::Vector3d& v, double T,
-                                  const Input& in) const {
+                                  const StageInput<Rotors>& u) const {
   const auto Rt = R.transpose();
   Eigen::Vector3d F(0.0, 0.0, T);  // F_thrust along body +z
   if (has_drag_) {
     // Drag against the air: v_air = v - R^T wind (body frame), linear and
     // quadratic per body axis, F_drag = -d v_air - e |v_air| v_air
     // (seed 002 "-d/m u" terms, extended by the quadratic part).
-    const Eigen::Vector3d v_air = v - Rt * in.wind;
+    const Eigen::Vector3d v_air = v - Rt * u.in.wind;
     F -= airframe_.drag_linear.cwiseProduct(v_air) +
          airframe_.drag_quadratic.cwiseProduct(v_air.cwiseAbs().cwiseProduct(v_air));
   }
-  if (!in.external_force.isZero(0.0)) F += Rt * in.external_force;
+  if (u.external_force) F += Rt * u.in.external_force;
   return F;
 }
 
-BodyWrench Model::aero_wrench(const State& x, const Eigen::Matrix3d& R, const Input& in) const {
+template <typename Rotors>
+BodyWrench Model::aero_wrench(const BasicState<Rotors>& x, const Eigen::Matrix3d& R,
+                              const StageInput<Rotors>& u) const {
   // Body air speed v_a = R^T (v_world - wind) = v - R^T wind (Kai et al.
   // 2017; RotorPy), the centre of mass at height z above the ground plane.
-  const Eigen::Vector3d v_a = in.wind.isZero(0.0) ? x.velocity : Eigen::Vector3d(x.velocity - R.transpose() * in.wind);
+  const Eigen::Vector3d v_a = u.wind ? Eigen::Vector3d(x.velocity - R.transpose() * u.in.wind) : x.velocity;
   const double z = x.position.z() - airframe_.ground_height;
-  return aero_.wrench(R, v_a, x.body_rates, z, x.rotor_speeds, efficiency_);
+  return aero_.wrench<Rotors::RowsAtCompileTime>(R, v_a, x.body_rates, z, x.rotor_speeds.data(),
+                                                 efficiency_.data());
 }
 
-Eigen::Vector3d Model::specific_force(const State& x, const Input& u) const {
+Eigen::Vector3d Model::specific_force(const State& x, const Input& in) const {
+  const StageInput<RotorVector> u(in, in.rotor_speed_commands);
   const Eigen::Matrix3d R = x.attitude.normalized().toRotationMatrix();
   Eigen::Vector3d F = body_force(R, x.velocity, rotor_wrench(x.rotor_speeds).thrust, u);
   if (aero_.active()) F += aero_wrench(x, R, u).force;
@@ -95,13 +96,25 @@ Eigen::Vector3d Model::specific_force(const State& x, const Input& u) const {
 }
 
 State Model::derivative(const State& x, const Input& in) const {
+  State dx;
+  derivative(x, StageInput<RotorVector>(in, in.rotor_speed_commands), dx);
+  return dx;
+}
+
+template <typename Rotors>
+void Model::derivative(const BasicState<Rotors>& x, const StageInput<Rotors>& u, BasicState<Rotors>& dx) const {
   const double m = airframe_.mass;
   const double g = airframe_.gravity;
   const double tau_m = airframe_.time_constant;
   const double J_r = airframe_.rotor_inertia;
   const Eigen::Vector3d& v = x.velocity;       // (u, v, w)
   const Eigen::Vector3d& omega = x.body_rates;  // (p, q, r)
-  const RotorVector& Omega = x.rotor_speeds;
+  const Rotors& Omega = x.rotor_speeds;
+  const int n = static_cast<int>(Omega.size());
+  // The rotors' constants in the stepped storage: eta_i, s_i and A.
+  const Eigen::Map<const Rotors> eta(efficiency_.data(), n);
+  const Eigen::Map<const Rotors> s(spin_.data(), n);
+  const Eigen::Map<const Eigen::Matrix<double, 4, Rotors::RowsAtCompileTime>> A(allocation_.matrix().data(), 4, n);
 
   // Rotation body -> world. RK4 stages carry slightly non-unit quaternions.
   const bool euler_model = options_.attitude_model == AttitudeModel::kEuler;
@@ -110,25 +123,23 @@ State Model::derivative(const State& x, const Input& in) const {
                   : x.attitude.normalized().toRotationMatrix();
   const auto Rt = R.transpose();
 
-  State dx;
-
   // [T, tau]^T = A (eta Omega^2)                (rotor_wrench; eta_i = 1 unless failing)
-  const Wrench wrench = rotor_wrench(Omega);
-  const double T = wrench.thrust;
+  const Eigen::Vector4d wrench = A * (Omega.array().square() * eta.array()).matrix();
+  const double T = wrench(0);
   // Omega_r = sum_i s_i Omega_i                   (seed 003 M_G, s_i from each spin)
-  const double Omega_r = spin_.dot(Omega);
+  const double Omega_r = s.dot(Omega);
   if (asymmetric_motor_) {
     // Omega_dot_i = (Omega_cmd,i - Omega_i) / tau_i, tau_i = tau_m while the
     // rotor speeds up and tau_down while it slows down (the two constants of
     // the RotorS and PX4 motor models).
-    const auto e = (in.rotor_speed_commands - Omega).array();
+    const auto e = (u.Omega_cmd - Omega).array();
     dx.rotor_speeds = (e >= 0.0).select(e * inv_tau_up_, e * inv_tau_down_).matrix();
   } else {
     // Omega_dot = (Omega_cmd - Omega) / tau_m     (motor lag)
-    dx.rotor_speeds = (in.rotor_speed_commands - Omega) / tau_m;
+    dx.rotor_speeds = (u.Omega_cmd - Omega) / tau_m;
   }
   BodyWrench aero;
-  if (aero_.active()) aero = aero_wrench(x, R, in);
+  if (aero_.active()) aero = aero_wrench(x, R, u);
 
   if (options_.attitude_only) {
     dx.position.setZero();
@@ -136,7 +147,7 @@ State Model::derivative(const State& x, const Input& in) const {
   } else {
     // Gravity in the body frame, R^T (0, 0, -g) = -g (third row of R).
     const Eigen::Vector3d g_body = -g * R.row(2).transpose();
-    Eigen::Vector3d F = body_force(R, v, T, in);
+    Eigen::Vector3d F = body_force(R, v, T, u);
     if (aero_.active()) F += aero.force;  // F_aero (aerodynamics.cpp)
     // m (v_dot + omega x v) = F_thrust + F_drag + R^T F_ext + m R^T g
     // (seed 002 "Body Frame" m v_dot + omega x m v = F; seed 003 eq. with
@@ -148,14 +159,14 @@ State Model::derivative(const State& x, const Input& in) const {
 
   // Rotor angular momentum about body z: h_r = J_r Omega_r e_z (seed 003 M_G).
   const Eigen::Vector3d h_r(0.0, 0.0, J_r * Omega_r);
-  Eigen::Vector3d tau = wrench.torque;
-  if (!in.external_torque.isZero(0.0)) tau += Rt * in.external_torque;
+  Eigen::Vector3d tau = wrench.tail<3>();
+  if (u.external_torque) tau += Rt * u.in.external_torque;
   if (aero_.active()) tau += aero.torque;
   if (spin_up_torque_) {
     // The rotors' angular momentum J_r sum_i s_i Omega_i e_z changes as they
     // speed up; the motors' reaction on the body is its rate of change,
     // -J_r sum_i s_i Omega_dot_i e_z (seed 003 M_G, differentiated).
-    tau.z() -= J_r * spin_.dot(dx.rotor_speeds);
+    tau.z() -= J_r * s.dot(dx.rotor_speeds);
   }
   // J omega_dot = -omega x J omega + tau - omega x h_r   (seed 001 eq. 11, seed 003 M_G)
   if (diagonal_inertia_) {
@@ -174,12 +185,12 @@ State Model::derivative(const State& x, const Input& in) const {
     dx.attitude = quaternion_derivative(x.attitude, omega);
     dx.euler.setZero();
   }
-  return dx;
 }
 
 Simulator::Simulator(Airframe airframe, SimulatorOptions options)
     : model_(std::move(airframe), options.model), options_(options) {
-  model_.set_ground_plane(ground_active());
+  ground_ = ground_active();
+  model_.set_ground_plane(ground_);
   reset(rest_state(Eigen::Vector3d(0.0, 0.0, model_.airframe().ground_height)));
 }
 
@@ -211,12 +222,13 @@ void Simulator::reset(const State& state, double t) {
   }
   t0_ = t;
   steps_ = 0;
-  on_ground_ = ground_active() && state_.position.z() <= model_.airframe().ground_height;
+  on_ground_ = ground_ && state_.position.z() <= model_.airframe().ground_height;
   if (on_ground_) apply_ground_contact(state_);
   last_error_.clear();
 }
 
-void Simulator::apply_ground_contact(State& x) {
+template <typename Rotors>
+void Simulator::apply_ground_contact(BasicState<Rotors>& x) const {
   // The ground holds the body: no penetration, no bounce, no sliding, no
   // tipping. It settles level at its current heading; it leaves the ground
   // as soon as a free step ends above it (thrust beyond weight).
@@ -237,16 +249,39 @@ Eigen::Vector3d Simulator::specific_force(const Input& input) const {
 }
 
 StepStatus Simulator::step(const Input& input, double h) {
+  // The RK4 stages with the rotor count known at compile time for the
+  // common airframes (no loop over a run-time count, no resizing).
+  switch (model_.airframe().rotor_count()) {
+    case 4:
+      return step_as<Eigen::Matrix<double, 4, 1>>(input, h);
+    case 6:
+      return step_as<Eigen::Matrix<double, 6, 1>>(input, h);
+    case 8:
+      return step_as<Eigen::Matrix<double, 8, 1>>(input, h);
+    default:
+      return step_as<RotorVector>(input, h);
+  }
+}
+
+template <typename Rotors>
+StepStatus Simulator::step_as(const Input& input, double h) {
   assert(h > 0.0 && "the step must be positive");
   assert(input.rotor_speed_commands.size() == model_.airframe().rotor_count() &&
          "one command per rotor");
-  Input u = input;
-  u.rotor_speed_commands = model_.clamp_speeds(input.rotor_speed_commands);
+  using X = BasicState<Rotors>;
+  const Airframe& a = model_.airframe();
+  // Constant over the step: the commands, limited once, and which inputs act.
+  const Rotors Omega_cmd = clamped<Rotors>(input.rotor_speed_commands, a.min_speed, a.max_speed);
+  const StageInput<Rotors> u(input, Omega_cmd);
+  const X x_n(state_);
 
-  State next;
+  X next;
   try {
-    next = rk4_step(state_, time(), h,
-                    [&](const State& x, double /*t*/) { return model_.derivative(x, u); });
+    next = rk4_step(x_n, time(), h, [&](const X& x, double /*t*/) {
+      X dx;
+      model_.derivative(x, u, dx);
+      return dx;
+    });
   } catch (const SingularAttitudeError& e) {
     last_error_ = std::string(e.what()) + " at t=" + std::to_string(time()) +
                   "; last good state: " + describe(state_);
@@ -259,7 +294,7 @@ StepStatus Simulator::step(const Input& input, double h) {
     next.attitude.normalize();  // renormalise after each step
   }
   // The lag cannot leave [min, max] analytically; keep RK4 round-off inside too.
-  next.rotor_speeds = model_.clamp_speeds(next.rotor_speeds);
+  next.rotor_speeds = clamped<Rotors>(next.rotor_speeds, a.min_speed, a.max_speed);
 
   if (!next.all_finite()) {
     last_error_ = "non-finite state after the step at t=" + std::to_string(time()) +
@@ -267,10 +302,10 @@ StepStatus Simulator::step(const Input& input, double h) {
     return StepStatus::kNonFinite;
   }
 
-  on_ground_ = ground_active() && next.position.z() < model_.airframe().ground_height;
+  on_ground_ = ground_ && next.position.z() < a.ground_height;
   if (on_ground_) apply_ground_contact(next);
 
-  state_ = next;
+  state_ = State(next);
   if (h != h_) {
     t0_ = time();
     steps_ = 0;
@@ -279,6 +314,19 @@ StepStatus Simulator::step(const Input& input, double h) {
   ++steps_;
   return StepStatus::kOk;
 }
+
+// The rotor storages Simulator::step uses (and RotorVector for any count).
+template void Model::derivative(const BasicState<RotorVector>&, const StageInput<RotorVector>&,
+                                BasicState<RotorVector>&) const;
+template void Model::derivative(const BasicState<Eigen::Matrix<double, 4, 1>>&,
+                                const StageInput<Eigen::Matrix<double, 4, 1>>&,
+                                BasicState<Eigen::Matrix<double, 4, 1>>&) const;
+template void Model::derivative(const BasicState<Eigen::Matrix<double, 6, 1>>&,
+                                const StageInput<Eigen::Matrix<double, 6, 1>>&,
+                                BasicState<Eigen::Matrix<double, 6, 1>>&) const;
+template void Model::derivative(const BasicState<Eigen::Matrix<double, 8, 1>>&,
+                                const StageInput<Eigen::Matrix<double, 8, 1>>&,
+                                BasicState<Eigen::Matrix<double, 8, 1>>&) const;
 
 std::string describe(const State& x) {
   std::ostringstream s;

@@ -94,7 +94,11 @@ SensorSuite::SensorSuite(const SensorsConfig& c, const SensorSchedule& schedule,
 void SensorSuite::sample(long k, const SensorTruth& truth) {
   fresh_.fill(false);
   const State& x = *truth.state;
-  const Eigen::Matrix3d R = x.attitude.normalized().toRotationMatrix();  // body -> world
+  bool any_due = false;
+  for (int s = 0; s < kSensorCount; ++s) any_due = any_due || due(static_cast<Sensor>(s), k);
+  // Body -> world, when a sensor samples at all.
+  const Eigen::Matrix3d R =
+      any_due ? x.attitude.normalized().toRotationMatrix() : Eigen::Matrix3d::Identity().eval();
   // A sensor's position in the world: p + R r.
   const auto at = [&](const Mounting& m) -> Eigen::Vector3d { return x.position + R * m.position; };
   if (due(Sensor::kImu, k)) {

@@ -58,7 +58,7 @@ void World::step() {
   const long k = k_;
   const double dt = options_.dt;
   const bool collide = options_.collisions && vehicles_.size() > 1;
-  imu_fresh_.assign(vehicles_.size(), 0);
+  imu_fresh_.resize(vehicles_.size());  // each entry is written below
   const auto sample = [this, k](int i) {
     vehicles_[i].sample_sensors(k + 1);
     imu_fresh_[i] = vehicles_[i].sensors().fresh(Sensor::kImu);

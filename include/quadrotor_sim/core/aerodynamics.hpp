@@ -73,15 +73,26 @@ class AeroModel {
   /// the ground, and the parasitic drag.
   BodyWrench wrench(const Eigen::Matrix3d& R, const Eigen::Vector3d& v_a, const Eigen::Vector3d& omega,
                     double z, const RotorVector& Omega, const RotorVector& eta) const;
+  /// The same with the rotor count N known at compile time (4, 6, 8 or
+  /// Eigen::Dynamic), Omega and eta one entry per rotor.
+  template <int N>
+  BodyWrench wrench(const Eigen::Matrix3d& R, const Eigen::Vector3d& v_a, const Eigen::Vector3d& omega,
+                    double z, const double* Omega, const double* eta) const;
 
  private:
   void add_rotor(const Eigen::Vector3d& r_i, const Eigen::Vector3d& v_i, double Omega_i, double z_i,
                  double eta_i, Eigen::Vector3d& F, Eigen::Vector3d& tau) const;
-  /// Per rotor, in plain numbers for the summed loop of wrench(): r_i (3)
-  /// and the 6 entries (xx, yy, zz, xy, xz, yz) of the symmetric
-  /// M_i = [r_i]x diag(k_d, k_d, k_z) [r_i]x: the rotor drag's torque from
-  /// the rates, r_i x (K (omega x r_i)) = M_i omega.
-  std::vector<double> rotor_numbers_;
+  /// Per rotor (column i), for the sums of wrench(): 1, r_i (3) and the 6
+  /// entries (xx, yy, zz, xy, xz, yz) of the symmetric
+  /// M_i = [r_i]x diag(k_d, k_d, k_z) [r_i]x, the rotor drag's torque from
+  /// the rates, r_i x (K (omega x r_i)) = M_i omega. Column by column, so
+  /// that the sums are the columns scaled and added.
+  enum Row { kOne, kRx, kRy, kRz, kMxx, kMyy, kMzz, kMxy, kMxz, kMyz, kRows };
+  Eigen::Matrix<double, kRows, kMaxRotors> rotor_numbers_ = Eigen::Matrix<double, kRows, kMaxRotors>::Zero();
+  /// r_i again, row by row: (r_x, r_y, r_z) each an array over the rotors.
+  Eigen::Matrix<double, 3, kMaxRotors, Eigen::RowMajor> r_rows_ =
+      Eigen::Matrix<double, 3, kMaxRotors, Eigen::RowMajor>::Zero();
+  int n_ = 0;  ///< rotors
 
   std::vector<Eigen::Vector3d> r_;  ///< r_i, rotor positions, body, m
   double k_f_ = 0.0;

@@ -12,24 +12,52 @@
 
 namespace quadrotor_sim {
 
-/// The integrated state. The same type holds its time derivative.
-struct State {
+/// The integrated state. The same type holds its time derivative. `Rotors`
+/// holds the rotor speeds: RotorVector (any count up to kMaxRotors) in
+/// State, a fixed-size vector where the simulator steps an airframe whose
+/// rotor count it knows at compile time (Simulator::step).
+template <typename Rotors>
+struct BasicState {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();   ///< world ENU, m
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();   ///< (u, v, w), body FLU, m/s
   Eigen::Quaterniond attitude = Eigen::Quaterniond::Identity();  ///< body -> world
   Eigen::Vector3d body_rates = Eigen::Vector3d::Zero(); ///< (p, q, r), body, rad/s
-  RotorVector rotor_speeds;                             ///< Omega_i, rad/s
+  Rotors rotor_speeds;                                  ///< Omega_i, rad/s
   /// (phi, theta, psi): integrated only by AttitudeModel::kEuler, which then
   /// derives `attitude` from it; the quaternion model leaves it unused.
   Eigen::Vector3d euler = Eigen::Vector3d::Zero();
 
+  BasicState() = default;
+  /// The same state with the rotor speeds in another storage of the same size.
+  template <typename Other>
+  explicit BasicState(const BasicState<Other>& x)
+      : position(x.position), velocity(x.velocity), attitude(x.attitude), body_rates(x.body_rates),
+        rotor_speeds(x.rotor_speeds), euler(x.euler) {}
+
   /// Velocity in the world frame, p_dot = R v.
   Eigen::Vector3d world_velocity() const { return attitude * velocity; }
-  bool all_finite() const;
+  /// No NaN or Inf anywhere. 0 x is 0 for a finite x and NaN for NaN or
+  /// Inf, so one sum of the 0 x tells for every member (and, unlike a sum
+  /// of the x, cannot overflow).
+  bool all_finite() const {
+    return (0.0 * position).sum() + (0.0 * velocity).sum() + (0.0 * attitude.coeffs()).sum() +
+               (0.0 * body_rates).sum() + (0.0 * rotor_speeds).sum() + (0.0 * euler).sum() ==
+           0.0;
+  }
 };
 
+using State = BasicState<RotorVector>;
+
 /// y += h k, member by member (the quaternion by its four coefficients).
-void add_scaled(State& y, const State& k, double h);
+template <typename Rotors>
+void add_scaled(BasicState<Rotors>& y, const BasicState<Rotors>& k, double h) {
+  y.position += h * k.position;
+  y.velocity += h * k.velocity;
+  y.attitude.coeffs() += h * k.attitude.coeffs();
+  y.body_rates += h * k.body_rates;
+  y.rotor_speeds += h * k.rotor_speeds;
+  y.euler += h * k.euler;
+}
 
 /// What acts on the airframe from outside, held constant over a step.
 struct Input {
@@ -49,12 +77,32 @@ struct ModelOptions {
   bool attitude_only = false;  ///< translation frozen (seed 001 section 5)
 };
 
+/// The input of one step as its RK4 stages read it: the (clamped) rotor
+/// commands in the stepped storage, and which of the other inputs act, so
+/// that no stage tests them again.
+template <typename Rotors>
+struct StageInput {
+  StageInput(const Input& input, const Rotors& commands)
+      : in(input),
+        Omega_cmd(commands),
+        wind(!input.wind.isZero(0.0)),
+        external_force(!input.external_force.isZero(0.0)),
+        external_torque(!input.external_torque.isZero(0.0)) {}
+  const Input& in;
+  const Rotors& Omega_cmd;  ///< rad/s
+  bool wind, external_force, external_torque;  ///< nonzero
+};
+
 /// The right-hand side x_dot = f(x, u) of the rigid body with rotors.
 class Model {
  public:
   explicit Model(Airframe airframe, ModelOptions options = {});
 
   State derivative(const State& x, const Input& u) const;
+  /// The same into dx, for the rotor storage of x (RotorVector, or a fixed
+  /// size equal to the rotor count); one RK4 stage of Simulator::step.
+  template <typename Rotors>
+  void derivative(const BasicState<Rotors>& x, const StageInput<Rotors>& u, BasicState<Rotors>& dx) const;
 
   /// Thrust and body torques of the rotors at speeds Omega (A Omega^2).
   Wrench rotor_wrench(const RotorVector& Omega) const;
@@ -89,10 +137,12 @@ class Model {
 
  private:
   /// F_thrust + F_drag + R^T F_ext in the body frame.
+  template <typename Rotors>
   Eigen::Vector3d body_force(const Eigen::Matrix3d& R, const Eigen::Vector3d& v, double T,
-                             const Input& in) const;
-  /// The aerodynamic force and torque at state x (rotation R) under `in`.
-  BodyWrench aero_wrench(const State& x, const Eigen::Matrix3d& R, const Input& in) const;
+                             const StageInput<Rotors>& u) const;
+  /// The aerodynamic force and torque at state x (rotation R) under `u`.
+  template <typename Rotors>
+  BodyWrench aero_wrench(const BasicState<Rotors>& x, const Eigen::Matrix3d& R, const StageInput<Rotors>& u) const;
 
   Airframe airframe_;
   ModelOptions options_;
@@ -154,10 +204,15 @@ class Simulator {
 
  private:
   bool ground_active() const;
-  void apply_ground_contact(State& x);
+  template <typename Rotors>
+  void apply_ground_contact(BasicState<Rotors>& x) const;
+  /// step() with the rotor speeds in `Rotors` storage.
+  template <typename Rotors>
+  StepStatus step_as(const Input& input, double h);
 
   Model model_;
   SimulatorOptions options_;
+  bool ground_ = false;  ///< ground_active(), fixed at construction
   State state_;
   double t0_ = 0.0;   ///< time at the last reset or change of step size
   long steps_ = 0;    ///< steps of h_ since then

@@ -29,6 +29,17 @@ class WorkerPool {
   /// fn(begin, end) on each chunk of [0, n); rethrows the first exception
   /// a chunk threw, after every chunk has ended.
   void run(int n, const std::function<void(int, int)>& fn);
+  /// The same for any callable: called directly when one thread does it
+  /// all, else handed to the threads by reference (no std::function
+  /// holding a copy of it, which may allocate).
+  template <typename F>
+  void run(int n, const F& fn) {
+    if (workers_.empty() || n <= 1) {
+      if (n > 0) fn(0, n);
+      return;
+    }
+    run(n, std::function<void(int, int)>(std::cref(fn)));
+  }
 
   /// The chunk [begin, end) of thread `w` of `threads` over n items.
   static void chunk(int n, int threads, int w, int& begin, int& end);
