@@ -94,8 +94,12 @@ SensorSuite::SensorSuite(const SensorsConfig& c, const SensorSchedule& schedule,
 void SensorSuite::sample(long k, const SensorTruth& truth) {
   fresh_.fill(false);
   const State& x = *truth.state;
-  bool any_due = false;
-  for (int s = 0; s < kSensorCount; ++s) any_due = any_due || due(static_cast<Sensor>(s), k);
+  bool any_due = false, any_on = false;
+  for (int s = 0; s < kSensorCount; ++s) {
+    any_on = any_on || every(static_cast<Sensor>(s)) > 0;
+    any_due = any_due || due(static_cast<Sensor>(s), k);
+  }
+  if (!any_on) return;  // every sensor off: nothing due, nothing delayed
   // Body -> world, when a sensor samples at all.
   const Eigen::Matrix3d R =
       any_due ? x.attitude.normalized().toRotationMatrix() : Eigen::Matrix3d::Identity().eval();
