@@ -111,27 +111,36 @@ int main(int argc, char** argv) {
   if (reference) {
     runs.insert(runs.begin() + 1, [&airframes, steps, dt] { return reference_steps_per_second(airframes[0], steps, dt); });
   }
-  // Best of 5 each; the runs alternate, so that all see the same drift of a
-  // shared machine.
-  std::vector<double> best(runs.size(), 0.0);
-  for (int repeat = 0; repeat < 5; ++repeat) {
+  // The runs alternate, so that all see the same drift of a shared machine.
+  // Rates: best of the repeats. Ratios: the median over the repeats of the
+  // ratio within one repeat (runs next to each other in time).
+  constexpr int kRepeats = 5;
+  std::vector<std::vector<double>> rates(runs.size());
+  for (int repeat = 0; repeat < kRepeats; ++repeat) {
     for (std::size_t i = 0; i < runs.size(); ++i) {
       const double rate = runs[i]();
       if (rate < 0.0) return 1;
-      best[i] = std::max(best[i], rate);
+      rates[i].push_back(rate);
     }
   }
-  std::printf("rk4_steps_per_second %.0f\n", best[0]);
-  std::printf("simulated_seconds_per_wall_second %.0f\n", best[0] * dt);
+  const auto best = [&](std::size_t i) { return *std::max_element(rates[i].begin(), rates[i].end()); };
+  const auto median_ratio = [&](std::size_t a, std::size_t b) {
+    std::vector<double> r;
+    for (int k = 0; k < kRepeats; ++k) r.push_back(rates[a][k] / rates[b][k]);
+    std::nth_element(r.begin(), r.begin() + kRepeats / 2, r.end());
+    return r[kRepeats / 2];
+  };
+  std::printf("rk4_steps_per_second %.0f\n", best(0));
+  std::printf("simulated_seconds_per_wall_second %.0f\n", best(0) * dt);
   std::size_t next = 1;
   if (reference) {
-    std::printf("fixed_rk4_steps_per_second %.0f\n", best[next]);
-    std::printf("core_vs_fixed_rk4_ratio %.3f\n", best[0] / best[next]);
+    std::printf("fixed_rk4_steps_per_second %.0f\n", best(next));
+    std::printf("core_vs_fixed_rk4_ratio %.3f\n", median_ratio(0, next));
     ++next;
   }
   if (airframes.size() > 1) {
-    std::printf("aero_rk4_steps_per_second %.0f\n", best[next]);
-    std::printf("aero_speed_ratio %.3f\n", best[next] / best[0]);
+    std::printf("aero_rk4_steps_per_second %.0f\n", best(next));
+    std::printf("aero_speed_ratio %.3f\n", median_ratio(next, 0));
   }
   return 0;
 }

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "quadrotor_sim/core/allocation.hpp"
 #include "quadrotor_sim/core/model.hpp"
@@ -339,6 +340,42 @@ TEST(Model, NonFiniteStateIsReportedAndNotPropagated) {
   EXPECT_TRUE(sim.state().all_finite());
   // It keeps working with good input.
   EXPECT_EQ(sim.step(constant_rotors(a, 0.0), 0.001), qs::StepStatus::kOk);
+}
+
+TEST(Model, FiniteCheckFindsNanOrInfInEveryMemberAndNotInHugeNumbers) {
+  qs::State x;
+  x.rotor_speeds = qs::RotorVector::Constant(4, 400.0);
+  EXPECT_TRUE(x.all_finite());
+  // Finite numbers whose plain sum would overflow to Inf are finite.
+  qs::State huge = x;
+  huge.position = Vector3d::Constant(1e308);
+  huge.velocity = Vector3d::Constant(1e308);
+  EXPECT_TRUE(huge.all_finite());
+  const double bad[] = {std::nan(""), std::numeric_limits<double>::infinity(),
+                        -std::numeric_limits<double>::infinity()};
+  for (const double b : bad) {
+    for (int member = 0; member < 6; ++member) {
+      qs::State y = x;
+      switch (member) {
+        case 0: y.position.z() = b; break;
+        case 1: y.velocity.y() = b; break;
+        case 2: y.attitude.x() = b; break;
+        case 3: y.body_rates.x() = b; break;
+        case 4: y.rotor_speeds(3) = b; break;
+        default: y.euler.z() = b; break;
+      }
+      EXPECT_FALSE(y.all_finite()) << "member " << member << " = " << b;
+    }
+  }
+  // A step to Inf is refused like one to NaN, the last good state kept.
+  const qs::Airframe a = shipped("hummingbird_x");
+  qs::Simulator sim(a, free_flight());
+  sim.reset(sim.rest_state(Vector3d(0, 0, 5)));
+  const qs::State before = sim.state();
+  qs::Input push = constant_rotors(a, 0.0);
+  push.external_force = Vector3d(0.0, 0.0, 1e308);
+  EXPECT_EQ(sim.step(push, 1e10), qs::StepStatus::kNonFinite);
+  EXPECT_EQ(sim.state().position, before.position);
 }
 
 TEST(Model, ExternalForceAndTorqueAreInTheWorldFrame) {
