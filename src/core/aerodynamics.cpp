@@ -157,10 +157,6 @@ BodyWrench AeroModel::wrench(const Eigen::Matrix3d& R, const Eigen::Vector3d& v_
   const double p = omega.x(), q = omega.y(), r = omega.z();
 
   const Rotors w = eta * Omega;  // w_i = eta_i Omega_i
-  // (S, P, sum_i w_i M_i) at once: sum_i w_i (column i of the rotor numbers).
-  const Eigen::Matrix<double, kRows, 1> sums = numbers * w.matrix();
-  const double S = sums(kOne);
-  const Eigen::Vector3d P(sums(kRx), sums(kRy), sums(kRz));
   Eigen::Vector3d F = Eigen::Vector3d::Zero(), tau = Eigen::Vector3d::Zero();
   if (thrust_terms_) {
     // Translational lift and ground effect on rotor i, as in add_rotor():
@@ -184,13 +180,18 @@ BodyWrench AeroModel::wrench(const Eigen::Matrix3d& R, const Eigen::Vector3d& v_
     tau.x() = (T_i * r_y).sum();
     tau.y() = -(T_i * r_x).sum();
   }
+  // S and P: sum_i w_i (the top of column i of the rotor numbers).
+  const Eigen::Vector4d S_P = numbers.template topRows<4>() * w.matrix();
+  const double S = S_P(kOne);
+  const Eigen::Vector3d P = S_P.tail<3>();
   // sum_i w_i v_i = S v_a + omega x P.
   const Eigen::Vector3d wv = S * v_a + omega.cross(P);
   if (rotor_drag_) {
     // Rotor drag, sum_i H_i = -K sum_i w_i v_i; its torque
     // sum_i r_i x H_i = -P x (K v_a) + (sum_i w_i M_i) omega.
-    const double M_xx = sums(kMxx), M_yy = sums(kMyy), M_zz = sums(kMzz);
-    const double M_xy = sums(kMxy), M_xz = sums(kMxz), M_yz = sums(kMyz);
+    const Eigen::Matrix<double, kRows - 4, 1> M = numbers.template bottomRows<kRows - 4>() * w.matrix();
+    const double M_xx = M(kMxx - 4), M_yy = M(kMyy - 4), M_zz = M(kMzz - 4);
+    const double M_xy = M(kMxy - 4), M_xz = M(kMxz - 4), M_yz = M(kMyz - 4);
     F -= k_rotor_.cwiseProduct(wv);
     tau += Eigen::Vector3d(M_xx * p + M_xy * q + M_xz * r, M_xy * p + M_yy * q + M_yz * r,
                            M_xz * p + M_yz * q + M_zz * r) -
