@@ -180,10 +180,12 @@ def status_rtf(n, settle, paced=False):
     """The real-time factor in /uav1/status once it settles (paced: the
     worst of the last three samples; unpaced: their median)."""
     samples = []
-    deadline = time.monotonic() + 120.0
+    # Advertising every drone's topics and services takes a while for thousands.
+    start_up = 60.0 + n / 20.0
+    deadline = time.monotonic() + 60.0 + start_up
     while len(samples) < settle and time.monotonic() < deadline:
         try:
-            s = rospy.wait_for_message("/uav1/status", SimulatorStatus, timeout=60.0)
+            s = rospy.wait_for_message("/uav1/status", SimulatorStatus, timeout=start_up)
         except rospy.ROSException:
             break
         if s.real_time_factor > 0.0:
@@ -254,7 +256,12 @@ def swarm_rtf(n, paced, settle, threads):
     clean_params()
     p = start(["rosrun", "quadrotor_sim", "simulator_node", "__name:=swarm", "_swarm_count:=%d" % n,
                "_real_time_factor:=%s" % ("1.0" if paced else "0"), "_odom_rate:=50", "_sensors:=false",
-               "_status_rate:=1", "_start_at_hover:=true", "_threads:=%d" % threads])
+               "_status_rate:=1", "_start_at_hover:=true", "_threads:=%d" % threads,
+               # /clock at the odometry's 50 Hz, as swarm.launch's shards have it: each
+               # message published wakes roscpp's poll thread, which then walks every
+               # publication of the process (1,000 a second took a fifth of a core
+               # with 1,600 drones)
+               "_clock_rate:=50"])
     try:
         return status_rtf(n, settle, paced)
     finally:

@@ -62,7 +62,9 @@ void World::start_at(long k) {
 
 void World::for_each_vehicle(const std::function<void(int, int)>& fn) { pool_->run(size(), fn); }
 
-void World::step() {
+void World::step() { step(nullptr); }
+
+void World::step(const std::function<void(int)>& after) {
   const long k = k_;
   const double dt = options_.dt;
   const bool collide = options_.collisions && vehicles_.size() > 1;
@@ -75,7 +77,9 @@ void World::step() {
   pool_->run(size(), [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
       vehicles_[i].step(k, dt);
-      if (!collide) sample(i);
+      if (collide) continue;
+      sample(i);
+      if (after) after(i);
     }
   });
   touched_.clear();
@@ -87,7 +91,10 @@ void World::step() {
       vehicles_[b].count_collision();
     }
     pool_->run(size(), [&](int begin, int end) {
-      for (int i = begin; i < end; ++i) sample(i);
+      for (int i = begin; i < end; ++i) {
+        sample(i);
+        if (after) after(i);
+      }
     });
   }
   ++k_;

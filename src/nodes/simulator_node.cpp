@@ -210,9 +210,12 @@ void SimulatorNode::run() {
       queue->callAvailable(ros::WallDuration(0.0005));
       continue;
     }
-    world.step();
+    // Each vehicle's report and sensor messages on the thread that stepped it.
+    world.step([this, dt = world.dt()](int i) {
+      vehicles_[i]->report_step();
+      vehicles_[i]->publish_sensors(origin_, dt);
+    });
     if (shard_ && world.odometry_due()) shard_->end_window(world);  // the barrier: see core/lockstep.hpp
-    for (auto& v : vehicles_) v->report_step();
     for (const auto& [a, b] : world.collisions()) {
       if (collision_log_.ready()) {
         ROS_WARN("collision: %s and %s at t = %.3f s", vehicles_[a]->name().c_str(), vehicles_[b]->name().c_str(),
@@ -221,7 +224,6 @@ void SimulatorNode::run() {
     }
     const ros::Time stamp = stamp_at(world.step_count());
     if (world.step_count() % clock_every_ == 0) clock_.tick(stamp);
-    for (auto& v : vehicles_) v->publish_sensors(origin_, world.dt());
     if (world.odometry_due()) {
       publish_odometry(stamp);
       if (loop_.lockstep) wait_for_commands(stamp);

@@ -67,6 +67,10 @@ class World {
   /// stepped on the World's threads, in two phases when collisions are on
   /// (step all; collide; sample all), in one otherwise.
   void step();
+  /// The same, and then after(i) for each vehicle i once its step and its
+  /// sensors are done, on the thread that stepped it (a front end's
+  /// per-vehicle work: its reports, its sensor messages).
+  void step(const std::function<void(int)>& after);
 
   /// fn(begin, end) over chunks of the vehicle indices [0, size()), on the
   /// World's threads (for a front end's per-vehicle work, such as building
