@@ -7,7 +7,8 @@
 //   closed_loop_probe latency PERIODS with a simulator alone in lockstep: acts
 //       as its controller (hover speeds, each answer stamped like the odometry)
 //       and prints the wall time from publishing a command to receiving the
-//       odometry that reflects it: `latency_us_p50 X`, `latency_us_p99 Y`.
+//       odometry that reflects it: `latency_us_p50 X`, `latency_us_p99 Y`
+//       (and, given a third argument, every sample into that file).
 #include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
@@ -68,11 +69,16 @@ int measure_rtf(ros::NodeHandle& nh, double seconds) {
   return 0;
 }
 
-int measure_latency(ros::NodeHandle& nh, int periods) {
+int measure_latency(ros::NodeHandle& nh, int periods, const std::string& samples) {
   quadrotor_sim::bench::LatencyProbe probe(nh, periods);
   const Clock::time_point give_up = Clock::now() + std::chrono::seconds(300);
   while (ros::ok() && !probe.done() && Clock::now() < give_up) ros::spinOnce();
-  return probe.report(stdout) ? 0 : 1;
+  if (!probe.report(stdout)) return 1;
+  if (!samples.empty() && !probe.write_samples(samples)) {
+    std::fprintf(stderr, "closed_loop_probe: cannot write %s\n", samples.c_str());
+    return 1;
+  }
+  return 0;
 }
 
 }  // namespace
@@ -80,13 +86,13 @@ int measure_latency(ros::NodeHandle& nh, int periods) {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "closed_loop_probe", ros::init_options::AnonymousName);
   if (argc < 3) {
-    std::fprintf(stderr, "usage: closed_loop_probe rtf SECONDS | latency PERIODS\n");
+    std::fprintf(stderr, "usage: closed_loop_probe rtf SECONDS | latency PERIODS [SAMPLES.txt]\n");
     return 2;
   }
   ros::NodeHandle nh;
   const std::string mode = argv[1];
   if (mode == "rtf") return measure_rtf(nh, std::stod(argv[2]));
-  if (mode == "latency") return measure_latency(nh, std::stoi(argv[2]));
+  if (mode == "latency") return measure_latency(nh, std::stoi(argv[2]), argc > 3 ? argv[3] : "");
   std::fprintf(stderr, "closed_loop_probe: unknown mode '%s'\n", mode.c_str());
   return 2;
 }

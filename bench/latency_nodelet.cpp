@@ -2,6 +2,7 @@
 // nodelet, to load into the simulator's manager (bench/run_benchmarks.py).
 //   ~periods       answers to measure (after the warm-up)
 //   ~output        file the figures are written to when done
+//   ~samples       file every sample is written to (optional)
 //   ~shared_queue  serve the probe's callbacks in the simulator nodelet's
 //                  thread (as the controller nodelet can), so a period
 //                  needs no thread switch
@@ -25,6 +26,7 @@ class LatencyProbeNodelet : public nodelet::Nodelet {
     ParamReader params(pnh);
     const int periods = params.integer("periods", 5000, 100);
     output_ = params.text("output", "");
+    samples_ = params.text("samples", "");
     if (params.boolean("shared_queue", false)) {
       nh.setCallbackQueue(shared_callback_queue());
       pnh.setCallbackQueue(shared_callback_queue());
@@ -37,6 +39,10 @@ class LatencyProbeNodelet : public nodelet::Nodelet {
 
   void finish_when_done() {
     if (!probe_ || !probe_->done()) return;
+    // The samples first: the figures' file is the sign that all is written.
+    if (!samples_.empty() && !probe_->write_samples(samples_)) {
+      NODELET_ERROR("~samples: cannot write %s", samples_.c_str());
+    }
     std::FILE* f = std::fopen(output_.c_str(), "w");
     if (f == nullptr) {
       NODELET_ERROR("~output: cannot write %s", output_.c_str());
@@ -48,7 +54,7 @@ class LatencyProbeNodelet : public nodelet::Nodelet {
     check_.stop();
   }
 
-  std::string output_;
+  std::string output_, samples_;
   std::unique_ptr<LatencyProbe> probe_;
   ros::WallTimer check_;
 };

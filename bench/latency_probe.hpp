@@ -54,6 +54,15 @@ class LatencyProbe {
     return true;
   }
 
+  /// Every latency after the warm-up, one per line in order (us), to study
+  /// the tail's pattern.
+  bool write_samples(const std::string& path) const {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    if (f == nullptr) return false;
+    for (std::size_t i = kWarmUp; i < latencies_.size(); ++i) std::fprintf(f, "%.2f\n", latencies_[i]);
+    return std::fclose(f) == 0;
+  }
+
  private:
   void on_odom(const nav_msgs::Odometry& o) {
     const Clock::time_point now = Clock::now();

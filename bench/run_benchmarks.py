@@ -20,7 +20,7 @@ Starts its own roscore on a free port and stops everything it started.
                                   1 kHz physics, 250 Hz control, 60 s of hover and a step
   closed_loop_rtf_nodelets        the same as nodelets in one manager
   command_to_odom_latency_us_p50  wall time from a command to the odometry that reflects
-  command_to_odom_latency_us_p99  it (lockstep, so the next odometry does)
+  command_to_odom_latency_us_p99  it (lockstep, so the next odometry does), sensors off
   command_to_odom_latency_nodelets_us_p50  the same with the probe as a nodelet in the
   command_to_odom_latency_nodelets_us_p99  simulator's manager, served in its thread
   command_to_odom_latency_nodelets_p99_over_p50  their ratio
@@ -139,7 +139,8 @@ def wait_for_topic(topic, timeout=60.0):
 def latency(periods):
     clean_params()
     p = start(["rosrun", "quadrotor_sim", "simulator_node", "__name:=simulator", "_lockstep:=true",
-               "_real_time_factor:=0", "_odom_rate:=250", "_start_at_hover:=true", "_initial_position:=[0,0,1]"])
+               "_real_time_factor:=0", "_odom_rate:=250", "_start_at_hover:=true", "_initial_position:=[0,0,1]",
+               "_sensors:=false"])
     try:
         wait_for_topic("/status")
         subprocess.run(["rosparam", "set", "/use_sim_time", "false"], check=True)
@@ -158,7 +159,10 @@ def latency_nodelets(periods):
     manager = start(["rosrun", "nodelet", "nodelet", "manager", "__name:=manager"])
     sim = start(["rosrun", "nodelet", "nodelet", "load", "quadrotor_sim/Simulator", "manager", "__name:=simulator",
                  "_lockstep:=true", "_publish_clock:=true", "_real_time_factor:=0", "_odom_rate:=250",
-                 "_start_at_hover:=true", "_initial_position:=[0,0,1]", "_shared_queue:=true"])
+                 "_start_at_hover:=true", "_initial_position:=[0,0,1]", "_shared_queue:=true",
+                 # the periods that sample GPS, magnetometer and barometer are the
+                 # slow tail with sensors on (docs/benchmarks.md)
+                 "_sensors:=false"])
     try:
         wait_for_topic("/status")
         probe = start(["rosrun", "nodelet", "nodelet", "load", "quadrotor_sim/LatencyProbe", "manager",

@@ -1,4 +1,5 @@
 // The simulator node's parameters of the world and of its loop.
+#include "quadrotor_sim/core/worker_pool.hpp"
 #include "quadrotor_sim/nodes/param_reader.hpp"
 #include "quadrotor_sim/nodes/simulator_node.hpp"
 
@@ -11,7 +12,8 @@ WorldOptions read_world_options(ParamReader& params) {
   // Overrides each airframe's sensors.imu.rate when given; 0: no IMU.
   world.imu_rate = params.has("imu_rate") ? params.non_negative("imu_rate", 0.0) : -1.0;
   world.status_rate = params.positive("status_rate", 10.0);
-  world.threads = params.integer("threads", 1, 1);  // more: docs/benchmarks.md
+  // Any count gives the same bits; on two cores two step 1.3 times the drones of one.
+  world.threads = params.integer("threads", WorkerPool::hardware_threads(), 1);
   world.collisions = params.boolean("collisions/enabled", false);
   world.spheres.radius = params.number("collisions/radius", 0.25);
   world.spheres.restitution = params.number("collisions/restitution", 0.5);
