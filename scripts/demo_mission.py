@@ -84,9 +84,12 @@ class Mission(object):
         self.csv_path = rospy.get_param("~csv", "")
         self.pose_pub = rospy.Publisher("command/pose", PoseStamped, queue_size=10, latch=True)
         self.path_pub = rospy.Publisher("command/waypoints", Path, queue_size=10, latch=True)
-        rospy.Subscriber("odom", Odometry, self.on_odom, queue_size=100)
-        rospy.Subscriber("rotor_speeds", RotorSpeeds, self.on_rotors, queue_size=100)
-        rospy.Subscriber("reference", PoseStamped, self.on_reference, queue_size=100)
+        # No queue limit: rospy reads every message waiting on a connection at
+        # once and keeps only the newest queue_size of them, which dropped a
+        # stretch of the recorded flight when this node fell behind.
+        rospy.Subscriber("odom", Odometry, self.on_odom, queue_size=None)
+        rospy.Subscriber("rotor_speeds", RotorSpeeds, self.on_rotors, queue_size=None)
+        rospy.Subscriber("reference", PoseStamped, self.on_reference, queue_size=None)
         self.started = time.monotonic()
 
     def on_rotors(self, msg):

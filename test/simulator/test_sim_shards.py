@@ -3,6 +3,7 @@
 other: the collision between shards is found once, owned by shard 0 (the
 lower index's), and answered as the closed form of the impact says; bad
 reports on the barrier topic are refused, named and counted."""
+import time
 import unittest
 
 import rospy
@@ -79,8 +80,10 @@ class SimShards(unittest.TestCase):
 
     def test_2_bad_reports_are_refused_named_and_counted(self):
         # Both shards (and this node's own subscriber) connected.
-        wait_until(lambda: self.bad.get_num_connections() >= 2, 10.0, "both shards to subscribe")
-        rospy.sleep(1.0)
+        # Both shards and this node's own subscriber: three connections (with
+        # two, one shard could still be connecting and miss the bad reports).
+        wait_until(lambda: self.bad.get_num_connections() >= 3, 10.0, "both shards to subscribe")
+        time.sleep(1.0)  # wall time: unpaced, a second of sim time is a few milliseconds
         before = [self.watch.last(s).reports_rejected for s in (0, 1)]
         unknown = ShardState(shard=5, shards=2, swarm=2, step=20, window_steps=20, waits_for=[1, 1])
         window = ShardState(shard=1, shards=2, swarm=2, step=30, window_steps=20, first_vehicle=1, waits_for=[1, 1],
