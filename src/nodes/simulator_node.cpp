@@ -206,7 +206,10 @@ void SimulatorNode::run() {
       pacer_.restart(k, ros::WallTime::now().toSec());
       continue;
     }
-    if (loop_.time_source == TimeSource::kFollowClock && stamp_at(k + 1) > ros::Time::now()) {
+    // Following /clock: step k + 1 once the clock has reached its end, to
+    // within 1 us (a clock computed in floating point, as rospy's from_sec
+    // truncates, can fall a nanosecond below the step grid).
+    if (loop_.time_source == TimeSource::kFollowClock && stamp_at(k + 1) > ros::Time::now() + ros::Duration(0, 1000)) {
       queue->callAvailable(ros::WallDuration(0.0005));
       continue;
     }

@@ -44,12 +44,13 @@ class SimWind(unittest.TestCase):
             t = rospy.Time.from_sec(0.01 * k).to_nsec()
             clock.publish(Clock(clock=rospy.Time(nsecs=t)))
             # The first /clock sets the origin; each later one brings the
-            # odometry steps (and their wind) up to it, or to one step short
-            # of it when origin + t rounds above the clock's nanoseconds.
+            # odometry steps (and their wind) up to it. rospy's from_sec
+            # truncates, so t can fall a nanosecond below the step's stamp:
+            # the simulator still takes that step.
             if k == 1:
                 time.sleep(0.5)  # both take it as their origin before the next comes
             else:
-                wait_until(lambda: all(got[ns] and max(got[ns]) >= t - 11000000 for ns in got), 10.0, "the wind at %d ns (have %s)" % (t, [max(got[n]) if got[n] else None for n in got]))
+                wait_until(lambda: all(got[ns] and max(got[ns]) >= t - 1000 for ns in got), 10.0, "the wind at %d ns (have %s)" % (t, [max(got[n]) if got[n] else None for n in got]))
         with lock:
             stamps = sorted(set(got["a"]) & set(got["b"]))
             a = [got["a"][s] for s in stamps]
