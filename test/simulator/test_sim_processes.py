@@ -119,6 +119,30 @@ class SimProcesses(unittest.TestCase):
         self.assertEqual(proc.returncode, 1, out)
         self.assertIn("~vehicles[0].initial_yaw must be a number", out)
 
+    def test_5_a_long_run_whose_simulator_stops_ends_and_says_so(self):
+        # The long-run script starts its own master and sim.launch; with an
+        # airframe that does not load, the simulator (required) stops and
+        # the script must end with a failure instead of waiting for ever.
+        with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:
+            f.write("mass: -1\ninertia: [1, 1, 1]\n")
+            bad = f.name
+        script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "long_run.py")
+        env = dict(os.environ)
+        start = time.monotonic()
+        proc = processes.start([script, "--hours", "0.01", "--airframe", bad], stdout=subprocess.PIPE,
+                               stderr=subprocess.STDOUT, universal_newlines=True, env=env)
+        try:
+            out, _ = proc.communicate(timeout=90)
+        except subprocess.TimeoutExpired:
+            processes.kill(proc)
+            self.fail("long_run.py still waiting 90 s after its simulator stopped")
+        finally:
+            os.unlink(bad)
+        self.assertNotEqual(proc.returncode, 0, out)
+        self.assertIn("long run: FAILED", out)
+        self.assertIn("stopped", out)
+        self.assertLess(time.monotonic() - start, 90.0)
+
 
 if __name__ == "__main__":
     rostest.rosrun("quadrotor_sim", "sim_processes", SimProcesses)
