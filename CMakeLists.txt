@@ -15,6 +15,7 @@ find_package(catkin REQUIRED COMPONENTS
   sensor_msgs
   std_msgs
   std_srvs
+  tf2_msgs
   tf2_ros
   trajectory_msgs
   visualization_msgs
@@ -56,7 +57,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES quadrotor_sim_core quadrotor_sim_control quadrotor_sim_params quadrotor_sim_nodes
     quadrotor_sim_controller_node
-  CATKIN_DEPENDS dynamic_reconfigure geometry_msgs message_runtime nav_msgs nodelet roscpp roslib sensor_msgs std_msgs std_srvs tf2_ros trajectory_msgs visualization_msgs
+  CATKIN_DEPENDS dynamic_reconfigure geometry_msgs message_runtime nav_msgs nodelet roscpp roslib sensor_msgs std_msgs std_srvs tf2_msgs tf2_ros trajectory_msgs visualization_msgs
   DEPENDS EIGEN3 YAML_CPP
 )
 

@@ -28,6 +28,7 @@
   <depend>sensor_msgs</depend>
   <depend>std_msgs</depend>
   <depend>std_srvs</depend>
+  <depend>tf2_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>trajectory_msgs</depend>
   <depend>visualization_msgs</depend>
@@ -44,7 +45,6 @@
   <depend>rosbag</depend>
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
-  <test_depend>tf2_msgs</test_depend>
   <test_depend>xvfb</test_depend>
   <test_depend>imagemagick</test_depend>
 

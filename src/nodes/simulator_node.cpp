@@ -39,7 +39,7 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
     throw std::runtime_error(std::string("parameter ~") + e.what());
   }
   build_vehicles(nh, params);
-  transforms_.reserve(vehicles_.size());
+  tf_.advertise(nh, static_cast<int>(vehicles_.size()));
 
   // One clock, pause and unpause for a swarm in shards: shard 0's.
   const bool one_clock = !shard_ || shard_->publishes_clock();
@@ -94,6 +94,7 @@ void SimulatorNode::build_vehicles(ros::NodeHandle& nh, ParamReader& params) {
   const std::string lone_body = params.text("body_frame", body_frame_in(ns));
 
   const std::vector<Vehicle*> added = add_vehicles(*world_, entries, airframe_path, common, listed);
+  std::vector<geometry_msgs::TransformStamped> sensor_frames;
   gate_ = std::make_unique<lockstep::Gate>(static_cast<int>(added.size()));
   for (int i = 0; i < static_cast<int>(added.size()); ++i) {
     const std::string& vns = entries[i].ns;
@@ -102,20 +103,20 @@ void SimulatorNode::build_vehicles(ros::NodeHandle& nh, ParamReader& params) {
     vehicles_.push_back(std::make_unique<VehicleInterface>(vehicle_nh, *added[i], i, frames, interface, *gate_));
     batteries_.add(vehicle_nh, *added[i], world_->dt(), frames.body);
     const auto sensor_tf = vehicles_.back()->sensor_transforms();
-    transforms_.insert(transforms_.end(), sensor_tf.begin(), sensor_tf.end());
+    sensor_frames.insert(sensor_frames.end(), sensor_tf.begin(), sensor_tf.end());
   }
-  static_tf_.sendTransform(transforms_);  // body -> sensor frames, once
+  static_tf_.sendTransform(sensor_frames);  // body -> sensor frames, once
 }
 
 void SimulatorNode::publish_odometry(const ros::Time& stamp) {
   // Each vehicle's messages built and published on the World's threads
-  // (publishers are thread-safe); one TF message for every vehicle.
-  transforms_.clear();
-  transforms_.resize(vehicles_.size());
+  // (publishers are thread-safe), its transform written into the one TF
+  // message for every vehicle, all only if someone listens.
+  const bool tf = tf_.listened();
   world_->for_each_vehicle([&](int begin, int end) {
-    for (int i = begin; i < end; ++i) transforms_[i] = vehicles_[i]->publish_odometry(stamp);
+    for (int i = begin; i < end; ++i) vehicles_[i]->publish_odometry(stamp, tf ? &tf_.transform(i) : nullptr);
   });
-  tf_.sendTransform(transforms_);
+  if (tf) tf_.publish_all();
 }
 
 ros::Time SimulatorNode::stamp_at(long steps) const {
@@ -146,7 +147,9 @@ void SimulatorNode::wait_for_commands(const ros::Time& stamp) {
         return;
       case lockstep::Decision::kResendFirst:
         for (int i = 0; i < static_cast<int>(vehicles_.size()); ++i) {
-          if (!gate_->ever_commanded(i)) tf_.sendTransform(vehicles_[i]->publish_odometry(stamp));
+          if (gate_->ever_commanded(i)) continue;
+          vehicles_[i]->publish_odometry(stamp, &tf_.transform(i));
+          tf_.publish_one(i);
         }
         if (lockstep_log_.ready()) {
           ROS_INFO("lockstep: waiting for a first rotor command (sim time held at %.3f s)", stamp.toSec());
@@ -211,7 +214,8 @@ void SimulatorNode::run() {
       continue;
     }
     // Each vehicle's report and sensor messages on the thread that stepped it.
-    world.step([this, dt = world.dt()](int i) {
+    world.step([this, &world, dt = world.dt()](int i) {
+      if (!VehicleInterface::stepped_news(world.vehicle(i))) return;
       vehicles_[i]->report_step();
       vehicles_[i]->publish_sensors(origin_, dt);
     });

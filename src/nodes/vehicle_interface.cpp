@@ -134,7 +134,7 @@ void VehicleInterface::report_step() {
   }
 }
 
-geometry_msgs::TransformStamped VehicleInterface::publish_odometry(const ros::Time& stamp) {
+void VehicleInterface::publish_odometry(const ros::Time& stamp, geometry_msgs::TransformStamped* tf) {
   const State& x = vehicle_.state();
   std_msgs::Header header;
   header.stamp = stamp;
@@ -169,12 +169,12 @@ geometry_msgs::TransformStamped VehicleInterface::publish_odometry(const ros::Ti
     wind_actual_pub_.publish(wind);
   }
 
-  geometry_msgs::TransformStamped tf;
-  tf.header = header;
-  tf.child_frame_id = frames_.body;
-  tf.transform.translation = to_vector3_msg(x.position);
-  tf.transform.rotation = attitude;
-  return tf;
+  if (!tf) return;
+  // In place: after the first time the strings keep their storage.
+  tf->header = header;
+  tf->child_frame_id = frames_.body;
+  tf->transform.translation = to_vector3_msg(x.position);
+  tf->transform.rotation = attitude;
 }
 
 void VehicleInterface::publish_status(const ros::Time& stamp, double sim_time, double real_time_factor) {

@@ -205,6 +205,9 @@ std::vector<double> record(std::uint32_t seed, long steps) {
     if (s.fresh(qs::Sensor::kBarometer)) out.push_back(s.barometer().reading.pressure);
     if (s.fresh(qs::Sensor::kRangefinder)) out.push_back(s.range().reading.range);
     if (s.fresh(qs::Sensor::kNoisyOdometry)) out.push_back(s.odometry().reading.position.x());
+    bool any = false;
+    for (int i = 0; i < qs::kSensorCount; ++i) any = any || s.fresh(static_cast<qs::Sensor>(i));
+    EXPECT_EQ(s.any_fresh(), any) << "step " << k;
   }
   return out;
 }
@@ -218,6 +221,25 @@ TEST(SensorSuite, FallsDueOnItsRatesAndIsDeterministic) {
   EXPECT_EQ(a.size(), 200u * 3 + 8 + 100 + 50 + 100 + 100);
   EXPECT_EQ(a, b);
   EXPECT_NE(a, c);
+}
+
+// The IMU at 200 Hz is the fastest sensor: one step in five has a reading,
+// and a suite with every sensor off never has one.
+TEST(SensorSuite, AnyFreshIsTrueOnTheStepsWithAReading) {
+  const auto steps_with_a_reading = [](bool enabled) {
+    qs::World w(qs::WorldOptions{});
+    qs::VehicleOptions vo;
+    vo.sensors.enabled = enabled;
+    qs::Vehicle& v = w.add_vehicle(qs::test::shipped("hummingbird_x"), vo);
+    int n = 0;
+    for (int k = 0; k < 1000; ++k) {
+      w.step();
+      n += v.sensors().any_fresh() ? 1 : 0;
+    }
+    return n;
+  };
+  EXPECT_EQ(steps_with_a_reading(true), 200);
+  EXPECT_EQ(steps_with_a_reading(false), 0);
 }
 
 TEST(SensorSuite, ARateThatDoesNotDivideThePhysicsRateNamesTheKey) {

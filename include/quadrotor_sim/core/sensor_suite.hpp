@@ -104,6 +104,13 @@ class SensorSuite {
 
   /// Whether the last sample() gave a new reading of `s`.
   bool fresh(Sensor s) const { return fresh_[static_cast<int>(s)]; }
+  /// Whether it gave a new reading of any sensor.
+  bool any_fresh() const {
+    for (const bool f : fresh_) {
+      if (f) return true;
+    }
+    return false;
+  }
   const Sample<ImuReading>& imu() const { return imu_; }
   const Sample<GpsReading>& gps() const { return gps_.last(); }
   const Sample<Eigen::Vector3d>& magnetic_field() const { return magnetic_field_; }

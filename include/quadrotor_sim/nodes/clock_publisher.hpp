@@ -1,7 +1,8 @@
 // /clock of a simulator that owns sim time: a tick at ~clock_rate of sim
 // time, at most ~clock_wall_rate a wall second when faster than real time
 // (core/pacing.hpp's ClockThrottle says which ticks go and when a held one
-// is sent).
+// is sent). Sent only when someone listens: roscpp's publish() looks the
+// topic up among every publication of the process (a swarm's thousands).
 #pragma once
 
 #include <ros/ros.h>
@@ -10,13 +11,14 @@
 #include <cstdint>
 
 #include "quadrotor_sim/core/pacing.hpp"
+#include "quadrotor_sim/nodes/listened_publisher.hpp"
 
 namespace quadrotor_sim {
 
 class ClockPublisher {
  public:
   void advertise(ros::NodeHandle& nh, double wall_rate) {
-    pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+    pub_ = ListenedPublisher::advertise<rosgraph_msgs::Clock>(nh, "/clock", 10);
     throttle_ = ClockThrottle(wall_rate);
   }
   /// A tick fell due at sim time `stamp`.
@@ -38,7 +40,7 @@ class ClockPublisher {
     pub_.publish(clock);
   }
 
-  ros::Publisher pub_;
+  ListenedPublisher pub_;
   ClockThrottle throttle_;
 };
 

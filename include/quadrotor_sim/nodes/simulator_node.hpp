@@ -8,7 +8,6 @@
 #include <ros/ros.h>
 #include <std_srvs/Empty.h>
 #include <tf2_ros/static_transform_broadcaster.h>
-#include <tf2_ros/transform_broadcaster.h>
 
 #include <atomic>
 #include <memory>
@@ -22,6 +21,7 @@
 #include "quadrotor_sim/nodes/battery_publisher.hpp"
 #include "quadrotor_sim/nodes/clock_publisher.hpp"
 #include "quadrotor_sim/nodes/shard_link.hpp"
+#include "quadrotor_sim/nodes/tf_publisher.hpp"
 #include "quadrotor_sim/nodes/vehicle_interface.hpp"
 
 namespace quadrotor_sim {
@@ -96,9 +96,8 @@ class SimulatorNode {
   std::unique_ptr<ShardLink> shard_;  ///< one shard of a swarm split across processes
   std::vector<std::unique_ptr<VehicleInterface>> vehicles_;
   BatteryPublishers batteries_;
-  tf2_ros::TransformBroadcaster tf_;
+  TfPublisher tf_;  ///< world -> body of every vehicle
   tf2_ros::StaticTransformBroadcaster static_tf_;
-  std::vector<geometry_msgs::TransformStamped> transforms_;
   WallThrottle collision_log_;
   ClockPublisher clock_;
   ros::ServiceServer pause_srv_, unpause_srv_;

@@ -46,15 +46,24 @@ class VehicleInterface {
   VehicleInterface(ros::NodeHandle nh, Vehicle& vehicle, int index, VehicleFrames frames,
                    const InterfaceOptions& options, lockstep::Gate& gate);
 
-  /// Publishes odometry and rotor speeds; returns the world -> body
-  /// transform for the caller to broadcast (with the other vehicles').
-  geometry_msgs::TransformStamped publish_odometry(const ros::Time& stamp);
+  /// Publishes odometry and rotor speeds, each only if someone listens,
+  /// and writes the world -> body transform into `tf` (unless null) for the
+  /// caller to broadcast with the other vehicles'.
+  void publish_odometry(const ros::Time& stamp, geometry_msgs::TransformStamped* tf);
   /// Publishes the sensor readings the last step made fresh (stamped origin + step dt).
   void publish_sensors(const ros::Time& origin, double dt) { sensors_.publish(origin, dt); }
   std::vector<geometry_msgs::TransformStamped> sensor_transforms() const { return sensors_.static_transforms(); }
   void publish_status(const ros::Time& stamp, double sim_time, double real_time_factor);
   /// Logs what the last step did (the rotors timed out, a step was refused).
   void report_step();
+  /// Whether the last step of `vehicle` left report_step() or
+  /// publish_sensors() anything to do. It reads the Vehicle alone, which the
+  /// step just had in cache: in a swarm most steps of most vehicles have
+  /// nothing, and each interface looked at cost a cache miss or two.
+  static bool stepped_news(const Vehicle& vehicle) {
+    const StepReport& r = vehicle.last_step();
+    return r.timed_out || r.failed || vehicle.sensors().any_fresh();
+  }
 
   const std::string& name() const { return vehicle_.options().name; }
   const VehicleFrames& frames() const { return frames_; }
