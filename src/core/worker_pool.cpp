@@ -1,13 +1,30 @@
 #include "quadrotor_sim/core/worker_pool.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 namespace quadrotor_sim {
 namespace {
 
-// How long a waiting thread spins before it sleeps: a step of a large
-// swarm takes microseconds, and waking a sleeping thread takes longer.
-constexpr int kSpins = 2000;
+using Clock = std::chrono::steady_clock;
+
+// How a waiting thread waits: it spins, polling, for up to a budget of
+// wall time, and only then sleeps. Waking a sleeping thread costs tens of
+// microseconds on a virtual machine, as much as a step of a few hundred
+// vehicles: with a fixed 2000 spins (about 50 us) both threads of a 2-core
+// swarm went to sleep more than a thousand times a second each (perf and
+// /proc: voluntary switches), and each ran at about half a core. It does
+// not yield while it spins: on a core another process keeps busy, a yield
+// hands it the rest of a time slice, longer than a step.
+constexpr int kSpinsPerClockRead = 64;
+// The caller's wait for the workers' chunks, which take about as long as
+// its own: their end is near.
+constexpr std::chrono::microseconds kCallerBudget{2000};
+// A worker's wait for the next run: what comes between two runs is the
+// caller's own work (publishing, pacing). The budget halves each time it
+// ran out (a paced loop sleeping between steps: do not spin through every
+// pause) and doubles each time a run came within it, between these bounds.
+constexpr std::chrono::microseconds kWorkerBudgetMin{50}, kWorkerBudgetMax{1000};
 
 inline void relax() {
 #if defined(__x86_64__) || defined(__i386__)
@@ -15,6 +32,19 @@ inline void relax() {
 #else
   std::this_thread::yield();
 #endif
+}
+
+// Polls ready() until true or the budget is spent; returns ready().
+template <typename Ready>
+bool poll(const Ready& ready, Clock::duration budget) {
+  const Clock::time_point end = Clock::now() + budget;
+  do {
+    for (int i = 0; i < kSpinsPerClockRead; ++i) {
+      if (ready()) return true;
+      relax();
+    }
+  } while (Clock::now() < end);
+  return ready();
 }
 
 }  // namespace
@@ -75,9 +105,8 @@ void WorkerPool::run(int n, const std::function<void(int, int)>& fn) {
     start_cv_.notify_all();
   }
   run_chunk(0);
-  // Wait for the workers: spin first, then sleep.
-  for (int i = 0; i < kSpins && pending_.load(std::memory_order_acquire) > 0; ++i) relax();
-  if (pending_.load(std::memory_order_acquire) > 0) {
+  // Wait for the workers: poll first, then sleep.
+  if (!poll([this] { return pending_.load(std::memory_order_acquire) == 0; }, kCallerBudget)) {
     std::unique_lock<std::mutex> lock(mutex_);
     caller_sleeps_.store(true);
     done_cv_.wait(lock, [this] { return pending_.load() == 0; });
@@ -89,14 +118,19 @@ void WorkerPool::run(int n, const std::function<void(int, int)>& fn) {
 
 void WorkerPool::work(int w) {
   long seen = 0;
+  Clock::duration budget = kWorkerBudgetMax;
   for (;;) {
-    // Wait for a new generation: spin first, then sleep.
-    long g = generation_.load(std::memory_order_acquire);
-    for (int i = 0; i < kSpins && g == seen; ++i) {
-      relax();
-      g = generation_.load(std::memory_order_acquire);
-    }
-    if (g == seen) {
+    // Wait for a new generation: poll first, then sleep.
+    long g = seen;
+    const bool came = poll(
+        [&] {
+          g = generation_.load(std::memory_order_acquire);
+          return g != seen;
+        },
+        budget);
+    budget = came ? std::min<Clock::duration>(2 * budget, kWorkerBudgetMax)
+                  : std::max<Clock::duration>(budget / 2, kWorkerBudgetMin);
+    if (!came) {
       std::unique_lock<std::mutex> lock(mutex_);
       sleepers_.fetch_add(1);
       start_cv_.wait(lock, [&] { return generation_.load() != seen; });
