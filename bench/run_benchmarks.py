@@ -261,6 +261,10 @@ def swarm_rtf(n, paced, settle, threads):
     p = start(["rosrun", "quadrotor_sim", "simulator_node", "__name:=swarm", "_swarm_count:=%d" % n,
                "_real_time_factor:=%s" % ("1.0" if paced else "0"), "_odom_rate:=50", "_sensors:=false",
                "_status_rate:=1", "_start_at_hover:=true", "_threads:=%d" % threads,
+               # Its own sim time: without /use_sim_time (this master has none) and
+               # without ~publish_clock the simulator runs on wall time, paced at
+               # real time whatever ~real_time_factor says, so "unpaced" read 1.0.
+               "_publish_clock:=true",
                # /clock at the odometry's 50 Hz, as swarm.launch's shards have it: each
                # message published wakes roscpp's poll thread, which then walks every
                # publication of the process (1,000 a second took a fifth of a core
