@@ -77,7 +77,9 @@ class IdentifyBag(unittest.TestCase):
         wait_until(lambda: self.t >= FLIGHT, 60.0, "sim time %.1f s" % FLIGHT)
         rec.send_signal(signal.SIGINT)
         rec.wait(30.0)
-        self.assertTrue(os.path.exists(bag), os.listdir(self.dir))
+        # `rosbag record` passes the SIGINT to its recorder and exits at once;
+        # the recorder closes the bag (renames flight.bag.active) after that.
+        wait_until(lambda: os.path.exists(bag), 30.0, "rosbag's recorder closing " + bag)
 
         prior = os.path.join(self.dir, "prior.yaml")
         aero = os.path.join(rospkg.RosPack().get_path("quadrotor_sim"), "config", "airframes",
