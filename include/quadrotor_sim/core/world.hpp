@@ -72,13 +72,13 @@ class World {
   /// per-vehicle work: its reports, its sensor messages).
   void step(const std::function<void(int)>& after);
 
-  /// fn(begin, end) over chunks of the vehicle indices [0, size()), on the
-  /// World's threads (for a front end's per-vehicle work, such as building
-  /// each vehicle's messages). Returns when all chunks are done.
   /// Every vehicle back to its initial state at step k, t = k dt (a shard
   /// that rejoins a running swarm starts at the swarm's time).
   void start_at(long k);
 
+  /// fn(begin, end) over chunks of the vehicle indices [0, size()), on the
+  /// World's threads (for a front end's per-vehicle work, such as building
+  /// each vehicle's messages). Returns when all chunks are done.
   void for_each_vehicle(const std::function<void(int, int)>& fn);
   int threads() const { return pool_->size(); }
 
