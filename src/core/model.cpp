@@ -37,6 +37,7 @@ Model::Model(Airframe airframe, ModelOptions options)
   inv_tau_up_ = 1.0 / airframe_.time_constant;
   inv_tau_down_ = 1.0 / (asymmetric_motor_ ? airframe_.time_constant_down : airframe_.time_constant);
   spin_up_torque_ = airframe_.spin_up_torque && airframe_.rotor_inertia > 0.0;
+  extended_ = aero_.active() || asymmetric_motor_ || spin_up_torque_;
 }
 
 Wrench Model::rotor_wrench(const RotorVector& Omega) const {
@@ -101,8 +102,14 @@ State Model::derivative(const State& x, const Input& in) const {
   return dx;
 }
 
-template <typename Rotors>
-void Model::derivative(const BasicState<Rotors>& x, const StageInput<Rotors>& u, BasicState<Rotors>& dx) const {
+template <typename Rotors, bool Extended>
+void Model::derivative_as(const BasicState<Rotors>& x, const StageInput<Rotors>& u,
+                          BasicState<Rotors>& dx) const {
+  // The terms that only the extended path has (Extended false: none of them
+  // is compiled in, and extended_ is false).
+  const bool aero_on = Extended && aero_.active();
+  const bool asymmetric_motor = Extended && asymmetric_motor_;
+  const bool spin_up_torque = Extended && spin_up_torque_;
   const double m = airframe_.mass;
   const double g = airframe_.gravity;
   const double tau_m = airframe_.time_constant;
@@ -128,7 +135,7 @@ void Model::derivative(const BasicState<Rotors>& x, const StageInput<Rotors>& u,
   const double T = wrench(0);
   // Omega_r = sum_i s_i Omega_i                   (seed 003 M_G, s_i from each spin)
   const double Omega_r = s.dot(Omega);
-  if (asymmetric_motor_) {
+  if (asymmetric_motor) {
     // Omega_dot_i = (Omega_cmd,i - Omega_i) / tau_i, tau_i = tau_m while the
     // rotor speeds up and tau_down while it slows down (the two constants of
     // the RotorS and PX4 motor models).
@@ -139,7 +146,7 @@ void Model::derivative(const BasicState<Rotors>& x, const StageInput<Rotors>& u,
     dx.rotor_speeds = (u.Omega_cmd - Omega) / tau_m;
   }
   BodyWrench aero;
-  if (aero_.active()) aero = aero_wrench(x, R, u);
+  if (aero_on) aero = aero_wrench(x, R, u);
 
   if (options_.attitude_only) {
     dx.position.setZero();
@@ -148,7 +155,7 @@ void Model::derivative(const BasicState<Rotors>& x, const StageInput<Rotors>& u,
     // Gravity in the body frame, R^T (0, 0, -g) = -g (third row of R).
     const Eigen::Vector3d g_body = -g * R.row(2).transpose();
     Eigen::Vector3d F = body_force(R, v, T, u);
-    if (aero_.active()) F += aero.force;  // F_aero (aerodynamics.cpp)
+    if (aero_on) F += aero.force;  // F_aero (aerodynamics.cpp)
     // m (v_dot + omega x v) = F_thrust + F_drag + R^T F_ext + m R^T g
     // (seed 002 "Body Frame" m v_dot + omega x m v = F; seed 003 eq. with
     // m R^T g, here with z up so g_world = (0, 0, -g)).
@@ -161,8 +168,8 @@ void Model::derivative(const BasicState<Rotors>& x, const StageInput<Rotors>& u,
   const Eigen::Vector3d h_r(0.0, 0.0, J_r * Omega_r);
   Eigen::Vector3d tau = wrench.tail<3>();
   if (u.external_torque) tau += Rt * u.in.external_torque;
-  if (aero_.active()) tau += aero.torque;
-  if (spin_up_torque_) {
+  if (aero_on) tau += aero.torque;
+  if (spin_up_torque) {
     // The rotors' angular momentum J_r sum_i s_i Omega_i e_z changes as they
     // speed up; the motors' reaction on the body is its rate of change,
     // -J_r sum_i s_i Omega_dot_i e_z (seed 003 M_G, differentiated).
@@ -263,7 +270,7 @@ StepStatus Simulator::step(const Input& input, double h) {
   }
 }
 
-template <typename Rotors>
+template <typename Rotors, bool Extended>
 StepStatus Simulator::step_as(const Input& input, double h) {
   assert(h > 0.0 && "the step must be positive");
   assert(input.rotor_speed_commands.size() == model_.airframe().rotor_count() &&
@@ -279,7 +286,7 @@ StepStatus Simulator::step_as(const Input& input, double h) {
   try {
     next = rk4_step(x_n, time(), h, [&](const X& x, double /*t*/) {
       X dx;
-      model_.derivative(x, u, dx);
+      model_.derivative_as<Rotors, Extended>(x, u, dx);
       return dx;
     });
   } catch (const SingularAttitudeError& e) {
@@ -315,18 +322,27 @@ StepStatus Simulator::step_as(const Input& input, double h) {
   return StepStatus::kOk;
 }
 
-// The rotor storages Simulator::step uses (and RotorVector for any count).
-template void Model::derivative(const BasicState<RotorVector>&, const StageInput<RotorVector>&,
-                                BasicState<RotorVector>&) const;
-template void Model::derivative(const BasicState<Eigen::Matrix<double, 4, 1>>&,
-                                const StageInput<Eigen::Matrix<double, 4, 1>>&,
-                                BasicState<Eigen::Matrix<double, 4, 1>>&) const;
-template void Model::derivative(const BasicState<Eigen::Matrix<double, 6, 1>>&,
-                                const StageInput<Eigen::Matrix<double, 6, 1>>&,
-                                BasicState<Eigen::Matrix<double, 6, 1>>&) const;
-template void Model::derivative(const BasicState<Eigen::Matrix<double, 8, 1>>&,
-                                const StageInput<Eigen::Matrix<double, 8, 1>>&,
-                                BasicState<Eigen::Matrix<double, 8, 1>>&) const;
+// The rotor storages Simulator::step uses (and RotorVector for any count),
+// each with and without the extended terms.
+using Rotors4 = Eigen::Matrix<double, 4, 1>;
+using Rotors6 = Eigen::Matrix<double, 6, 1>;
+using Rotors8 = Eigen::Matrix<double, 8, 1>;
+template void Model::derivative_as<RotorVector, false>(const BasicState<RotorVector>&, const StageInput<RotorVector>&,
+                                                     BasicState<RotorVector>&) const;
+template void Model::derivative_as<RotorVector, true>(const BasicState<RotorVector>&, const StageInput<RotorVector>&,
+                                                    BasicState<RotorVector>&) const;
+template void Model::derivative_as<Rotors4, false>(const BasicState<Rotors4>&, const StageInput<Rotors4>&,
+                                                 BasicState<Rotors4>&) const;
+template void Model::derivative_as<Rotors4, true>(const BasicState<Rotors4>&, const StageInput<Rotors4>&,
+                                                BasicState<Rotors4>&) const;
+template void Model::derivative_as<Rotors6, false>(const BasicState<Rotors6>&, const StageInput<Rotors6>&,
+                                                 BasicState<Rotors6>&) const;
+template void Model::derivative_as<Rotors6, true>(const BasicState<Rotors6>&, const StageInput<Rotors6>&,
+                                                BasicState<Rotors6>&) const;
+template void Model::derivative_as<Rotors8, false>(const BasicState<Rotors8>&, const StageInput<Rotors8>&,
+                                                 BasicState<Rotors8>&) const;
+template void Model::derivative_as<Rotors8, true>(const BasicState<Rotors8>&, const StageInput<Rotors8>&,
+                                                BasicState<Rotors8>&) const;
 
 std::string describe(const State& x) {
   std::ostringstream s;

@@ -285,6 +285,46 @@ TEST(Aerodynamics, WithEveryTermOffTheFlightIsBitIdentical) {
   }
 }
 
+TEST(Aerodynamics, ThePlainPathAndTheExtendedPathAgreeWhereNoTermIsOn) {
+  // Model::derivative_as<Rotors, false> leaves the extended terms out of
+  // the code; with none of them set it must give the extended path's bits.
+  const qs::Airframe a = shipped("hummingbird_x");
+  const qs::Model model(a);
+  EXPECT_FALSE(model.extended());
+  using Rotors = Eigen::Matrix<double, 4, 1>;
+  qs::BasicState<Rotors> x;
+  x.position = Vector3d(0.3, -0.2, 0.4);
+  x.velocity = Vector3d(3.0, 1.0, -0.5);
+  x.attitude = qs::quaternion_from_euler({0.2, -0.1, 0.7});
+  x.body_rates = Vector3d(0.4, -0.1, 0.2);
+  x.rotor_speeds = Rotors(450.0, 470.0, 430.0, 460.0);
+  qs::Input in = qs::test::constant_rotors(a, 480.0);
+  in.wind = Vector3d(2.0, -1.0, 0.3);
+  const Rotors Omega_cmd(480.0, 400.0, 480.0, 500.0);
+  const qs::StageInput<Rotors> u(in, Omega_cmd);
+  qs::BasicState<Rotors> plain, extended;
+  model.derivative_as<Rotors, false>(x, u, plain);
+  model.derivative_as<Rotors, true>(x, u, extended);
+  EXPECT_EQ(plain.position, extended.position);
+  EXPECT_EQ(plain.velocity, extended.velocity);
+  EXPECT_EQ(plain.attitude.coeffs(), extended.attitude.coeffs());
+  EXPECT_EQ(plain.body_rates, extended.body_rates);
+  EXPECT_EQ(plain.rotor_speeds, extended.rotor_speeds);
+  // Each extended key alone selects the extended path, and the ground
+  // effect only over a ground plane.
+  qs::Airframe spin_up = a, slow_down = a, ground = a;
+  spin_up.spin_up_torque = true;
+  slow_down.time_constant_down = 0.025;
+  ground.aerodynamics.rotor_radius = R_rotor;
+  EXPECT_TRUE(qs::Model(spin_up).extended());
+  EXPECT_TRUE(qs::Model(slow_down).extended());
+  qs::Model over_ground(ground);
+  EXPECT_TRUE(over_ground.extended());
+  over_ground.set_ground_plane(false);
+  EXPECT_FALSE(over_ground.extended());
+  EXPECT_TRUE(qs::Model(shipped("hummingbird_x_aero")).extended());
+}
+
 TEST(Aerodynamics, TheAeroAirframeHasEveryTermOnOverTheDefaultOne) {
   const qs::Airframe x = shipped("hummingbird_x"), aero = shipped("hummingbird_x_aero");
   EXPECT_EQ(aero.mass, x.mass);

@@ -107,4 +107,85 @@ class AeroModel {
   bool active_ = false;
 };
 
+template <int N>
+[[gnu::always_inline]] inline BodyWrench AeroModel::wrench(const Eigen::Matrix3d& R, const Eigen::Vector3d& v_a,
+                             const Eigen::Vector3d& omega, double z, const double* Omega_in,
+                             const double* eta_in) const {
+  // The same terms as add_rotor() for every rotor, with the sums over the
+  // rotors taken once (the terms linear in the hub air speed
+  // v_i = v_a + omega x r_i need only S = sum_i w_i and P = sum_i w_i r_i,
+  // w_i = eta_i Omega_i), as arrays over the rotors; a test holds the two
+  // equal to 1e-12.
+  using Rotors = Eigen::Array<double, N, 1, 0, N == Eigen::Dynamic ? kMaxRotors : N, 1>;
+  const int n = n_;
+  const Eigen::Map<const Rotors> Omega(Omega_in, n), eta(eta_in, n);
+  const auto numbers = rotor_numbers_.template leftCols<N>(n);
+  const auto rotor_positions = r_rows_.template leftCols<N>(n);
+  const auto r_x = rotor_positions.row(0).transpose().array();
+  const auto r_y = rotor_positions.row(1).transpose().array();
+  const auto r_z = rotor_positions.row(2).transpose().array();
+  const double p = omega.x(), q = omega.y(), r = omega.z();
+
+  const Rotors w = eta * Omega;  // w_i = eta_i Omega_i
+  // The ground effect's division and the parasitic drag's square root come
+  // first and their results are used last, so that the terms between them
+  // run while they are under way.
+  Rotors ratio;  // T_IGE / T_OGE at each hub, 1 without the ground effect
+  if (ground_) {
+    // The ratio as ground_effect_ratio() gives it at the hub height
+    // z_i = z + e_z . r_i (e_z: world up in the body frame).
+    const Rotors z_i = (z + R(2, 0) * r_x + R(2, 1) * r_y + R(2, 2) * r_z).max(z_min_);
+    ratio = z_i * z_i / (z_i * z_i - R_squared_over_16_);
+  } else {
+    ratio.setOnes(n);
+  }
+  const double speed = parasitic_ ? v_a.norm() : 0.0;  // |v_a|
+
+  Eigen::Vector3d F = Eigen::Vector3d::Zero(), tau = Eigen::Vector3d::Zero();
+  // S, P and sum_i w_i M_i at once: the rotor numbers times w, one product
+  // over whole columns (aligned) rather than two over their halves.
+  const Eigen::Matrix<double, kRows, 1> sums = numbers * w.matrix();
+  const double S = sums(kOne);
+  const Eigen::Vector3d P(sums(kRx), sums(kRy), sums(kRz));
+  // sum_i w_i v_i = S v_a + omega x P.
+  const Eigen::Vector3d wv = S * v_a + omega.cross(P);
+  if (rotor_drag_) {
+    // Rotor drag, sum_i H_i = -K sum_i w_i v_i; its torque
+    // sum_i r_i x H_i = -P x (K v_a) + (sum_i w_i M_i) omega.
+    const double M_xx = sums(kMxx), M_yy = sums(kMyy), M_zz = sums(kMzz);
+    const double M_xy = sums(kMxy), M_xz = sums(kMxz), M_yz = sums(kMyz);
+    F -= k_rotor_.cwiseProduct(wv);
+    tau += Eigen::Vector3d(M_xx * p + M_xy * q + M_xz * r, M_xy * p + M_yy * q + M_yz * r,
+                           M_xz * p + M_yz * q + M_zz * r) -
+           P.cross(k_rotor_.cwiseProduct(v_a));
+  }
+  if (flapping_) {
+    // Blade flapping, sum_i k_flap w_i (v_i x e_z) = k_flap (wv_y, -wv_x, 0).
+    tau.x() += k_flap_ * wv.y();
+    tau.y() -= k_flap_ * wv.x();
+  }
+  if (thrust_terms_) {
+    // Translational lift and ground effect on rotor i, as in add_rotor():
+    // T_i = eta_i ((k_f Omega_i^2 + k_h (v_i,x^2 + v_i,y^2)) ratio_i - k_f Omega_i^2).
+    const Rotors v_x = v_a.x() + q * r_z - r * r_y;
+    const Rotors v_y = v_a.y() + r * r_x - p * r_z;
+    const Rotors T_0 = k_f_ * Omega * Omega;
+    const Rotors T_lift = k_h_ * (v_x * v_x + v_y * v_y);
+    const Rotors T_i = eta * ((T_0 + T_lift) * ratio - T_0);
+    // sum_i T_i e_z and sum_i r_i x (T_i e_z) = sum_i T_i (r_i,y, -r_i,x, 0).
+    F.z() += T_i.sum();
+    tau.x() += (T_i * r_y).sum();
+    tau.y() -= (T_i * r_x).sum();
+  }
+  if (parasitic_) {
+    // Parasitic (body) drag in norm form, D = -|v_a| diag(c_Dx, c_Dy, c_Dz)
+    // v_a at the centre of mass (RotorPy, Folk et al. 2023).
+    F -= speed * c_D_.cwiseProduct(v_a);
+  }
+  BodyWrench total;
+  total.force = F;
+  total.torque = tau;
+  return total;
+}
+
 }  // namespace quadrotor_sim

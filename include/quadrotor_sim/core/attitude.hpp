@@ -66,9 +66,9 @@ Eigen::Vector3d body_rate_from_euler_rate(const Euler& e,
 
 /// Quaternion kinematics q_dot = 1/2 q (x) (0, omega) (seed 001 eq. 7).
 /// Returned as a (non-unit) quaternion holding the four derivatives.
-/// Inline: each RK4 stage of the model evaluates it.
-inline Eigen::Quaterniond quaternion_derivative(const Eigen::Quaterniond& q,
-                                         const Eigen::Vector3d& omega) {
+/// Always inlined: each RK4 stage of the model evaluates it.
+[[gnu::always_inline]] inline Eigen::Quaterniond quaternion_derivative(const Eigen::Quaterniond& q,
+                                                                       const Eigen::Vector3d& omega) {
   const double q0 = q.w(), q1 = q.x(), q2 = q.y(), q3 = q.z();
   const double P = omega.x(), Q = omega.y(), R = omega.z();
   // seed 001 eq. (7) is q_dot = M(q) (0, P, Q, R)^T; the seed omits the

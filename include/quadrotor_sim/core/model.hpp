@@ -102,7 +102,23 @@ class Model {
   /// The same into dx, for the rotor storage of x (RotorVector, or a fixed
   /// size equal to the rotor count); one RK4 stage of Simulator::step.
   template <typename Rotors>
-  void derivative(const BasicState<Rotors>& x, const StageInput<Rotors>& u, BasicState<Rotors>& dx) const;
+  void derivative(const BasicState<Rotors>& x, const StageInput<Rotors>& u, BasicState<Rotors>& dx) const {
+    if (extended_) {
+      derivative_as<Rotors, true>(x, u, dx);
+    } else {
+      derivative_as<Rotors, false>(x, u, dx);
+    }
+  }
+  /// derivative() with `Extended` known at compile time: false leaves out
+  /// the aerodynamic terms and the motors' asymmetric response and spin-up
+  /// torque (the code of the textbook model alone), true keeps each of them
+  /// as its airframe key sets it. Either gives the same answer where the
+  /// airframe sets none of them; extended() says which one applies.
+  template <typename Rotors, bool Extended>
+  void derivative_as(const BasicState<Rotors>& x, const StageInput<Rotors>& u, BasicState<Rotors>& dx) const;
+  /// Whether any aerodynamic term, the asymmetric motor response or the
+  /// spin-up torque is on.
+  bool extended() const { return extended_; }
 
   /// Thrust and body torques of the rotors at speeds Omega (A Omega^2).
   Wrench rotor_wrench(const RotorVector& Omega) const;
@@ -126,7 +142,10 @@ class Model {
 
   /// Whether the body flies over the airframe's ground plane, so that the
   /// ground effect acts near it (true unless the simulator has no ground).
-  void set_ground_plane(bool present) { aero_ = AeroModel(airframe_, present); }
+  void set_ground_plane(bool present) {
+    aero_ = AeroModel(airframe_, present);
+    extended_ = aero_.active() || asymmetric_motor_ || spin_up_torque_;
+  }
 
   /// The aerodynamic terms (docs/physics.md "Aerodynamics").
   const AeroModel& aerodynamics() const { return aero_; }
@@ -158,6 +177,7 @@ class Model {
   double inv_tau_down_ = 0.0;      ///< 1 / tau_down (asymmetric_motor_)
   bool asymmetric_motor_ = false;  ///< rotors.time_constant_down set
   bool spin_up_torque_ = false;    ///< rotors.spin_up_torque and J_r > 0
+  bool extended_ = false;          ///< extended()
 };
 
 enum class StepStatus {
@@ -206,9 +226,14 @@ class Simulator {
   bool ground_active() const;
   template <typename Rotors>
   void apply_ground_contact(BasicState<Rotors>& x) const;
-  /// step() with the rotor speeds in `Rotors` storage.
-  template <typename Rotors>
+  /// step() with the rotor speeds in `Rotors` storage, the model's
+  /// derivative_as<Rotors, Extended>.
+  template <typename Rotors, bool Extended>
   StepStatus step_as(const Input& input, double h);
+  template <typename Rotors>
+  StepStatus step_as(const Input& input, double h) {
+    return model_.extended() ? step_as<Rotors, true>(input, h) : step_as<Rotors, false>(input, h);
+  }
 
   Model model_;
   SimulatorOptions options_;
