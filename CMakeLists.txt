@@ -183,6 +183,10 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_nodes_gain_config test/nodes/test_gain_config.cpp)
   target_link_libraries(test_nodes_gain_config quadrotor_sim_controller_node GTest::gtest_main)
   qs_library_test_setup(test_nodes_gain_config)
+  # Where a /clock tick goes (nodes/clock_publisher.hpp).
+  catkin_add_gtest(test_nodes_clock_listeners test/nodes/test_clock_listeners.cpp)
+  target_link_libraries(test_nodes_clock_listeners ${catkin_LIBRARIES} GTest::gtest_main)
+  qs_library_test_setup(test_nodes_clock_listeners)
 
   find_package(rostest REQUIRED)
   # The set-up scripts' package list brings every module and program used.

@@ -54,6 +54,7 @@ import tempfile
 import time
 
 import rospy
+from nodelet.srv import NodeletLoad
 
 from quadrotor_sim import processes
 from quadrotor_sim.msg import SimulatorStatus
@@ -91,7 +92,8 @@ def value(text, key):
 
 def clean_params():
     """Forget the parameters of the previous run's nodes."""
-    for ns in ("/simulator", "/controller", "/visualizer", "/manager", "/swarm", "/swarm_shard0", "/swarm_shard1"):
+    for ns in ("/simulator", "/controller", "/visualizer", "/manager", "/latency_probe", "/swarm", "/swarm_shard0",
+               "/swarm_shard1"):
         subprocess.run(["rosparam", "delete", ns], capture_output=True)
     subprocess.run(["rosparam", "set", "/use_sim_time", "true"], check=True)
 
@@ -153,30 +155,37 @@ def latency(periods):
 def latency_nodelets(periods):
     """The same probe as a nodelet in the simulator's manager, its callbacks
     served in the simulator's thread (~shared_queue, as sim_nodelets.launch
-    serves the controller's)."""
+    serves the controller's). Both are loaded through the manager's
+    load_nodelet service, so that nothing but the manager runs: a `nodelet
+    load` process, which roslaunch keeps for each nodelet, is a ROS node on
+    sim time like any other, and so one more subscriber to the 1,000 /clock
+    ticks a wall second (docs/benchmarks.md)."""
     clean_params()
     out = os.path.join(tempfile.mkdtemp(), "latency.txt")
     manager = start(["rosrun", "nodelet", "nodelet", "manager", "__name:=manager"])
-    sim = start(["rosrun", "nodelet", "nodelet", "load", "quadrotor_sim/Simulator", "manager", "__name:=simulator",
-                 "_lockstep:=true", "_publish_clock:=true", "_real_time_factor:=0", "_odom_rate:=250",
-                 "_start_at_hover:=true", "_initial_position:=[0,0,1]", "_shared_queue:=true",
-                 # the periods that sample GPS, magnetometer and barometer are the
-                 # slow tail with sensors on (docs/benchmarks.md)
-                 "_sensors:=false"])
     try:
+        rospy.wait_for_service("/manager/load_nodelet", 60.0)
+        load = rospy.ServiceProxy("/manager/load_nodelet", NodeletLoad)
+        rospy.set_param("/simulator", {
+            "lockstep": True, "publish_clock": True, "real_time_factor": 0.0, "odom_rate": 250.0,
+            "start_at_hover": True, "initial_position": [0.0, 0.0, 1.0], "shared_queue": True,
+            # the periods that sample GPS, magnetometer and barometer are the
+            # slow tail with sensors on (docs/benchmarks.md)
+            "sensors": False})
+        if not load("/simulator", "quadrotor_sim/Simulator", [], [], [], "").success:
+            raise RuntimeError("the manager did not load the simulator")
         wait_for_topic("/status")
-        probe = start(["rosrun", "nodelet", "nodelet", "load", "quadrotor_sim/LatencyProbe", "manager",
-                       "__name:=latency_probe", "_periods:=%d" % periods, "_output:=" + out, "_shared_queue:=true"])
+        rospy.set_param("/latency_probe", {"periods": periods, "output": out, "shared_queue": True})
+        if not load("/latency_probe", "quadrotor_sim/LatencyProbe", [], [], [], "").success:
+            raise RuntimeError("the manager did not load the latency probe")
         deadline = time.monotonic() + 300.0
         while not os.path.exists(out) or "latency_us_max" not in open(out).read():
             if time.monotonic() > deadline or manager.poll() is not None:
                 raise RuntimeError("the latency probe nodelet wrote no figures")
             time.sleep(0.2)
         text = open(out).read()
-        stop(probe)
         return value(text, "latency_us_p50"), value(text, "latency_us_p99")
     finally:
-        stop(sim)
         stop(manager)
 
 
