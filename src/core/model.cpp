@@ -61,7 +61,7 @@ RotorVector Model::clamp_speeds(const RotorVector& Omega) const {
 }
 
 template <typename Rotors>
-Eigen::Vector3d Model::body_force(const Eigen::Matrix3d& R, const Eigen::Vector3d& v, double T,
+[[gnu::always_inline]] inline Eigen::Vector3d Model::body_force(const Eigen::Matrix3d& R, const Eigen::Vector3d& v, double T,
                                   const StageInput<Rotors>& u) const {
   const auto Rt = R.transpose();
   Eigen::Vector3d F(0.0, 0.0, T);  // F_thrust along body +z
