@@ -89,17 +89,16 @@ SensorSuite::SensorSuite(const SensorsConfig& c, const SensorSchedule& schedule,
       magnetometer_model_(c.magnetometer, NoiseStream(c.seed, 3)),
       barometer_model_(c.barometer, c.gps.altitude_m, NoiseStream(c.seed, 4)),
       rangefinder_model_(c.rangefinder, ground_height, ground, NoiseStream(c.seed, 5)),
-      odometry_model_(c.noisy_odometry, NoiseStream(c.seed, 6)) {}
+      odometry_model_(c.noisy_odometry, NoiseStream(c.seed, 6)) {
+  for (int s = 0; s < kSensorCount; ++s) any_on_ = any_on_ || every(static_cast<Sensor>(s)) > 0;
+}
 
 void SensorSuite::sample(long k, const SensorTruth& truth) {
   fresh_.fill(false);
+  if (!any_on_) return;  // every sensor off: nothing due, nothing delayed
   const State& x = *truth.state;
-  bool any_due = false, any_on = false;
-  for (int s = 0; s < kSensorCount; ++s) {
-    any_on = any_on || every(static_cast<Sensor>(s)) > 0;
-    any_due = any_due || due(static_cast<Sensor>(s), k);
-  }
-  if (!any_on) return;  // every sensor off: nothing due, nothing delayed
+  bool any_due = false;
+  for (int s = 0; s < kSensorCount; ++s) any_due = any_due || due(static_cast<Sensor>(s), k);
   // Body -> world, when a sensor samples at all.
   const Eigen::Matrix3d R =
       any_due ? x.attitude.normalized().toRotationMatrix() : Eigen::Matrix3d::Identity().eval();

@@ -131,6 +131,7 @@ class SensorSuite {
 
   SensorsConfig config_;
   SensorSchedule schedule_;
+  bool any_on_ = false;  ///< some sensor has a rate (fixed by the schedule)
   std::array<bool, kSensorCount> fresh_{};
   ImuModel imu_model_;
   GpsModel gps_model_;
