@@ -37,7 +37,7 @@ Model::Model(Airframe airframe, ModelOptions options)
   inv_tau_up_ = 1.0 / airframe_.time_constant;
   inv_tau_down_ = 1.0 / (asymmetric_motor_ ? airframe_.time_constant_down : airframe_.time_constant);
   spin_up_torque_ = airframe_.spin_up_torque && airframe_.rotor_inertia > 0.0;
-  extended_ = aero_.active() || asymmetric_motor_ || spin_up_torque_;
+  extended_ = any_extended_term();
 }
 
 Wrench Model::rotor_wrench(const RotorVector& Omega) const {
@@ -60,9 +60,10 @@ RotorVector Model::clamp_speeds(const RotorVector& Omega) const {
   return clamped<RotorVector>(Omega, airframe_.min_speed, airframe_.max_speed);
 }
 
+// Inlined into the stages, as the aerodynamic wrench is.
 template <typename Rotors>
-[[gnu::always_inline]] inline Eigen::Vector3d Model::body_force(const Eigen::Matrix3d& R, const Eigen::Vector3d& v, double T,
-                                  const StageInput<Rotors>& u) const {
+[[gnu::always_inline]] inline Eigen::Vector3d Model::body_force(const Eigen::Matrix3d& R, const Eigen::Vector3d& v,
+                                                                double T, const StageInput<Rotors>& u) const {
   const auto Rt = R.transpose();
   Eigen::Vector3d F(0.0, 0.0, T);  // F_thrust along body +z
   if (has_drag_) {
@@ -155,7 +156,7 @@ void Model::derivative_as(const BasicState<Rotors>& x, const StageInput<Rotors>&
     // Gravity in the body frame, R^T (0, 0, -g) = -g (third row of R).
     const Eigen::Vector3d g_body = -g * R.row(2).transpose();
     Eigen::Vector3d F = body_force(R, v, T, u);
-    if (aero_on) F += aero.force;  // F_aero (aerodynamics.cpp)
+    if (aero_on) F += aero.force;  // F_aero (core/aerodynamics.hpp)
     // m (v_dot + omega x v) = F_thrust + F_drag + R^T F_ext + m R^T g
     // (seed 002 "Body Frame" m v_dot + omega x m v = F; seed 003 eq. with
     // m R^T g, here with z up so g_world = (0, 0, -g)).

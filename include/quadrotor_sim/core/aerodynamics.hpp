@@ -107,10 +107,12 @@ class AeroModel {
   bool active_ = false;
 };
 
+// Inlined into the model's stages: a call through the shared library
+// spilled every live register around it.
 template <int N>
 [[gnu::always_inline]] inline BodyWrench AeroModel::wrench(const Eigen::Matrix3d& R, const Eigen::Vector3d& v_a,
-                             const Eigen::Vector3d& omega, double z, const double* Omega_in,
-                             const double* eta_in) const {
+                                                           const Eigen::Vector3d& omega, double z,
+                                                           const double* Omega_in, const double* eta_in) const {
   // The same terms as add_rotor() for every rotor, with the sums over the
   // rotors taken once (the terms linear in the hub air speed
   // v_i = v_a + omega x r_i need only S = sum_i w_i and P = sum_i w_i r_i,

@@ -144,7 +144,7 @@ class Model {
   /// ground effect acts near it (true unless the simulator has no ground).
   void set_ground_plane(bool present) {
     aero_ = AeroModel(airframe_, present);
-    extended_ = aero_.active() || asymmetric_motor_ || spin_up_torque_;
+    extended_ = any_extended_term();
   }
 
   /// The aerodynamic terms (docs/physics.md "Aerodynamics").
@@ -159,6 +159,7 @@ class Model {
   template <typename Rotors>
   Eigen::Vector3d body_force(const Eigen::Matrix3d& R, const Eigen::Vector3d& v, double T,
                              const StageInput<Rotors>& u) const;
+  bool any_extended_term() const { return aero_.active() || asymmetric_motor_ || spin_up_torque_; }
   /// The aerodynamic force and torque at state x (rotation R) under `u`.
   template <typename Rotors>
   BodyWrench aero_wrench(const BasicState<Rotors>& x, const Eigen::Matrix3d& R, const StageInput<Rotors>& u) const;
