@@ -58,7 +58,7 @@ void WorkerPool::chunk(int n, int threads, int w, int& begin, int& end) {
   end = begin + base + (w < extra ? 1 : 0);
 }
 
-WorkerPool::WorkerPool(int threads) {
+WorkerPool::WorkerPool(int threads) : cursors_(std::max(1, threads)), slots_(std::max(1, threads)) {
   const int workers = std::max(1, threads) - 1;
   workers_.reserve(workers);
   for (int w = 1; w <= workers; ++w) workers_.emplace_back([this, w] { work(w); });
@@ -74,15 +74,38 @@ WorkerPool::~WorkerPool() {
   for (std::thread& t : workers_) t.join();
 }
 
-void WorkerPool::run_chunk(int w) {
-  int begin = 0, end = 0;
-  chunk(n_, size(), w, begin, end);
-  if (begin >= end) return;
-  try {
-    (*fn_)(begin, end);
-  } catch (...) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (!error_) error_ = std::current_exception();
+bool WorkerPool::take(int c, int& begin, int& end) {
+  Cursor& cursor = cursors_[c];
+  // Cheap look first: a chunk that is done costs no atomic add.
+  if (cursor.next.load(std::memory_order_relaxed) >= cursor.end) return false;
+  begin = cursor.next.fetch_add(cursor.block, std::memory_order_relaxed);
+  if (begin >= cursor.end) return false;
+  end = std::min(begin + cursor.block, cursor.end);
+  return true;
+}
+
+bool WorkerPool::settle(int w, long value) {
+  // Both values of run g (2g and 2g + 1) are above all of earlier runs'.
+  long slot = slots_[w].load();
+  while (slot < value - value % 2) {
+    if (slots_[w].compare_exchange_weak(slot, value)) return true;
+  }
+  return false;
+}
+
+void WorkerPool::run_blocks(int w) {
+  const int threads = size();
+  for (int k = 0; k < threads; ++k) {
+    const int c = (w + k) % threads;  // its own chunk first, then the next ones
+    int begin = 0, end = 0;
+    while (take(c, begin, end)) {
+      try {
+        (*fn_)(begin, end);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (!error_) error_ = std::current_exception();
+      }
+    }
   }
 }
 
@@ -91,25 +114,43 @@ void WorkerPool::run(int n, const std::function<void(int, int)>& fn) {
     if (n > 0) fn(0, n);
     return;
   }
-  n_ = n;
   fn_ = &fn;
   error_ = nullptr;
-  pending_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
+  // The chunks and their blocks, stored before the new generation is
+  // (which publishes them to the workers).
+  for (int c = 0; c < size(); ++c) {
+    int begin = 0, end = 0;
+    chunk(n, size(), c, begin, end);
+    Cursor& cursor = cursors_[c];
+    cursor.end = end;
+    cursor.block = std::max(1, (end - begin + kBlocksPerChunk - 1) / kBlocksPerChunk);
+    cursor.next.store(begin, std::memory_order_relaxed);
+  }
+  finished_.store(0, std::memory_order_relaxed);
   // The lock and the wake-up only for workers that went to sleep: the new
   // generation is stored before the sleepers are counted (both seq_cst), and
   // a worker counts itself before it looks at the generation, so one of the
   // two always sees the other.
-  generation_.fetch_add(1);
+  const long g = generation_.fetch_add(1) + 1;
   if (sleepers_.load() > 0) {
     { std::lock_guard<std::mutex> lock(mutex_); }
     start_cv_.notify_all();
   }
-  run_chunk(0);
-  // Wait for the workers: poll first, then sleep.
-  if (!poll([this] { return pending_.load(std::memory_order_acquire) == 0; }, kCallerBudget)) {
+  run_blocks(0);
+  // Every block is taken now. A worker that has not yet joined this run
+  // (still waking, or its core busy with another process) is left out of
+  // it, so that the caller waits only for the blocks under way: its slot
+  // goes to "cancelled" unless the worker claimed it first.
+  int joined = 0;
+  for (int w = 1; w < size(); ++w) {
+    if (!settle(w, 2 * g + 1)) ++joined;
+  }
+  // Wait for those that joined: poll first, then sleep.
+  const auto all_done = [this, joined] { return finished_.load(std::memory_order_acquire) == joined; };
+  if (!poll(all_done, kCallerBudget)) {
     std::unique_lock<std::mutex> lock(mutex_);
     caller_sleeps_.store(true);
-    done_cv_.wait(lock, [this] { return pending_.load() == 0; });
+    done_cv_.wait(lock, all_done);
     caller_sleeps_.store(false);
   }
   fn_ = nullptr;
@@ -139,8 +180,12 @@ void WorkerPool::work(int w) {
     }
     seen = g;
     if (stop_.load(std::memory_order_acquire)) return;
-    run_chunk(w);
-    if (pending_.fetch_sub(1) == 1 && caller_sleeps_.load()) {
+    // Join run g unless the caller already did all of it and left this
+    // thread out (a later run then has a newer generation).
+    if (!settle(w, 2 * g)) continue;
+    run_blocks(w);
+    finished_.fetch_add(1);
+    if (caller_sleeps_.load()) {
       { std::lock_guard<std::mutex> lock(mutex_); }
       done_cv_.notify_one();
     }
