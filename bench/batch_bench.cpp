@@ -3,7 +3,8 @@
 // batch of flights driven from outside does: the Python module's loop is
 // the same steps with the commands from numpy). Sensors off, no events.
 // Prints `core_batch_vehicle_steps_per_second_m<M> value`, best of the
-// repeats. A benchmark, not a test.
+// repeats (`..._m<M>_threads<T>` when stepped on T threads). A benchmark,
+// not a test.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -18,8 +19,9 @@ namespace qs = quadrotor_sim;
 namespace {
 
 /// Vehicle-steps per second of wall time, or a negative value if a step failed.
-double vehicle_steps_per_second(const qs::Airframe& airframe, int m, long steps) {
+double vehicle_steps_per_second(const qs::Airframe& airframe, int m, long steps, int threads) {
   qs::WorldOptions options;
+  options.threads = threads;
   options.odom_rate = options.imu_rate = options.status_rate = 0.0;  // stepping alone
   qs::World world(options);
   qs::VehicleOptions vehicle_options;
@@ -53,8 +55,8 @@ double vehicle_steps_per_second(const qs::Airframe& airframe, int m, long steps)
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 3 || argc > 5) {
-    std::fprintf(stderr, "usage: quadrotor_sim_batch_bench AIRFRAME.yaml M [steps [repeats]]\n");
+  if (argc < 3 || argc > 6) {
+    std::fprintf(stderr, "usage: quadrotor_sim_batch_bench AIRFRAME.yaml M [steps [repeats [threads]]]\n");
     return 2;
   }
   qs::Airframe airframe;
@@ -67,16 +69,21 @@ int main(int argc, char** argv) {
   const int m = std::stoi(argv[2]);
   const long steps = argc > 3 ? std::stol(argv[3]) : 2000;
   const int repeats = argc > 4 ? std::stoi(argv[4]) : 3;
-  if (m < 1 || steps < 1 || repeats < 1) {
-    std::fprintf(stderr, "quadrotor_sim_batch_bench: M, steps and repeats must be >= 1\n");
+  const int threads = argc > 5 ? std::stoi(argv[5]) : 1;
+  if (m < 1 || steps < 1 || repeats < 1 || threads < 1) {
+    std::fprintf(stderr, "quadrotor_sim_batch_bench: M, steps, repeats and threads must be >= 1\n");
     return 2;
   }
   double best = 0.0;
   for (int r = 0; r < repeats; ++r) {
-    const double rate = vehicle_steps_per_second(airframe, m, steps);
+    const double rate = vehicle_steps_per_second(airframe, m, steps, threads);
     if (rate < 0.0) return 1;
     best = std::max(best, rate);
   }
-  std::printf("core_batch_vehicle_steps_per_second_m%d %.0f\n", m, best);
+  if (threads == 1) {
+    std::printf("core_batch_vehicle_steps_per_second_m%d %.0f\n", m, best);
+  } else {
+    std::printf("core_batch_vehicle_steps_per_second_m%d_threads%d %.0f\n", m, threads, best);
+  }
   return 0;
 }
