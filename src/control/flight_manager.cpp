@@ -107,7 +107,7 @@ FlightManager::FlightManager(const Airframe& airframe, const ControllerParams& g
   max_thrust_ = cascade_.allocation().matrix().row(0).sum() * airframe.max_speed * airframe.max_speed;
 }
 
-double FlightManager::heading() const { return euler_from_quaternion(measurement_.attitude).psi; }
+double FlightManager::heading() const { return heading_from_quaternion(measurement_.attitude); }
 
 bool FlightManager::on_ground() const {
   const Airframe& a = cascade_.airframe();

@@ -21,6 +21,21 @@ Eigen::Matrix3d rotation_from_euler(const Euler& e) {
   return R;
 }
 
+namespace {
+
+/// |cos(theta)| at or below which euler_from_rotation() takes the gimbal
+/// lock's branch.
+constexpr double kLockedCosine = 1e-12;
+
+/// psi of the matrix above given c_theta = cos(theta) >= 0: R21/R11 =
+/// tan(psi); at gimbal lock only phi -/+ psi is defined, and all of it
+/// goes to psi.
+double heading_given(const Eigen::Matrix3d& R, double c_theta) {
+  return c_theta > kLockedCosine ? std::atan2(R(1, 0), R(0, 0)) : std::atan2(-R(0, 1), R(1, 1));
+}
+
+}  // namespace
+
 Euler euler_from_rotation(const Eigen::Matrix3d& R) {
   // Inverse of the matrix above: R31 = -sin(theta), R32/R33 = tan(phi),
   // R21/R11 = tan(psi).
@@ -28,15 +43,22 @@ Euler euler_from_rotation(const Eigen::Matrix3d& R) {
   const double s_theta = std::clamp(-R(2, 0), -1.0, 1.0);
   e.theta = std::asin(s_theta) + 0.0;  // + 0.0 turns -0 into 0
   const double c_theta = std::hypot(R(0, 0), R(1, 0));
-  if (c_theta > 1e-12) {
-    e.phi = std::atan2(R(2, 1), R(2, 2));
-    e.psi = std::atan2(R(1, 0), R(0, 0));
-  } else {
-    // Gimbal lock: only phi -/+ psi is defined. Put it all in psi.
-    e.phi = 0.0;
-    e.psi = std::atan2(-R(0, 1), R(1, 1));
-  }
+  e.phi = c_theta > kLockedCosine ? std::atan2(R(2, 1), R(2, 2)) : 0.0;
+  e.psi = heading_given(R, c_theta);
   return e;
+}
+
+double heading_from_quaternion(const Eigen::Quaterniond& q) {
+  assert(std::abs(q.squaredNorm() - 1.0) < 1e-6 && "unit quaternion expected");
+  const Eigen::Matrix3d R = q.toRotationMatrix();
+  return heading_given(R, std::hypot(R(0, 0), R(1, 0)));
+}
+
+Eigen::Quaterniond quaternion_from_heading(double psi) {
+  // quaternion_from_euler() below at phi = theta = 0: cos 0 = 1 and sin 0 = 0
+  // leave (cos(psi/2), +0, +0, sin(psi/2)) exactly, cos(psi/2) >= 0 for psi
+  // in [-pi, pi].
+  return Eigen::Quaterniond(std::cos(psi / 2), 0.0, 0.0, std::sin(psi / 2));
 }
 
 Eigen::Quaterniond quaternion_from_euler(const Euler& e) {

@@ -209,7 +209,7 @@ bool Simulator::ground_active() const {
 State Simulator::rest_state(const Eigen::Vector3d& position, double psi) const {
   State x;
   x.position = position;
-  x.attitude = quaternion_from_euler({0.0, 0.0, psi});
+  x.attitude = quaternion_from_heading(psi);
   x.euler = Eigen::Vector3d(0.0, 0.0, psi);
   x.rotor_speeds = RotorVector::Zero(model_.airframe().rotor_count());
   return x;
@@ -240,11 +240,11 @@ void Simulator::apply_ground_contact(BasicState<Rotors>& x) const {
   // The ground holds the body: no penetration, no bounce, no sliding, no
   // tipping. It settles level at its current heading; it leaves the ground
   // as soon as a free step ends above it (thrust beyond weight).
-  const double psi = euler_from_quaternion(x.attitude.normalized()).psi;
+  const double psi = heading_from_quaternion(x.attitude.normalized());
   x.position.z() = model_.airframe().ground_height;
   x.velocity.setZero();
   x.body_rates.setZero();
-  x.attitude = quaternion_from_euler({0.0, 0.0, psi});
+  x.attitude = quaternion_from_heading(psi);
   x.euler = Eigen::Vector3d(0.0, 0.0, psi);
 }
 

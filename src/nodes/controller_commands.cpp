@@ -69,7 +69,7 @@ void ControllerNode::on_pose(const geometry_msgs::PoseStamped::ConstPtr& msg, In
     answer(input, {false, "a pose whose orientation is not a unit quaternion (norm " + std::to_string(q.norm()) + ")"});
     return;
   }
-  const double yaw = euler_from_quaternion(q.normalized()).psi;
+  const double yaw = heading_from_quaternion(q.normalized());
   // A goal gives x, y and heading; the altitude stays.
   const Outcome o = input == kGoal ? manager_->goal(p.x(), p.y(), yaw) : manager_->pose(p, yaw);
   if (answer(input, o) && input == kGoal) ROS_INFO("%s", o.message.c_str());
@@ -136,7 +136,7 @@ void ControllerNode::on_trajectory(const trajectory_msgs::MultiDOFJointTrajector
     p.position = from_msg(m.transforms[0].translation);
     if (!m.velocities.empty()) p.velocity = from_msg(m.velocities[0].linear);
     if (!m.accelerations.empty()) p.acceleration = from_msg(m.accelerations[0].linear);
-    p.yaw = euler_from_quaternion(q.normalized()).psi;
+    p.yaw = heading_from_quaternion(q.normalized());
     points.push_back(p);
   }
   try {
@@ -156,7 +156,7 @@ void ControllerNode::on_waypoints(const nav_msgs::Path::ConstPtr& msg) {
       return (void)answer(kWaypoints, {false, "a path whose pose " + std::to_string(i) +
                                                   " has an orientation that is not a unit quaternion"});
     }
-    waypoints.push_back({from_msg(msg->poses[i].pose.position), euler_from_quaternion(q.normalized()).psi});
+    waypoints.push_back({from_msg(msg->poses[i].pose.position), heading_from_quaternion(q.normalized())});
   }
   const Outcome o = manager_->waypoints(waypoints, now());
   if (!answer(kWaypoints, o)) return;
@@ -179,7 +179,7 @@ void ControllerNode::publish_planned_path() {
     pose.header.stamp = ros::Time(p.t);
     pose.header.frame_id = world_frame_;
     pose.pose.position = to_point_msg(p.position);
-    pose.pose.orientation = to_quaternion_msg(quaternion_from_euler({0.0, 0.0, p.yaw}));
+    pose.pose.orientation = to_quaternion_msg(quaternion_from_heading(p.yaw));
     path.poses.push_back(pose);
   }
   path_pub_.publish(path);

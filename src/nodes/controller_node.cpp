@@ -158,7 +158,7 @@ void ControllerNode::publish_reference(const ros::Time& stamp) {
   const Reference& r = manager_->reference();
   const Eigen::Vector3d p = r.level == Level::kPosition ? r.position : manager_->measurement().position;
   ref.pose.position = to_point_msg(p);
-  ref.pose.orientation = to_quaternion_msg(quaternion_from_euler({0.0, 0.0, r.yaw}));
+  ref.pose.orientation = to_quaternion_msg(quaternion_from_heading(r.yaw));
   reference_pub_.publish(ref);
 }
 

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <random>
 #include <vector>
 
 #include "quadrotor_sim/core/attitude.hpp"
@@ -84,6 +86,39 @@ TEST(Attitude, GimbalLockStaysFiniteAndExact) {
       EXPECT_NEAR(back.theta, theta, 1e-7);
       EXPECT_LT((qs::rotation_from_euler(back) - R).norm(), 1e-7);
     }
+  }
+}
+
+TEST(Attitude, TheHeadingAloneIsTheSameBitsAsTheFullEulerAngles) {
+  // heading_from_quaternion() and quaternion_from_heading() stand in for
+  // euler_from_quaternion().psi and quaternion_from_euler({0, 0, psi}) in
+  // the ground contact, every step of a vehicle at rest: they must give the
+  // same bits, so that no trajectory changes.
+  const auto same_bits = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  std::vector<Quaterniond> attitudes;
+  for (const qs::Euler& e : attitude_grid()) attitudes.push_back(qs::quaternion_from_euler(e));
+  for (double theta : {M_PI / 2, -M_PI / 2}) attitudes.push_back(qs::quaternion_from_euler({0.4, theta, -1.1}));
+  attitudes.push_back(Quaterniond(0.0, 1.0, 0.0, 0.0));  // upside down
+  attitudes.push_back(Quaterniond(0.0, 0.0, 0.0, 1.0));  // yaw pi
+  std::mt19937 rng(7);
+  std::normal_distribution<double> normal;
+  for (int k = 0; k < 20000; ++k) {
+    attitudes.push_back(Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng)).normalized());
+  }
+  int locked = 0;
+  for (const Quaterniond& q : attitudes) {
+    const double psi = qs::euler_from_quaternion(q).psi;
+    ASSERT_TRUE(same_bits(qs::heading_from_quaternion(q), psi)) << q.coeffs().transpose();
+    const Matrix3d R = q.toRotationMatrix();
+    if (std::hypot(R(0, 0), R(1, 0)) <= 1e-12) ++locked;
+  }
+  EXPECT_GT(locked, 0);  // the gimbal lock's branch was taken too
+  std::vector<double> headings = {0.0, -0.0, M_PI, -M_PI, M_PI / 2, -M_PI / 2, 1e-300};
+  std::uniform_real_distribution<double> uniform(-M_PI, M_PI);
+  for (int k = 0; k < 20000; ++k) headings.push_back(uniform(rng));
+  for (double psi : headings) {
+    const Quaterniond a = qs::quaternion_from_heading(psi), b = qs::quaternion_from_euler({0.0, 0.0, psi});
+    for (int i = 0; i < 4; ++i) ASSERT_TRUE(same_bits(a.coeffs()(i), b.coeffs()(i))) << "psi " << psi << ", " << i;
   }
 }
 

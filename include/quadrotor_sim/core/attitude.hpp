@@ -53,6 +53,14 @@ Eigen::Quaterniond quaternion_from_euler(const Euler& e);
 /// z-y-x Euler angles of a unit quaternion (same ranges as above).
 Euler euler_from_quaternion(const Eigen::Quaterniond& q);
 
+/// The heading alone: euler_from_quaternion(q).psi, the same bits, without
+/// the work theta and phi take.
+double heading_from_quaternion(const Eigen::Quaterniond& q);
+
+/// The level attitude at heading psi: quaternion_from_euler({0, 0, psi}),
+/// the same bits, with one sine and cosine instead of three.
+Eigen::Quaterniond quaternion_from_heading(double psi);
+
 /// Euler-angle rates from body rates omega = (p, q, r) (seed 001 eq. 1,
 /// seed 002 "euler_rate_from_body_angular_velocity").
 /// Throws SingularAttitudeError at |cos(theta)| < kGimbalLockCosine.
