@@ -17,6 +17,20 @@ Rotors clamped(const Eigen::MatrixBase<Derived>& Omega, double lo, double hi) {
   return Eigen::Map<const Rotors>(Omega.derived().data(), Omega.size()).cwiseMax(lo).cwiseMin(hi);
 }
 
+/// Below this a rotor has stopped (rad/s). The lag's exponential decay
+/// towards a zero command, in floating point, would go on into the
+/// subnormal numbers (about 9 s after the command on hummingbird_x) and
+/// stay at the smallest ones, and every operation on a subnormal is many
+/// times slower on x86. 1e-100 keeps Omega^2 times any coefficient normal
+/// (Omega^2 >= 1e-200); a thrust of k_f Omega^2 ~ 1e-205 N is nothing.
+constexpr double kStoppedRotorSpeed = 1e-100;
+
+/// Rotor speeds nearer zero than kStoppedRotorSpeed set to zero.
+template <typename Rotors>
+Rotors stopped_at_zero(const Rotors& Omega) {
+  return (Omega.array().abs() < kStoppedRotorSpeed).select(0.0, Omega.array()).matrix();
+}
+
 }  // namespace
 
 Model::Model(Airframe airframe, ModelOptions options)
@@ -301,8 +315,9 @@ StepStatus Simulator::step_as(const Input& input, double h) {
   } else {
     next.attitude.normalize();  // renormalise after each step
   }
-  // The lag cannot leave [min, max] analytically; keep RK4 round-off inside too.
-  next.rotor_speeds = clamped<Rotors>(next.rotor_speeds, a.min_speed, a.max_speed);
+  // The lag cannot leave [min, max] analytically; keep RK4 round-off inside
+  // too. A rotor that has run down to nothing has stopped.
+  next.rotor_speeds = stopped_at_zero<Rotors>(clamped<Rotors>(next.rotor_speeds, a.min_speed, a.max_speed));
 
   if (!next.all_finite()) {
     last_error_ = "non-finite state after the step at t=" + std::to_string(time()) +

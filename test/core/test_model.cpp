@@ -119,6 +119,40 @@ TEST(Model, MotorStepFollowsFirstOrderLag) {
   }
 }
 
+TEST(Model, ARotorSpinningDownStopsInsteadOfHoldingASubnormalSpeed) {
+  // The lag's exact decay towards a zero command, in floating point, went
+  // on through the subnormal numbers and stayed at 9.4e-323 rad/s after
+  // about 9 s (hummingbird_x, tau_m = 12.5 ms): every later step computed
+  // on subnormals, several times slower on x86. Each spin-down (command
+  // timeout) ended so.
+  const qs::Airframe a = shipped("hummingbird_x");
+  for (const bool asymmetric : {false, true}) {
+    qs::Airframe b = a;
+    if (asymmetric) b.time_constant_down = 2 * a.time_constant;
+    qs::Simulator sim(b, attitude_only());
+    qs::State x = sim.state();
+    x.rotor_speeds.setConstant(453.0);
+    sim.reset(x);
+    const qs::Input stop = constant_rotors(b, 0.0);
+    const double tau = asymmetric ? b.time_constant_down : b.time_constant;
+    for (int k = 0; k < 30000; ++k) {
+      ASSERT_EQ(sim.step(stop, 0.001), qs::StepStatus::kOk);
+      if (k == 999) {
+        // It follows the lag all the way down: after 1 s, e^(-1 s / tau)
+        // of the start (e^-80, e^-40), RK4's error 3e-5 of it.
+        const double expected = 453.0 * std::exp(-1.0 / tau);
+        ASSERT_NEAR(sim.state().rotor_speeds(0), expected, 1e-4 * expected);
+      }
+      for (int i = 0; i < b.rotor_count(); ++i) {
+        const double Omega = sim.state().rotor_speeds(i);
+        ASSERT_NE(std::fpclassify(Omega), FP_SUBNORMAL) << "step " << k << ": " << Omega;
+        ASSERT_GE(Omega, 0.0);
+      }
+    }
+    EXPECT_EQ(sim.state().rotor_speeds(0), 0.0);
+  }
+}
+
 TEST(Model, RotorCommandsAreLimitedToTheSpeedRange) {
   const qs::Airframe a = shipped("hummingbird_x");
   qs::Simulator sim(a, attitude_only());
