@@ -191,21 +191,25 @@ def latency_nodelets(periods):
 
 def status_rtf(n, settle, paced=False):
     """The real-time factor in /uav1/status once it settles (paced: the
-    worst of the last three samples; unpaced: their median)."""
-    samples = []
+    worst of the last three windows; unpaced: their median). The simulator
+    measures it over windows of at least 1 s of wall time and repeats a
+    window's value in every status until the next one ends: each window
+    counts once, and the first, which holds the start-up, not at all (at 800
+    drones it read 1.0 where the next ones read 6.6)."""
+    windows = []
     # Advertising every drone's topics and services takes a while for thousands.
     start_up = 60.0 + n / 20.0
     deadline = time.monotonic() + 60.0 + start_up
-    while len(samples) < settle and time.monotonic() < deadline:
+    while len(windows) < settle + 1 and time.monotonic() < deadline:
         try:
             s = rospy.wait_for_message("/uav1/status", SimulatorStatus, timeout=start_up)
         except rospy.ROSException:
             break
-        if s.real_time_factor > 0.0:
-            samples.append(s.real_time_factor)
+        if s.real_time_factor > 0.0 and (not windows or s.real_time_factor != windows[-1]):
+            windows.append(s.real_time_factor)
+    samples = windows[1:]
     if not samples:
         raise RuntimeError("no status from a swarm of %d" % n)
-    # The first seconds include advertising every topic: use the last samples.
     last = sorted(samples[-3:])
     return last[0] if paced else last[len(last) // 2]
 
