@@ -76,9 +76,9 @@ class World {
   /// that rejoins a running swarm starts at the swarm's time).
   void start_at(long k);
 
-  /// fn(begin, end) over chunks of the vehicle indices [0, size()), on the
+  /// fn(begin, end) over blocks of the vehicle indices [0, size()), on the
   /// World's threads (for a front end's per-vehicle work, such as building
-  /// each vehicle's messages). Returns when all chunks are done.
+  /// each vehicle's messages). Returns when all blocks are done.
   void for_each_vehicle(const std::function<void(int, int)>& fn);
   int threads() const { return pool_->size(); }
 
