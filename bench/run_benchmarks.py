@@ -197,14 +197,22 @@ def status_rtf(n, settle, paced=False):
     counts once, and the first, which holds the start-up, not at all (at 800
     drones it read 1.0 where the next ones read 6.6)."""
     windows = []
-    # Advertising every drone's topics and services takes a while for thousands.
+    # Advertising every drone's topics and services takes a while for
+    # thousands; from the first status on, a window takes a few wall seconds
+    # at most.
     start_up = 60.0 + n / 20.0
-    deadline = time.monotonic() + 60.0 + start_up
-    while len(windows) < settle + 1 and time.monotonic() < deadline:
+    deadline = None
+    while len(windows) < settle + 1:
+        now = time.monotonic()
+        if deadline is not None and now > deadline:
+            break
         try:
-            s = rospy.wait_for_message("/uav1/status", SimulatorStatus, timeout=start_up)
+            s = rospy.wait_for_message("/uav1/status", SimulatorStatus,
+                                       timeout=start_up if deadline is None else deadline - now)
         except rospy.ROSException:
             break
+        if deadline is None:
+            deadline = time.monotonic() + 60.0 + 5.0 * settle
         if s.real_time_factor > 0.0 and (not windows or s.real_time_factor != windows[-1]):
             windows.append(s.real_time_factor)
     samples = windows[1:]
