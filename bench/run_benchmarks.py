@@ -29,6 +29,10 @@ Starts its own roscore on a free port and stops everything it started.
                                   threads as cores (~threads), sensors off
   drones_realtime_one_thread      the same on one thread (~threads 1), in the same run
   drones_realtime_thread_speedup  their ratio
+  drones_unpaced_rtf_1600         real-time factor of 1,600 such drones unpaced, on as many threads
+  drones_unpaced_rtf_1600_one_thread  as cores and on one, three pairs in turns (medians), with
+  drones_unpaced_thread_speedup   the median of the pairs' ratios (--only threads: minutes, where
+                                  the paced search of drones_realtime takes half an hour)
   python_batch_vehicle_steps_per_second_m1     bench/python_batch_bench.py: vehicle-steps per
   python_batch_vehicle_steps_per_second_m1000  second from Python (quadrotor_sim.core), 1 and
                                                1,000 vehicles, commands and states as numpy arrays
@@ -297,6 +301,20 @@ def swarm_rtf(n, paced, settle, threads):
         stop(p)
 
 
+def threads_unpaced(n=1600):
+    """The same swarm unpaced on every core and on one thread, in turns."""
+    cores = os.cpu_count() or 1
+    pairs = []
+    for _ in range(3):
+        pairs.append((swarm_rtf(n, paced=False, settle=6, threads=cores),
+                      swarm_rtf(n, paced=False, settle=6, threads=1)))
+        print("# %d drones unpaced: %d threads %.2f, one thread %.2f" % (n, cores, pairs[-1][0], pairs[-1][1]),
+              file=sys.stderr)
+    figure("drones_unpaced_rtf_%d" % n, median([a for a, _ in pairs]), "%.2f")
+    figure("drones_unpaced_rtf_%d_one_thread" % n, median([b for _, b in pairs]), "%.2f")
+    figure("drones_unpaced_thread_speedup", median([a / b for a, b in pairs]), "%.2f")
+
+
 def drones(args, threads, record):
     counts = [100, 200, 400, 800] if args.quick else [100, 200, 400, 800, 1200, 1600, 2400]
     if threads > 1:
@@ -346,10 +364,11 @@ def main():
     parser.add_argument("--quick", action="store_true", help="shorter runs")
     parser.add_argument("--csv", help="write the drones / real-time factor points here")
     parser.add_argument("--plot", help="plot real-time factor against drone count here")
-    parser.add_argument("--only", help="comma-separated: core,python,transport,closed_loop,latency,drones,shards")
+    parser.add_argument("--only",
+                        help="comma-separated: core,python,transport,closed_loop,latency,drones,threads,shards")
     args = parser.parse_args()
     only = set(args.only.split(",")) if args.only else {"core", "python", "transport", "closed_loop", "latency",
-                                                         "drones", "shards"}
+                                                         "drones", "threads", "shards"}
 
     core = processes.start_roscore()
     try:
@@ -410,6 +429,9 @@ def main():
             figure("drones_realtime", all_cores)
             figure("drones_realtime_one_thread", one)
             figure("drones_realtime_thread_speedup", all_cores / float(one), "%.2f")
+
+        if "threads" in only:
+            threads_unpaced()
 
         if "shards" in only:
             shards(args)
