@@ -27,7 +27,7 @@ constexpr double kStoppedRotorSpeed = 1e-100;
 
 /// Rotor speeds nearer zero than kStoppedRotorSpeed set to zero.
 template <typename Rotors>
-Rotors stopped_at_zero(const Rotors& Omega) {
+[[gnu::always_inline]] inline Rotors stopped_at_zero(const Rotors& Omega) {
   return (Omega.array().abs() < kStoppedRotorSpeed).select(0.0, Omega.array()).matrix();
 }
 
@@ -297,23 +297,31 @@ StepStatus Simulator::step_as(const Input& input, double h) {
   const StageInput<Rotors> u(input, Omega_cmd);
   const X x_n(state_);
 
+  // The quaternion model integrates the quaternion alone; its Euler angles
+  // stay those of x_n (their derivative is zero).
+  const bool euler = model_.options().attitude_model == AttitudeModel::kEuler;
   X next;
   try {
-    next = rk4_step(x_n, time(), h, [&](const X& x, double /*t*/) {
-      X dx;
-      model_.derivative_as<Rotors, Extended>(x, u, dx);
-      return dx;
-    });
+    next = rk4_step(
+        x_n, time(), h,
+        [&](const X& x, double /*t*/) {
+          X dx;
+          model_.derivative_as<Rotors, Extended>(x, u, dx);
+          return dx;
+        },
+        [euler](const X& x, const X& k, double step, X& y)
+            __attribute__((always_inline)) { scaled_sum(x, k, step, y, euler); });
   } catch (const SingularAttitudeError& e) {
     last_error_ = std::string(e.what()) + " at t=" + std::to_string(time()) +
                   "; last good state: " + describe(state_);
     return StepStatus::kSingularAttitude;
   }
 
-  if (model_.options().attitude_model == AttitudeModel::kEuler) {
+  if (euler) {
     next.attitude = quaternion_from_euler({next.euler.x(), next.euler.y(), next.euler.z()});
   } else {
     next.attitude.normalize();  // renormalise after each step
+    next.euler = x_n.euler;
   }
   // The lag cannot leave [min, max] analytically; keep RK4 round-off inside
   // too. A rotor that has run down to nothing has stopped.

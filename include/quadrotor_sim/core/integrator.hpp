@@ -1,16 +1,17 @@
 // Classic fourth-order Runge-Kutta step (seed 001 eq. 10), generic over the
-// state type. A state type X needs copy and add_scaled(X& y, const X& k, h):
-// y += h k. The derivative f(x, t) returns an X.
+// state type. A state type X needs copy and scaled_sum(x, k, h, y):
+// y = x + h k, where y may be x itself. The derivative f(x, t) returns an X.
 #pragma once
 
 #include <Eigen/Core>
 
 namespace quadrotor_sim {
 
-/// y += h k for Eigen vectors.
+/// y = x + h k for Eigen vectors.
 template <typename Derived>
-void add_scaled(Eigen::MatrixBase<Derived>& y, const Eigen::MatrixBase<Derived>& k, double h) {
-  y += h * k;
+void scaled_sum(const Eigen::MatrixBase<Derived>& x, const Eigen::MatrixBase<Derived>& k, double h,
+                Eigen::MatrixBase<Derived>& y) {
+  y = x + h * k;
 }
 
 /// One RK4 step of x' = f(x, t) from (x_n, t_n) to t_n + h (seed 001 eq. 10):
@@ -19,24 +20,31 @@ void add_scaled(Eigen::MatrixBase<Derived>& y, const Eigen::MatrixBase<Derived>&
 ///   k3 = f(x_n + h/2 k2, t_n + h/2)
 ///   k4 = f(x_n + h k3, t_n + h)
 ///   x_{n+1} = x_n + h (k1/6 + 2 k2/6 + 2 k3/6 + k4/6)
+/// `sum(x, k, h, y)` computes y = x + h k (y may be x); the overload below
+/// uses scaled_sum.
+template <typename X, typename F, typename Sum>
+X rk4_step(const X& x_n, double t_n, double h, F&& f, Sum&& sum) {
+  // Each stage's state is written once from x_n (no copy of x_n first),
+  // and x_{n+1} sums the k_i in the order above.
+  const X k1 = f(x_n, t_n);
+  X x;
+  sum(x_n, k1, h / 2, x);
+  const X k2 = f(x, t_n + h / 2);
+  sum(x_n, k2, h / 2, x);
+  const X k3 = f(x, t_n + h / 2);
+  sum(x_n, k3, h, x);
+  const X k4 = f(x, t_n + h);
+  X x_next;
+  sum(x_n, k1, h / 6, x_next);
+  sum(x_next, k2, 2 * h / 6, x_next);
+  sum(x_next, k3, 2 * h / 6, x_next);
+  sum(x_next, k4, h / 6, x_next);
+  return x_next;
+}
+
 template <typename X, typename F>
 X rk4_step(const X& x_n, double t_n, double h, F&& f) {
-  const X k1 = f(x_n, t_n);
-  X x = x_n;
-  add_scaled(x, k1, h / 2);
-  const X k2 = f(x, t_n + h / 2);
-  x = x_n;
-  add_scaled(x, k2, h / 2);
-  const X k3 = f(x, t_n + h / 2);
-  x = x_n;
-  add_scaled(x, k3, h);
-  const X k4 = f(x, t_n + h);
-  X x_next = x_n;
-  add_scaled(x_next, k1, h / 6);
-  add_scaled(x_next, k2, 2 * h / 6);
-  add_scaled(x_next, k3, 2 * h / 6);
-  add_scaled(x_next, k4, h / 6);
-  return x_next;
+  return rk4_step(x_n, t_n, h, f, [](const X& x, const X& k, double step, X& y) { scaled_sum(x, k, step, y); });
 }
 
 }  // namespace quadrotor_sim

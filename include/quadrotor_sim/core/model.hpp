@@ -48,15 +48,27 @@ struct BasicState {
 
 using State = BasicState<RotorVector>;
 
-/// y += h k, member by member (the quaternion by its four coefficients).
+/// y_i = x_i + h k_i over n doubles (y may be x).
+[[gnu::always_inline]] inline void scaled_sum(const double* x, const double* k, double h, double* y, int n) {
+  for (int i = 0; i < n; ++i) y[i] = x[i] + h * k[i];
+}
+
+/// y = x + h k, member by member (the quaternion by its four coefficients);
+/// y may be x. Inlined into the integrator's step, which calls it eight
+/// times, as plain loops (Eigen's assignments were left as calls there).
+/// `euler` false: y.euler is left as it is (the quaternion model, whose
+/// derivative of it is zero, integrates only the quaternion).
 template <typename Rotors>
-void add_scaled(BasicState<Rotors>& y, const BasicState<Rotors>& k, double h) {
-  y.position += h * k.position;
-  y.velocity += h * k.velocity;
-  y.attitude.coeffs() += h * k.attitude.coeffs();
-  y.body_rates += h * k.body_rates;
-  y.rotor_speeds += h * k.rotor_speeds;
-  y.euler += h * k.euler;
+[[gnu::always_inline]] inline void scaled_sum(const BasicState<Rotors>& x, const BasicState<Rotors>& k, double h,
+                                              BasicState<Rotors>& y, bool euler = true) {
+  scaled_sum(x.position.data(), k.position.data(), h, y.position.data(), 3);
+  scaled_sum(x.velocity.data(), k.velocity.data(), h, y.velocity.data(), 3);
+  scaled_sum(x.attitude.coeffs().data(), k.attitude.coeffs().data(), h, y.attitude.coeffs().data(), 4);
+  scaled_sum(x.body_rates.data(), k.body_rates.data(), h, y.body_rates.data(), 3);
+  y.rotor_speeds.resize(x.rotor_speeds.size());  // a no-op for a fixed count
+  scaled_sum(x.rotor_speeds.data(), k.rotor_speeds.data(), h, y.rotor_speeds.data(),
+             static_cast<int>(x.rotor_speeds.size()));
+  if (euler) scaled_sum(x.euler.data(), k.euler.data(), h, y.euler.data(), 3);
 }
 
 /// What acts on the airframe from outside, held constant over a step.
