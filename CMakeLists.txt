@@ -191,6 +191,8 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   # The set-up scripts' package list brings every module and program used.
   add_rostest(test/packaging/dependencies.test)
+  # The benchmark's drone-count search (bench/run_benchmarks.py).
+  add_rostest(test/bench/drone_search.test)
   foreach(t basics lockstep timeout processes swarm rotors wind sensors)
     add_rostest(test/simulator/sim_${t}.test DEPENDENCIES simulator_node)
   endforeach()

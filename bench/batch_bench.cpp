@@ -35,6 +35,7 @@ double vehicle_steps_per_second(const qs::Airframe& airframe, int m, long steps,
   for (int i = 0; i < m; ++i) {
     vehicle_options.initial_position = Eigen::Vector3d(2.0 * (i % 32), 2.0 * (i / 32), resting ? 0.0 : 1.0);
     qs::Vehicle& v = world.add_vehicle(airframe, vehicle_options);
+    if (resting) continue;  // never commanded
     // Slightly unequal rotors around hover, different per vehicle: climbing,
     // turning flights (no ground contact after lift-off).
     qs::RotorVector u = v.model().allocation().hover_speeds(airframe) * 1.02;

@@ -315,6 +315,27 @@ def threads_unpaced(n=1600):
     figure("drones_unpaced_thread_speedup", median([a / b for a, b in pairs]), "%.2f")
 
 
+def realtime_estimate(points):
+    """Drones one process would hold at real time, from unpaced (count,
+    factor) points: N drones at factor f ~ N f drones at 1, from the largest
+    count at real time or faster (a drone costs more the more there are, so
+    a small count overestimates: 400 at 16.75 would say 6,700 where 4,800 ran
+    at 1.10). Without such a count, from the first point."""
+    above = [(n, f) for n, f in points if f >= 1.0]
+    n, f = max(above) if above else points[0]
+    return int(n * f // 10 * 10)
+
+
+def paced_rtf(n, threads, swarm=None):
+    """The real-time factor of n drones paced at real time; 0 for a swarm
+    that never reported a whole window (it did not keep up)."""
+    try:
+        return (swarm or swarm_rtf)(n, paced=True, settle=5, threads=threads)
+    except RuntimeError as e:
+        print("# %d drones paced: %s" % (n, e), file=sys.stderr)
+        return 0.0
+
+
 def drones(args, threads, record):
     counts = [100, 200, 400, 800] if args.quick else [100, 200, 400, 800, 1200, 1600, 2400]
     if threads > 1:
@@ -326,13 +347,10 @@ def drones(args, threads, record):
         print("# %d drones unpaced: real-time factor %.2f" % (n, rtf), file=sys.stderr)
         if rtf < 0.8:
             break
-    # Cost grows with the count: N drones at factor f ~ N f drones at 1.
-    above = [(n, f) for n, f in points if f >= 1.0]
-    estimate = max(n * f for n, f in above) if above else points[0][0] * points[0][1]
     # Check it paced at real time, stepping down 10 % until it holds.
-    n = int(estimate // 10 * 10)
+    n = realtime_estimate(points)
     while n > 10:
-        held = swarm_rtf(n, paced=True, settle=5, threads=threads)
+        held = paced_rtf(n, threads)
         print("# %d drones paced: real-time factor %.3f" % (n, held), file=sys.stderr)
         if held >= 0.98:
             break

@@ -20,7 +20,7 @@ import rostest
 
 REPO = rospkg.RosPack().get_path("quadrotor_sim")
 # Modules of this package, found through its own paths.
-OWN = {"quadrotor_sim", "sim_test_util", "shard_test_util"}
+OWN = {"quadrotor_sim", "sim_test_util", "shard_test_util", "run_benchmarks"}
 # Programs the scripts and tests run.
 PROGRAMS = ["Xvfb", "import", "convert", "identify", "rviz", "roscore", "roslaunch",
             "rostest", "rosrun", "rosparam", "rostopic", "rosbag", "catkin_make"]
