@@ -337,9 +337,10 @@ def paced_rtf(n, threads, swarm=None):
 
 
 def drones(args, threads, record):
-    counts = [100, 200, 400, 800] if args.quick else [100, 200, 400, 800, 1200, 1600, 2400]
-    if threads > 1:
-        counts += [3200, 4800]
+    # The same counts for every thread count, up to where it falls well
+    # below real time, so that the paced search starts near the answer (one
+    # thread's search once started from 800 drones' factor: 4,220, held at 2,750).
+    counts = [100, 200, 400, 800] + ([1600] if args.quick else [1200, 1600, 2400]) + [3200, 4800]
     points = []
     for n in counts:
         rtf = swarm_rtf(n, paced=False, settle=6, threads=threads)

@@ -217,6 +217,7 @@ void Vehicle::configure_sensors(const SensorsConfig& config, const SensorSchedul
 }
 
 void Vehicle::sample_sensors(long k) {
+  if (!sensors_.any_on()) return;  // every sensor off (swarms, benchmarks): nothing to sample
   SensorTruth truth;
   truth.state = &state();
   // Only the IMU reads the specific force (a model evaluation): only on its steps.

@@ -102,6 +102,9 @@ class SensorSuite {
   /// releases what its delay held back.
   void sample(long k, const SensorTruth& truth);
 
+  /// Some sensor has a rate. When none has, sample() never gives a reading
+  /// and need not be called.
+  bool any_on() const { return any_on_; }
   /// Whether the last sample() gave a new reading of `s`.
   bool fresh(Sensor s) const { return fresh_[static_cast<int>(s)]; }
   /// Whether it gave a new reading of any sensor.
