@@ -452,3 +452,46 @@ TEST(Model, AFailingRotorLosesItsShareAndTipsTheBodyItsWay) {
   only_first(0) = 500.0;
   EXPECT_EQ(model.rotor_wrench(only_first).thrust, 0.0);
 }
+
+TEST(Model, ARotorCountWithoutFixedStorageStepsTheSameFlight) {
+  // Simulator::step runs 4, 6 and 8 rotors in fixed-size storage and any
+  // other count in RotorVector. A fifth rotor at the centre that never
+  // turns adds nothing (no thrust, torque or momentum), so the five-rotor
+  // airframe, stepped in RotorVector, flies the four-rotor one's tumbling,
+  // climbing flight; only the order of the sums over the rotors differs.
+  const qs::Airframe a = shipped("hummingbird_x");
+  qs::Airframe b = a;
+  b.rotors.push_back(qs::RotorGeometry{});
+  qs::validate_airframe(b);
+  ASSERT_EQ(b.rotor_count(), 5);
+  qs::SimulatorOptions o;
+  o.ground = false;
+  qs::Simulator four(a, o), five(b, o);
+  qs::State x = four.rest_state(Eigen::Vector3d(0, 0, 10), 0.3);
+  x.body_rates = Eigen::Vector3d(0.4, -0.2, 0.6);
+  x.velocity = Eigen::Vector3d(1.0, 0.5, -0.3);
+  four.reset(x);
+  x.rotor_speeds.resize(5);
+  x.rotor_speeds.setZero();
+  five.reset(x);
+  qs::Input u4;
+  u4.rotor_speed_commands.resize(4);
+  u4.rotor_speed_commands << 470.0, 430.0, 455.0, 440.0;
+  u4.wind = Eigen::Vector3d(2.0, -1.0, 0.0);
+  qs::Input u5 = u4;
+  u5.rotor_speed_commands.resize(5);
+  u5.rotor_speed_commands << 470.0, 430.0, 455.0, 440.0, 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    ASSERT_EQ(four.step(u4, 0.001), qs::StepStatus::kOk);
+    ASSERT_EQ(five.step(u5, 0.001), qs::StepStatus::kOk);
+  }
+  const qs::State& p = four.state();
+  const qs::State& q = five.state();
+  EXPECT_GT(std::abs(p.position.z() - 10.0), 0.5);  // it went somewhere
+  EXPECT_LT((p.position - q.position).norm(), 1e-9);
+  EXPECT_LT((p.velocity - q.velocity).norm(), 1e-9);
+  EXPECT_LT(p.attitude.angularDistance(q.attitude), 1e-9);
+  EXPECT_LT((p.body_rates - q.body_rates).norm(), 1e-9);
+  EXPECT_LT((p.rotor_speeds - q.rotor_speeds.head<4>()).norm(), 1e-9);
+  EXPECT_EQ(q.rotor_speeds(4), 0.0);
+}
