@@ -123,9 +123,15 @@ macro(qs_add_library_targets)
   # The World's worker pool (core/worker_pool.hpp) runs on std::thread.
   find_package(Threads REQUIRED)
   target_link_libraries(quadrotor_sim_core PUBLIC Eigen3::Eigen yaml-cpp ${GEOGRAPHICLIB_LIBRARY} Threads::Threads)
+  # A call from one function of a library to another goes direct and may be
+  # inlined, not through the PLT: nobody replaces the libraries' functions
+  # with others of the same name at load time (GCC's default for shared
+  # libraries allows that, and pays for it on every call within them).
+  target_compile_options(quadrotor_sim_core PRIVATE -fno-semantic-interposition)
 
   add_library(quadrotor_sim_control ${QS_CONTROL_SOURCES})
   target_link_libraries(quadrotor_sim_control PUBLIC quadrotor_sim_core)
+  target_compile_options(quadrotor_sim_control PRIVATE -fno-semantic-interposition)
 
   add_executable(quadrotor_sim_offline ${QS_ROOT}/src/tools/offline_runner_main.cpp)
   target_link_libraries(quadrotor_sim_offline quadrotor_sim_control)

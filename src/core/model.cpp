@@ -300,17 +300,27 @@ StepStatus Simulator::step_as(const Input& input, double h) {
   // The quaternion model integrates the quaternion alone; its Euler angles
   // stay those of x_n (their derivative is zero).
   const bool euler = model_.options().attitude_model == AttitudeModel::kEuler;
-  X next;
+  // The stages' sums and the final one, inlined into the step.
+  struct Sum {
+    bool euler;
+    [[gnu::always_inline]] void operator()(const X& x, const X& k, double step, X& y) const {
+      scaled_sum(x, k, step, y, euler);
+    }
+    [[gnu::always_inline]] void operator()(const X& x, const X& k1, const X& k2, const X& k3, const X& k4,
+                                           double step, X& y) const {
+      rk4_sum(x, k1, k2, k3, k4, step, y, euler);
+    }
+  };
+  X next = rk4_storage(x_n);
   try {
     next = rk4_step(
         x_n, time(), h,
         [&](const X& x, double /*t*/) {
-          X dx;
+          X dx = rk4_storage(x);  // derivative_as writes every member
           model_.derivative_as<Rotors, Extended>(x, u, dx);
           return dx;
         },
-        [euler](const X& x, const X& k, double step, X& y)
-            __attribute__((always_inline)) { scaled_sum(x, k, step, y, euler); });
+        Sum{euler});
   } catch (const SingularAttitudeError& e) {
     last_error_ = std::string(e.what()) + " at t=" + std::to_string(time()) +
                   "; last good state: " + describe(state_);

@@ -50,9 +50,12 @@ Vehicle& World::add_vehicle(const Airframe& airframe, VehicleOptions options) {
   const SensorsConfig sensors = apply_overrides(airframe.sensors, options.sensors, options_.imu_rate);
   const SensorSchedule schedule = schedule_sensors(sensors, options_.dt, airframe.source);
   vehicles_.emplace_back(airframe, std::move(options));
-  vehicles_.back().configure_sensors(sensors, schedule);
-  simulators_.push_back(&vehicles_.back().simulator());
-  return vehicles_.back();
+  Vehicle& vehicle = vehicles_.back();
+  vehicle.configure_sensors(sensors, schedule);
+  stepped_.push_back(&vehicle);
+  simulators_.push_back(&vehicle.simulator());
+  if (schedule.every[static_cast<int>(Sensor::kImu)] > 0) ++imu_vehicles_;
+  return vehicle;
 }
 
 void World::start_at(long k) {
@@ -62,43 +65,57 @@ void World::start_at(long k) {
 
 void World::for_each_vehicle(const std::function<void(int, int)>& fn) { pool_->run(size(), fn); }
 
-void World::step() { step(nullptr); }
+void World::step() {
+  step_with([](int) {});
+}
 
 void World::step(const std::function<void(int)>& after) {
+  if (after) {
+    step_with(after);
+  } else {
+    step();
+  }
+}
+
+template <typename After>
+void World::step_with(const After& after) {
   const long k = k_;
   const double dt = options_.dt;
-  const bool collide = options_.collisions && vehicles_.size() > 1;
-  imu_fresh_.resize(vehicles_.size());  // each entry is written below
-  const auto sample = [this, k](int i) {
-    vehicles_[i].sample_sensors(k + 1);
-    imu_fresh_[i] = vehicles_[i].sensors().fresh(Sensor::kImu);
+  const bool collide = options_.collisions && stepped_.size() > 1;
+  // Which vehicles sampled their IMU: only kept when one of them has one.
+  const bool imu = imu_vehicles_ > 0;
+  if (imu) imu_fresh_.resize(stepped_.size());  // each entry is written below
+  Vehicle* const* const vehicles = stepped_.data();
+  const auto sample = [this, k, imu, vehicles](int i) {
+    vehicles[i]->sample_sensors(k + 1);
+    if (imu) imu_fresh_[i] = vehicles[i]->sensors().fresh(Sensor::kImu);
   };
   // Each vehicle alone: its step and, without collisions, its sensors.
   pool_->run(size(), [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
-      vehicles_[i].step(k, dt);
+      vehicles[i]->step(k, dt);
       if (collide) continue;
       sample(i);
-      if (after) after(i);
+      after(i);
     }
   });
-  touched_.clear();
+  if (!touched_.empty()) touched_.clear();
   if (collide) {
     // Between vehicles, after all of them: one thread, a fixed order.
     touched_ = resolve_collisions(simulators_, options_.spheres);
     for (const auto& [a, b] : touched_) {
-      vehicles_[a].count_collision();
-      vehicles_[b].count_collision();
+      vehicles[a]->count_collision();
+      vehicles[b]->count_collision();
     }
     pool_->run(size(), [&](int begin, int end) {
       for (int i = begin; i < end; ++i) {
         sample(i);
-        if (after) after(i);
+        after(i);
       }
     });
   }
   ++k_;
-  imu_sampled_ = std::find(imu_fresh_.begin(), imu_fresh_.end(), 1) != imu_fresh_.end();
+  imu_sampled_ = imu && std::find(imu_fresh_.begin(), imu_fresh_.end(), 1) != imu_fresh_.end();
 }
 
 }  // namespace quadrotor_sim

@@ -89,6 +89,35 @@ TEST(World, EventsFallDueOnStepDivisors) {
   EXPECT_EQ(qs::steps_per_event(0.0, 0.001, "x"), 0);
 }
 
+TEST(World, TheImuFallsDueWhenOneVehicleHasItOnAndNeverWhenNoneHas) {
+  // The world keeps which vehicles sampled their IMU only when one of them
+  // has it on: the one with it on counts, those without do not.
+  for (const bool collisions : {false, true}) {
+    for (const bool any_on : {false, true}) {
+      qs::WorldOptions o = quiet(0.001);
+      o.imu_rate = 250.0;
+      o.collisions = collisions;
+      qs::World w(o);
+      qs::VehicleOptions off = in_the_air(Vector3d(0, 0, 10));
+      off.sensors.enabled = false;
+      w.add_vehicle(shipped("hummingbird_x"), off);
+      qs::VehicleOptions last = in_the_air(Vector3d(5, 0, 10));
+      last.sensors.enabled = any_on;
+      w.add_vehicle(shipped("hummingbird_x"), last);
+      int imu = 0;
+      for (int k = 1; k <= 1000; ++k) {
+        w.step();
+        imu += w.imu_due();
+        if (w.imu_due()) {
+          EXPECT_EQ(k % 4, 0) << k;
+        }
+      }
+      EXPECT_EQ(imu, any_on ? 250 : 0) << "collisions " << collisions;
+      EXPECT_FALSE(w.vehicle(0).sensors().fresh(qs::Sensor::kImu));
+    }
+  }
+}
+
 TEST(World, ARateThatDoesNotDivideThePhysicsRateIsAnError) {
   const std::string e = config_error(30.0, 0.001);
   EXPECT_NE(e.find("odom_rate: 30 Hz does not divide the physics rate 1000 Hz"), std::string::npos) << e;

@@ -94,9 +94,9 @@ class World {
   bool status_due() const { return due(status_every_); }
   long odometry_every() const { return odom_every_; }
 
-  int size() const { return static_cast<int>(vehicles_.size()); }
-  Vehicle& vehicle(int i) { return vehicles_[i]; }
-  const Vehicle& vehicle(int i) const { return vehicles_[i]; }
+  int size() const { return static_cast<int>(stepped_.size()); }
+  Vehicle& vehicle(int i) { return *stepped_[i]; }
+  const Vehicle& vehicle(int i) const { return *stepped_[i]; }
   /// The pairs (vehicle indices, smaller first) that touched in the last step.
   const std::vector<std::pair<int, int>>& collisions() const { return touched_; }
   const WorldOptions& options() const { return options_; }
@@ -107,7 +107,12 @@ class World {
   WorldOptions options_;
   long odom_every_ = 0, status_every_ = 0;
   bool imu_sampled_ = false;
+  template <typename After>
+  void step_with(const After& after);
+
   std::deque<Vehicle> vehicles_;  // a deque: references stay valid as vehicles are added
+  std::vector<Vehicle*> stepped_;  ///< vehicles_ in order, indexed without the deque's arithmetic
+  int imu_vehicles_ = 0;          ///< vehicles with an IMU on
   std::vector<Simulator*> simulators_;
   std::vector<std::pair<int, int>> touched_;
   std::vector<char> imu_fresh_;  ///< per vehicle, written by its own thread
