@@ -123,15 +123,19 @@ macro(qs_add_library_targets)
   # The World's worker pool (core/worker_pool.hpp) runs on std::thread.
   find_package(Threads REQUIRED)
   target_link_libraries(quadrotor_sim_core PUBLIC Eigen3::Eigen yaml-cpp ${GEOGRAPHICLIB_LIBRARY} Threads::Threads)
-  # A call from one function of a library to another goes direct and may be
-  # inlined, not through the PLT: nobody replaces the libraries' functions
-  # with others of the same name at load time (GCC's default for shared
-  # libraries allows that, and pays for it on every call within them).
-  target_compile_options(quadrotor_sim_core PRIVATE -fno-semantic-interposition)
+  # A call between functions of one source file of a library goes direct
+  # and may be inlined, not through the PLT: nobody replaces the libraries'
+  # functions with others of the same name at load time (GCC's default for
+  # shared libraries allows that, and pays for it on such calls). And no
+  # a * b + c is fused into one rounding where the target has FMA: the
+  # same input gives the same bits on every machine, and sums written in
+  # the same order (rk4_sum and four scaled_sum passes) stay equal.
+  set(QS_LIBRARY_FLAGS -fno-semantic-interposition -ffp-contract=off)
+  target_compile_options(quadrotor_sim_core PRIVATE ${QS_LIBRARY_FLAGS})
 
   add_library(quadrotor_sim_control ${QS_CONTROL_SOURCES})
   target_link_libraries(quadrotor_sim_control PUBLIC quadrotor_sim_core)
-  target_compile_options(quadrotor_sim_control PRIVATE -fno-semantic-interposition)
+  target_compile_options(quadrotor_sim_control PRIVATE ${QS_LIBRARY_FLAGS})
 
   add_executable(quadrotor_sim_offline ${QS_ROOT}/src/tools/offline_runner_main.cpp)
   target_link_libraries(quadrotor_sim_offline quadrotor_sim_control)

@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
 #include "quadrotor_sim/core/integrator.hpp"
 
@@ -311,6 +312,8 @@ StepStatus Simulator::step_as(const Input& input, double h) {
       rk4_sum(x, k1, k2, k3, k4, step, y, euler);
     }
   };
+  static_assert(std::is_invocable_v<Sum&, const X&, const X&, const X&, const X&, const X&, double, X&>,
+                "rk4_step takes the one-pass final sum");
   X next = rk4_storage(x_n);
   try {
     next = rk4_step(

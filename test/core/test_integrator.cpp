@@ -80,56 +80,81 @@ TEST(Integrator, QuaternionStaysUnitOverAMillionSteps) {
 TEST(Integrator, TheOnePassFinalSumGivesTheBitsOfTheFourPasses) {
   // rk4_step with a sum that also takes the four k_i at once (as the
   // simulator's does) against the same sum taken four times: every member
-  // of every state bit for bit, on a state whose members are all in use.
-  qs::Airframe a = qs::test::shipped("hummingbird_x");
-  a.drag_linear = Vector3d(0.1, 0.1, 0.2);
-  const qs::Model model(a, {});
-  qs::State x = qs::State();
-  x.position = Vector3d(0.3, -1.7, 10.1);
-  x.velocity = Vector3d(1.1, 0.45, -0.2);
-  x.attitude = Eigen::Quaterniond(0.9, 0.1, -0.3, 0.2).normalized();
-  x.body_rates = Vector3d(0.5, -0.3, 0.8);
-  x.rotor_speeds.resize(4);
-  x.rotor_speeds << 470.0, 430.0, 455.0, 440.0;
-  x.euler = Vector3d(0.1, -0.2, 0.3);
-  qs::Input in;
-  in.rotor_speed_commands.resize(4);
-  in.rotor_speed_commands << 600.0, 300.0, 500.0, 350.0;
-  in.wind = Vector3d(2.0, -1.0, 0.5);
-  const auto f = [&](const qs::State& s, double) { return model.derivative(s, in); };
-  struct FourPasses {
-    void operator()(const qs::State& s, const qs::State& k, double h, qs::State& y) const {
-      qs::scaled_sum(s, k, h, y);
+  // bit for bit, in both attitude models (the quaternion model integrates
+  // the quaternion, the Euler model the Euler angles).
+  for (const qs::AttitudeModel attitude : {qs::AttitudeModel::kQuaternion, qs::AttitudeModel::kEuler}) {
+    SCOPED_TRACE(attitude == qs::AttitudeModel::kEuler ? "Euler" : "quaternion");
+    qs::Airframe a = qs::test::shipped("hummingbird_x");
+    a.drag_linear = Vector3d(0.1, 0.1, 0.2);
+    qs::ModelOptions options;
+    options.attitude_model = attitude;
+    const qs::Model model(a, options);
+    qs::State x = qs::State();
+    x.position = Vector3d(0.3, -1.7, 10.1);
+    x.velocity = Vector3d(1.1, 0.45, -0.2);
+    x.attitude = Eigen::Quaterniond(0.9, 0.1, -0.3, 0.2).normalized();
+    x.body_rates = Vector3d(0.5, -0.3, 0.8);
+    x.rotor_speeds.resize(4);
+    x.rotor_speeds << 470.0, 430.0, 455.0, 440.0;
+    x.euler = Vector3d(0.1, -0.2, 0.3);
+    qs::Input in;
+    in.rotor_speed_commands.resize(4);
+    in.rotor_speed_commands << 600.0, 300.0, 500.0, 350.0;
+    in.wind = Vector3d(2.0, -1.0, 0.5);
+    const auto f = [&](const qs::State& s, double) { return model.derivative(s, in); };
+    struct FourPasses {
+      void operator()(const qs::State& s, const qs::State& k, double h, qs::State& y) const {
+        qs::scaled_sum(s, k, h, y);
+      }
+    };
+    struct OnePass : FourPasses {
+      int* calls;
+      using FourPasses::operator();
+      void operator()(const qs::State& s, const qs::State& k1, const qs::State& k2, const qs::State& k3,
+                      const qs::State& k4, double h, qs::State& y) const {
+        ++*calls;
+        qs::rk4_sum(s, k1, k2, k3, k4, h, y);
+      }
+    };
+    int one_pass_calls = 0;
+    const OnePass one_pass{{}, &one_pass_calls};
+    qs::State four = x, one = x;
+    for (int k = 0; k < 200; ++k) {
+      four = qs::rk4_step(four, k * 0.003, 0.003, f, FourPasses{});
+      one = qs::rk4_step(one, k * 0.003, 0.003, f, one_pass);
     }
-  };
-  struct OnePass : FourPasses {
-    using FourPasses::operator();
-    void operator()(const qs::State& s, const qs::State& k1, const qs::State& k2, const qs::State& k3,
-                    const qs::State& k4, double h, qs::State& y) const {
-      qs::rk4_sum(s, k1, k2, k3, k4, h, y);
-    }
-  };
-  qs::State four = x, one = x;
-  for (int k = 0; k < 200; ++k) {
-    four = qs::rk4_step(four, k * 0.003, 0.003, f, FourPasses{});
-    one = qs::rk4_step(one, k * 0.003, 0.003, f, OnePass{});
+    EXPECT_EQ(one_pass_calls, 200);  // rk4_step took the one-pass sum
+    EXPECT_EQ(one.position, four.position);
+    EXPECT_EQ(one.velocity, four.velocity);
+    EXPECT_EQ(one.attitude.coeffs(), four.attitude.coeffs());
+    EXPECT_EQ(one.body_rates, four.body_rates);
+    EXPECT_EQ(one.rotor_speeds, four.rotor_speeds);
+    EXPECT_EQ(one.euler, four.euler);
+    EXPECT_GT((one.position - x.position).norm(), 0.5);  // it flew
+    EXPECT_GT(attitude == qs::AttitudeModel::kEuler ? (one.euler - x.euler).norm()
+                                                     : one.attitude.angularDistance(x.attitude),
+              0.5);  // and turned
+    // And the one pass is the textbook sum, x + h/6 (k1 + 2 k2 + 2 k3 + k4),
+    // for each member.
+    const qs::State k1 = f(x, 0.0);
+    qs::State y;
+    qs::scaled_sum(x, k1, 0.0015, y);
+    const qs::State k2 = f(y, 0.0);
+    qs::scaled_sum(x, k2, 0.0015, y);
+    const qs::State k3 = f(y, 0.0);
+    qs::scaled_sum(x, k3, 0.003, y);
+    const qs::State k4 = f(y, 0.0);
+    const qs::State next = qs::rk4_step(x, 0.0, 0.003, f, one_pass);
+    const auto textbook = [&](auto member) {
+      return (member(x) + 0.003 / 6 * (member(k1) + 2 * member(k2) + 2 * member(k3) + member(k4))).eval();
+    };
+    EXPECT_NEAR((next.position - textbook([](const qs::State& s) { return s.position; })).norm(), 0.0, 1e-14);
+    EXPECT_NEAR((next.velocity - textbook([](const qs::State& s) { return s.velocity; })).norm(), 0.0, 1e-15);
+    EXPECT_NEAR((next.attitude.coeffs() - textbook([](const qs::State& s) { return s.attitude.coeffs(); })).norm(),
+                0.0, 1e-15);
+    EXPECT_NEAR((next.body_rates - textbook([](const qs::State& s) { return s.body_rates; })).norm(), 0.0, 1e-15);
+    EXPECT_NEAR((next.rotor_speeds - textbook([](const qs::State& s) { return s.rotor_speeds; })).norm(), 0.0,
+                1e-12);
+    EXPECT_NEAR((next.euler - textbook([](const qs::State& s) { return s.euler; })).norm(), 0.0, 1e-15);
   }
-  EXPECT_EQ(one.position, four.position);
-  EXPECT_EQ(one.velocity, four.velocity);
-  EXPECT_EQ(one.attitude.coeffs(), four.attitude.coeffs());
-  EXPECT_EQ(one.body_rates, four.body_rates);
-  EXPECT_EQ(one.rotor_speeds, four.rotor_speeds);
-  EXPECT_EQ(one.euler, four.euler);
-  EXPECT_GT((one.position - x.position).norm(), 1.0);  // it flew
-  // And the one pass is the textbook sum: x + h/6 (k1 + 2 k2 + 2 k3 + k4).
-  const qs::State k1 = f(x, 0.0);
-  qs::State y;
-  qs::scaled_sum(x, k1, 0.0015, y);
-  const qs::State k2 = f(y, 0.0);
-  qs::scaled_sum(x, k2, 0.0015, y);
-  const qs::State k3 = f(y, 0.0);
-  qs::scaled_sum(x, k3, 0.003, y);
-  const qs::State k4 = f(y, 0.0);
-  const Vector3d expected = x.velocity + 0.003 / 6 * (k1.velocity + 2 * k2.velocity + 2 * k3.velocity + k4.velocity);
-  EXPECT_NEAR((qs::rk4_step(x, 0.0, 0.003, f, OnePass{}).velocity - expected).norm(), 0.0, 1e-15);
 }

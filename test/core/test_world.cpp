@@ -108,12 +108,11 @@ TEST(World, TheImuFallsDueWhenOneVehicleHasItOnAndNeverWhenNoneHas) {
       for (int k = 1; k <= 1000; ++k) {
         w.step();
         imu += w.imu_due();
-        if (w.imu_due()) {
-          EXPECT_EQ(k % 4, 0) << k;
-        }
+        // Due exactly when the second vehicle's IMU sampled, every 4th step.
+        EXPECT_EQ(w.imu_due(), w.vehicle(1).sensors().fresh(qs::Sensor::kImu)) << k;
+        EXPECT_EQ(w.imu_due(), any_on && k % 4 == 0) << k;
       }
       EXPECT_EQ(imu, any_on ? 250 : 0) << "collisions " << collisions;
-      EXPECT_FALSE(w.vehicle(0).sensors().fresh(qs::Sensor::kImu));
     }
   }
 }

@@ -17,8 +17,8 @@ void scaled_sum(const Eigen::MatrixBase<Derived>& x, const Eigen::MatrixBase<Der
 
 /// Storage that a stage writes whole before anything reads it: a
 /// default-constructed X unless X's own overload of rk4_storage (found by
-/// argument-dependent lookup) leaves it unset, which saves zeroing six
-/// states a step.
+/// argument-dependent lookup) leaves it unset, which saves setting the
+/// six states of a step to values nothing reads.
 template <typename X>
 X rk4_storage(const X& /*like*/) {
   return X();

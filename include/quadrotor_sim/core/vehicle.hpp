@@ -106,7 +106,9 @@ class Vehicle {
 
   /// Step k: from sim time k dt to (k + 1) dt (the World calls this).
   void step(long k, double dt);
-  /// The sensors, sampled on the World's schedule (the World calls these).
+  /// The sensors, sampled on the World's schedule (the World calls these;
+  /// configure_sensors only when it adds the vehicle, as it keeps count of
+  /// the vehicles with an IMU on).
   void configure_sensors(const SensorsConfig& config, const SensorSchedule& schedule);
   void sample_sensors(long k);
   /// The latest readings and which of them the last step made fresh.
