@@ -137,7 +137,7 @@ void Model::derivative_as(const BasicState<Rotors>& x, const StageInput<Rotors>&
   // The rotors' constants in the stepped storage: eta_i, s_i and A.
   const Eigen::Map<const Rotors> eta(efficiency_.data(), n);
   const Eigen::Map<const Rotors> s(spin_.data(), n);
-  const Eigen::Map<const Eigen::Matrix<double, 4, Rotors::RowsAtCompileTime>> A(allocation_.matrix().data(), 4, n);
+  const double* const A = allocation_.matrix().data();  // 4 x n, column i rotor i's
 
   // Rotation body -> world. RK4 stages carry slightly non-unit quaternions.
   const bool euler_model = options_.attitude_model == AttitudeModel::kEuler;
@@ -147,7 +147,12 @@ void Model::derivative_as(const BasicState<Rotors>& x, const StageInput<Rotors>&
   const auto Rt = R.transpose();
 
   // [T, tau]^T = A (eta Omega^2)                (rotor_wrench; eta_i = 1 unless failing)
-  const Eigen::Vector4d wrench = A * (Omega.array().square() * eta.array()).matrix();
+  // Column by column, in the order of Eigen's product (the columns scaled
+  // and added from the first): a Map of A in the product was copied member
+  // by member into its evaluator, about 20 instructions a stage.
+  const Rotors w = (Omega.array().square() * eta.array()).matrix();
+  Eigen::Vector4d wrench = Eigen::Map<const Eigen::Vector4d>(A) * w(0);
+  for (int i = 1; i < n; ++i) wrench += Eigen::Map<const Eigen::Vector4d>(A + 4 * i) * w(i);
   const double T = wrench(0);
   // Omega_r = sum_i s_i Omega_i                   (seed 003 M_G, s_i from each spin)
   const double Omega_r = s.dot(Omega);
