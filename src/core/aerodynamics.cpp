@@ -73,14 +73,10 @@ AeroModel::AeroModel(const Airframe& a, bool ground_plane) {
   ground_ = R > 0.0 && ground_plane && a.ground_enabled;
   thrust_terms_ = lift_ || ground_;
   n_ = static_cast<int>(r_.size());
+  planar_ = true;
   for (int i = 0; i < n_; ++i) {
-    const Eigen::Vector3d& r_i = r_[i];
-    Eigen::Matrix3d r_x;
-    r_x << 0.0, -r_i.z(), r_i.y(), r_i.z(), 0.0, -r_i.x(), -r_i.y(), r_i.x(), 0.0;
-    const Eigen::Matrix3d M_i = r_x * k_rotor_.asDiagonal() * r_x;
-    rotor_numbers_.col(i) << 1.0, r_i.x(), r_i.y(), r_i.z(), M_i(0, 0), M_i(1, 1), M_i(2, 2), M_i(0, 1),
-        M_i(0, 2), M_i(1, 2);
-    r_rows_.col(i) = r_i;
+    r_rows_.col(i) = r_[i];
+    planar_ = planar_ && r_[i].z() == 0.0;
   }
   active_ = rotor_drag_ || lift_ || flapping_ || parasitic_ || ground_;
 }

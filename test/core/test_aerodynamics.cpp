@@ -399,34 +399,45 @@ TEST(Aerodynamics, BadKeysAreRefusedNamingTheKey) {
   EXPECT_THROW(qs::validate_airframe(a), qs::AirframeError);
 }
 
-// The whole-vehicle wrench takes the sums over the rotors once; it must
-// equal each rotor's terms (rotor(), written rotor by rotor) plus the
-// parasitic drag, at any state, with hubs off the rotor plane too.
+// The whole-vehicle wrench works on arrays over the rotors, with the terms
+// in r_i,z left out when every hub is in the x-y plane; it must equal each
+// rotor's terms (rotor(), written rotor by rotor) plus the parasitic drag,
+// at any state, for hubs in the plane and off it, with the rotor count
+// known at compile time and not.
 TEST(Aerodynamics, TheSummedWrenchEqualsTheRotorsOneByOne) {
-  qs::Airframe a = all_aero();
-  a.rotors[0].position.z() = 0.03;
-  a.rotors[2].position.z() = -0.02;
-  const qs::AeroModel aero(a, true);
-  for (int trial = 0; trial < 5; ++trial) {
-    const Vector3d v_a(1.5 - trial, 0.7 * trial - 1.0, 0.3 * trial);
-    const Vector3d omega(0.4 * trial - 0.9, 1.1 - 0.5 * trial, 0.6);
-    const Matrix3d R = Eigen::AngleAxisd(0.3 * trial, Vector3d(1, 2, 3).normalized()).toRotationMatrix();
-    const double z = 0.05 + 0.1 * trial;
-    qs::RotorVector Omega(4), eta(4);
-    Omega << 400 + 10 * trial, 450, 500 - 20 * trial, 470;
-    eta << 1.0, 0.8, 1.0, 0.5;
-    qs::BodyWrench want;
-    for (int i = 0; i < 4; ++i) {
-      const Vector3d r_i = a.rotors[i].position;
-      const Vector3d v_i = v_a + omega.cross(r_i);
-      const qs::BodyWrench w = aero.rotor(i, v_i, Omega(i), z + R.row(2).dot(r_i), eta(i));
-      want.force += w.force;
-      want.torque += w.torque;
+  for (const bool planar : {true, false}) {
+    qs::Airframe a = all_aero();
+    if (!planar) {
+      a.rotors[0].position.z() = 0.03;
+      a.rotors[2].position.z() = -0.02;
     }
-    want.force -= v_a.norm() * a.aerodynamics.parasitic_drag.cwiseProduct(v_a);
-    const qs::BodyWrench got = aero.wrench(R, v_a, omega, z, Omega, eta);
-    expect_near(got.force, want.force, 1e-12, "force");
-    expect_near(got.torque, want.torque, 1e-12, "torque");
-    EXPECT_GT(want.torque.norm(), 1e-4);
+    const qs::AeroModel aero(a, true);
+    for (int trial = 0; trial < 5; ++trial) {
+      const Vector3d v_a(1.5 - trial, 0.7 * trial - 1.0, 0.3 * trial);
+      const Vector3d omega(0.4 * trial - 0.9, 1.1 - 0.5 * trial, 0.6);
+      const Matrix3d R = Eigen::AngleAxisd(0.3 * trial, Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+      const double z = 0.05 + 0.1 * trial;
+      qs::RotorVector Omega(4), eta(4);
+      Omega << 400 + 10 * trial, 450, 500 - 20 * trial, 470;
+      eta << 1.0, 0.8, 1.0, 0.5;
+      qs::BodyWrench want;
+      for (int i = 0; i < 4; ++i) {
+        const Vector3d r_i = a.rotors[i].position;
+        const Vector3d v_i = v_a + omega.cross(r_i);
+        const qs::BodyWrench w = aero.rotor(i, v_i, Omega(i), z + R.row(2).dot(r_i), eta(i));
+        want.force += w.force;
+        want.torque += w.torque;
+      }
+      want.force -= v_a.norm() * a.aerodynamics.parasitic_drag.cwiseProduct(v_a);
+      const std::string at = std::string(planar ? "planar" : "hubs off the plane") + ", trial " +
+                             std::to_string(trial);
+      const qs::BodyWrench got = aero.wrench(R, v_a, omega, z, Omega, eta);
+      expect_near(got.force, want.force, 1e-12, "force, " + at);
+      expect_near(got.torque, want.torque, 1e-12, "torque, " + at);
+      const qs::BodyWrench got4 = aero.wrench<4>(R, v_a, omega, z, Omega.data(), eta.data());
+      expect_near(got4.force, want.force, 1e-12, "force, 4 rotors, " + at);
+      expect_near(got4.torque, want.torque, 1e-12, "torque, 4 rotors, " + at);
+      EXPECT_GT(want.torque.norm(), 1e-4);
+    }
   }
 }

@@ -82,14 +82,12 @@ class AeroModel {
  private:
   void add_rotor(const Eigen::Vector3d& r_i, const Eigen::Vector3d& v_i, double Omega_i, double z_i,
                  double eta_i, Eigen::Vector3d& F, Eigen::Vector3d& tau) const;
-  /// Per rotor (column i), for the sums of wrench(): 1, r_i (3) and the 6
-  /// entries (xx, yy, zz, xy, xz, yz) of the symmetric
-  /// M_i = [r_i]x diag(k_d, k_d, k_z) [r_i]x, the rotor drag's torque from
-  /// the rates, r_i x (K (omega x r_i)) = M_i omega. Column by column, so
-  /// that the sums are the columns scaled and added.
-  enum Row { kOne, kRx, kRy, kRz, kMxx, kMyy, kMzz, kMxy, kMxz, kMyz, kRows };
-  Eigen::Matrix<double, kRows, kMaxRotors> rotor_numbers_ = Eigen::Matrix<double, kRows, kMaxRotors>::Zero();
-  /// r_i again, row by row: (r_x, r_y, r_z) each an array over the rotors.
+  /// wrench<N>() with Planar: every hub in the body's x-y plane (r_i,z = 0),
+  /// the terms in r_i,z left out.
+  template <int N, bool Planar>
+  BodyWrench wrench_as(const Eigen::Matrix3d& R, const Eigen::Vector3d& v_a, const Eigen::Vector3d& omega,
+                       double z, const double* Omega, const double* eta) const;
+  /// r_i row by row: (r_x, r_y, r_z) each an array over the rotors.
   Eigen::Matrix<double, 3, kMaxRotors, Eigen::RowMajor> r_rows_ =
       Eigen::Matrix<double, 3, kMaxRotors, Eigen::RowMajor>::Zero();
   int n_ = 0;  ///< rotors
@@ -104,6 +102,7 @@ class AeroModel {
   double z_min_ = 0.0;              ///< R/2: the lowest hub height the ground effect uses
   bool rotor_drag_ = false, lift_ = false, flapping_ = false, parasitic_ = false, ground_ = false;
   bool thrust_terms_ = false;  ///< lift_ or ground_: the thrust changes
+  bool planar_ = false;        ///< every r_i,z = 0
   bool active_ = false;
 };
 
@@ -112,20 +111,25 @@ class AeroModel {
 template <int N>
 [[gnu::always_inline]] inline BodyWrench AeroModel::wrench(const Eigen::Matrix3d& R, const Eigen::Vector3d& v_a,
                                                            const Eigen::Vector3d& omega, double z,
-                                                           const double* Omega_in, const double* eta_in) const {
-  // The same terms as add_rotor() for every rotor, with the sums over the
-  // rotors taken once (the terms linear in the hub air speed
-  // v_i = v_a + omega x r_i need only S = sum_i w_i and P = sum_i w_i r_i,
-  // w_i = eta_i Omega_i), as arrays over the rotors; a test holds the two
-  // equal to 1e-12.
+                                                           const double* Omega, const double* eta) const {
+  // Most airframes have their hubs in one plane through the centre of mass:
+  // a sixth of the work is in the terms of r_i,z.
+  return planar_ ? wrench_as<N, true>(R, v_a, omega, z, Omega, eta)
+                 : wrench_as<N, false>(R, v_a, omega, z, Omega, eta);
+}
+
+template <int N, bool Planar>
+[[gnu::always_inline]] inline BodyWrench AeroModel::wrench_as(const Eigen::Matrix3d& R, const Eigen::Vector3d& v_a,
+                                                              const Eigen::Vector3d& omega, double z,
+                                                              const double* Omega_in, const double* eta_in) const {
+  // The same terms as add_rotor() for every rotor, as arrays over the
+  // rotors (w_i = eta_i Omega_i); a test holds the two equal to 1e-12.
   using Rotors = Eigen::Array<double, N, 1, 0, N == Eigen::Dynamic ? kMaxRotors : N, 1>;
   const int n = n_;
   const Eigen::Map<const Rotors> Omega(Omega_in, n), eta(eta_in, n);
-  const auto numbers = rotor_numbers_.template leftCols<N>(n);
-  const auto rotor_positions = r_rows_.template leftCols<N>(n);
-  const auto r_x = rotor_positions.row(0).transpose().array();
-  const auto r_y = rotor_positions.row(1).transpose().array();
-  const auto r_z = rotor_positions.row(2).transpose().array();
+  // r_i's coordinates, each an array over the rotors (rows of r_rows_).
+  const Eigen::Map<const Rotors> r_x(r_rows_.data(), n), r_y(r_rows_.data() + kMaxRotors, n),
+      r_z(r_rows_.data() + 2 * kMaxRotors, n);
   const double p = omega.x(), q = omega.y(), r = omega.z();
 
   const Rotors w = eta * Omega;  // w_i = eta_i Omega_i
@@ -136,48 +140,54 @@ template <int N>
   if (ground_) {
     // The ratio as ground_effect_ratio() gives it at the hub height
     // z_i = z + e_z . r_i (e_z: world up in the body frame).
-    const Rotors z_i = (z + R(2, 0) * r_x + R(2, 1) * r_y + R(2, 2) * r_z).max(z_min_);
+    const Rotors z_i = Planar ? Rotors((z + R(2, 0) * r_x + R(2, 1) * r_y).max(z_min_))
+                              : Rotors((z + R(2, 0) * r_x + R(2, 1) * r_y + R(2, 2) * r_z).max(z_min_));
     ratio = z_i * z_i / (z_i * z_i - R_squared_over_16_);
   } else {
     ratio.setOnes(n);
   }
   const double speed = parasitic_ ? v_a.norm() : 0.0;  // |v_a|
 
-  Eigen::Vector3d F = Eigen::Vector3d::Zero(), tau = Eigen::Vector3d::Zero();
-  // S, P and sum_i w_i M_i at once: the rotor numbers times w, one product
-  // over whole columns (aligned) rather than two over their halves.
-  const Eigen::Matrix<double, kRows, 1> sums = numbers * w.matrix();
-  const double S = sums(kOne);
-  const Eigen::Vector3d P(sums(kRx), sums(kRy), sums(kRz));
-  // sum_i w_i v_i = S v_a + omega x P.
-  const Eigen::Vector3d wv = S * v_a + omega.cross(P);
-  if (rotor_drag_) {
-    // Rotor drag, sum_i H_i = -K sum_i w_i v_i; its torque
-    // sum_i r_i x H_i = -P x (K v_a) + (sum_i w_i M_i) omega.
-    const double M_xx = sums(kMxx), M_yy = sums(kMyy), M_zz = sums(kMzz);
-    const double M_xy = sums(kMxy), M_xz = sums(kMxz), M_yz = sums(kMyz);
-    F -= k_rotor_.cwiseProduct(wv);
-    tau += Eigen::Vector3d(M_xx * p + M_xy * q + M_xz * r, M_xy * p + M_yy * q + M_yz * r,
-                           M_xz * p + M_yz * q + M_zz * r) -
-           P.cross(k_rotor_.cwiseProduct(v_a));
-  }
-  if (flapping_) {
-    // Blade flapping, sum_i k_flap w_i (v_i x e_z) = k_flap (wv_y, -wv_x, 0).
-    tau.x() += k_flap_ * wv.y();
-    tau.y() -= k_flap_ * wv.x();
-  }
+  // The air speed at each hub, v_i = v_a + omega x r_i, its x and y parts
+  // (what the thrust terms and the flapping read).
+  const Rotors v_x = Planar ? Rotors(v_a.x() - r * r_y) : Rotors(v_a.x() + q * r_z - r * r_y);
+  const Rotors v_y = Planar ? Rotors(v_a.y() + r * r_x) : Rotors(v_a.y() + r * r_x - p * r_z);
+  // F_i, the force at hub i (body frame), as add_rotor() writes it.
+  Rotors F_z;
   if (thrust_terms_) {
-    // Translational lift and ground effect on rotor i, as in add_rotor():
+    // Translational lift and ground effect on rotor i:
     // T_i = eta_i ((k_f Omega_i^2 + k_h (v_i,x^2 + v_i,y^2)) ratio_i - k_f Omega_i^2).
-    const Rotors v_x = v_a.x() + q * r_z - r * r_y;
-    const Rotors v_y = v_a.y() + r * r_x - p * r_z;
     const Rotors T_0 = k_f_ * Omega * Omega;
     const Rotors T_lift = k_h_ * (v_x * v_x + v_y * v_y);
-    const Rotors T_i = eta * ((T_0 + T_lift) * ratio - T_0);
-    // sum_i T_i e_z and sum_i r_i x (T_i e_z) = sum_i T_i (r_i,y, -r_i,x, 0).
-    F.z() += T_i.sum();
-    tau.x() += (T_i * r_y).sum();
-    tau.y() -= (T_i * r_x).sum();
+    F_z = eta * ((T_0 + T_lift) * ratio - T_0);
+  } else {
+    F_z.setZero(n);
+  }
+  Eigen::Vector3d F = Eigen::Vector3d::Zero(), tau = Eigen::Vector3d::Zero();
+  if (rotor_drag_) {
+    // Rotor drag, H_i = -w_i diag(k_d, k_d, k_z) v_i at hub i.
+    const Rotors v_z = v_a.z() + p * r_y - q * r_x;
+    const Rotors F_x = -(w * (k_rotor_.x() * v_x));
+    const Rotors F_y = -(w * (k_rotor_.y() * v_y));
+    F_z -= w * (k_rotor_.z() * v_z);
+    // sum_i F_i and sum_i r_i x F_i.
+    F = Eigen::Vector3d(F_x.sum(), F_y.sum(), F_z.sum());
+    if (Planar) {
+      tau = Eigen::Vector3d((r_y * F_z).sum(), -(r_x * F_z).sum(), (r_x * F_y - r_y * F_x).sum());
+    } else {
+      tau = Eigen::Vector3d((r_y * F_z - r_z * F_y).sum(), (r_z * F_x - r_x * F_z).sum(),
+                            (r_x * F_y - r_y * F_x).sum());
+    }
+  } else if (thrust_terms_) {
+    // sum_i F_z,i e_z and sum_i r_i x (F_z,i e_z) = sum_i F_z,i (r_i,y, -r_i,x, 0).
+    F.z() = F_z.sum();
+    tau.x() = (r_y * F_z).sum();
+    tau.y() = -(r_x * F_z).sum();
+  }
+  if (flapping_) {
+    // Blade flapping, sum_i k_flap w_i (v_i x e_z) = k_flap sum_i w_i (v_i,y, -v_i,x, 0).
+    tau.x() += k_flap_ * (w * v_y).sum();
+    tau.y() -= k_flap_ * (w * v_x).sum();
   }
   if (parasitic_) {
     // Parasitic (body) drag in norm form, D = -|v_a| diag(c_Dx, c_Dy, c_Dz)
