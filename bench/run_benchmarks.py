@@ -193,30 +193,50 @@ def latency_nodelets(periods):
         stop(manager)
 
 
-def status_rtf(n, settle, paced=False):
+# How long a swarm's first status is waited for, at most (s). Its process
+# advertises every drone's topics and services first, and ROS 1's master
+# checks each new registration against a list of the node's others
+# (rosmaster/registrations.py, NodeRef.add), so the start-up grows with the
+# square of the drones: on the build machine 14 s for 1,000, 33 s for 2,000
+# and 410 s for 6,840 (an allowance of 60 + n / 20 s, 402 s there, counted
+# that swarm as not keeping up). So it is waited for as long as its
+# process lives, up to this.
+START_UP_CAP = 1800.0
+
+
+def status_rtf(n, settle, paced=False, alive=lambda: True, receive=None, clock=time.monotonic):
     """The real-time factor in /uav1/status once it settles (paced: the
     worst of the last three windows; unpaced: their median). The simulator
     measures it over windows of at least 1 s of wall time and repeats a
     window's value in every status until the next one ends: each window
     counts once, and the first, which holds the start-up, not at all (at 800
-    drones it read 1.0 where the next ones read 6.6)."""
+    drones it read 1.0 where the next ones read 6.6). The first status is
+    awaited while alive() holds, up to START_UP_CAP; receive(timeout) gives
+    the next status or raises rospy.ROSException."""
+    if receive is None:
+        def receive(timeout):
+            return rospy.wait_for_message("/uav1/status", SimulatorStatus, timeout=timeout)
     windows = []
-    # Advertising every drone's topics and services takes a while for
-    # thousands; from the first status on, a window takes a few wall seconds
-    # at most.
-    start_up = 60.0 + n / 20.0
-    deadline = None
+    start = clock()
+    deadline = None  # from the first status on, a window takes a few wall seconds at most
     while len(windows) < settle + 1:
-        now = time.monotonic()
-        if deadline is not None and now > deadline:
-            break
+        now = clock()
+        if deadline is None:
+            if not alive() or now - start >= START_UP_CAP:
+                break
+            timeout = min(30.0, START_UP_CAP - (now - start))
+        else:
+            if now > deadline:
+                break
+            timeout = deadline - now
         try:
-            s = rospy.wait_for_message("/uav1/status", SimulatorStatus,
-                                       timeout=start_up if deadline is None else deadline - now)
+            s = receive(timeout)
         except rospy.ROSException:
+            if deadline is None:
+                continue  # still starting, if it lives
             break
         if deadline is None:
-            deadline = time.monotonic() + 60.0 + 5.0 * settle
+            deadline = clock() + 60.0 + 5.0 * settle
         if s.real_time_factor > 0.0 and (not windows or s.real_time_factor != windows[-1]):
             windows.append(s.real_time_factor)
     samples = windows[1:]
@@ -244,7 +264,7 @@ def shard_rtf(n, shards, settle=6):
                     "_real_time_factor:=0", "_odom_rate:=50", "_sensors:=false", "_status_rate:=1",
                     "_start_at_hover:=true", "_command_timeout:=1000", "_threads:=1"]) for s in range(shards)]
     try:
-        rtf = status_rtf(n, settle)
+        rtf = status_rtf(n, settle, alive=lambda: all(p.poll() is None for p in procs))
         marks = []
         for _ in range(2):
             s = rospy.wait_for_message("/uav1/status", SimulatorStatus, timeout=60.0)
@@ -296,7 +316,7 @@ def swarm_rtf(n, paced, settle, threads):
                # with 1,600 drones)
                "_clock_rate:=50"])
     try:
-        return status_rtf(n, settle, paced)
+        return status_rtf(n, settle, paced, alive=lambda: p.poll() is None)
     finally:
         stop(p)
 

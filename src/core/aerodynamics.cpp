@@ -81,8 +81,9 @@ AeroModel::AeroModel(const Airframe& a, bool ground_plane) {
   active_ = rotor_drag_ || lift_ || flapping_ || parasitic_ || ground_;
 }
 
-// One rotor's terms, added to F and tau (body frame): written once, inlined
-// into the loop of wrench() (a call per rotor would cost more than the sums).
+// One rotor's terms, added to F and tau (body frame), with their sources:
+// rotor() gives them for one rotor, and wrench() computes the same for all
+// rotors at once as arrays over them (a test holds the two equal).
 inline void AeroModel::add_rotor(const Eigen::Vector3d& r_i, const Eigen::Vector3d& v_i, double Omega_i,
                                  double z_i, double eta_i, Eigen::Vector3d& F, Eigen::Vector3d& tau) const {
   Eigen::Vector3d F_i = Eigen::Vector3d::Zero();

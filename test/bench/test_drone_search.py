@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The drone-count search of bench/run_benchmarks.py: where the paced search
-starts from the unpaced points, and what a paced point that never reports
-counts as. The benchmark itself is not run here."""
+starts from the unpaced points, what a paced point that never reports
+counts as, and how long a swarm's start-up is waited for. The benchmark
+itself is not run here."""
 import os
 import sys
 import unittest
@@ -39,5 +40,69 @@ class DroneSearch(unittest.TestCase):
         self.assertEqual(rb.paced_rtf(100, 2, swarm=held), 0.99)
 
 
+class FakeClock:
+    """Sim of the wall clock: moves only when a receive waits."""
+
+    def __init__(self):
+        self.t = 0.0
+
+    def __call__(self):
+        return self.t
+
+
+class Status:
+    def __init__(self, real_time_factor):
+        self.real_time_factor = real_time_factor
+
+
+def swarm_statuses(clock, first_at, factors, interval=1.3):
+    """A receive(timeout) of a swarm whose first status comes at first_at s
+    (start-up), then one every interval s with the given factors."""
+    queue = list(factors)
+
+    def receive(timeout):
+        if clock.t < first_at and clock.t + timeout < first_at:
+            clock.t += timeout
+            raise rb.rospy.ROSException("timeout")
+        clock.t = max(clock.t, first_at) + interval
+        if not queue:
+            clock.t += timeout
+            raise rb.rospy.ROSException("timeout")
+        return Status(queue.pop(0))
+    return receive
+
+
+class StartUp(unittest.TestCase):
+    def test_a_swarm_that_starts_slowly_is_waited_for(self):
+        # 6,840 drones took 410 s to start here: ROS 1's master checks each
+        # new registration against a list of the node's others. The wait
+        # allowed 60 + n / 20 = 402 s, and the benchmark counted the swarm
+        # as not holding real time.
+        clock = FakeClock()
+        receive = swarm_statuses(clock, 410.0, [0.01, 0.758, 0.79, 0.802, 0.758, 0.716, 0.658])
+        rtf = rb.status_rtf(6840, 5, paced=True, alive=lambda: True, receive=receive, clock=clock)
+        # settle + 1 windows read, the first (start-up) dropped; paced: the
+        # worst of the last three.
+        self.assertEqual(rtf, 0.716)
+
+    def test_a_swarm_process_that_died_is_not_waited_for(self):
+        clock = FakeClock()
+        receive = swarm_statuses(clock, 1e9, [])
+        with self.assertRaises(RuntimeError):
+            rb.status_rtf(100, 5, alive=lambda: clock.t < 50.0, receive=receive, clock=clock)
+        self.assertLess(clock.t, 120.0)
+
+    def test_the_start_up_wait_has_an_end(self):
+        clock = FakeClock()
+        receive = swarm_statuses(clock, 1e9, [])
+        with self.assertRaises(RuntimeError):
+            rb.status_rtf(100, 5, alive=lambda: True, receive=receive, clock=clock)
+        self.assertLessEqual(clock.t, rb.START_UP_CAP + 60.0)
+
+
+class Harness(DroneSearch, StartUp):
+    """Both, in the one result file rostest reads."""
+
+
 if __name__ == "__main__":
-    rostest.rosrun("quadrotor_sim", "drone_search", DroneSearch)
+    rostest.rosrun("quadrotor_sim", "drone_search", Harness)
