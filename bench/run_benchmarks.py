@@ -194,13 +194,13 @@ def latency_nodelets(periods):
 
 
 # How long a swarm's first status is waited for, at most (s). Its process
-# advertises every drone's topics and services first, and ROS 1's master
-# checks each new registration against a list of the node's others
-# (rosmaster/registrations.py, NodeRef.add), so the start-up grows with the
-# square of the drones: on the build machine 14 s for 1,000, 33 s for 2,000
-# and 410 s for 6,840 (an allowance of 60 + n / 20 s, 402 s there, counted
-# that swarm as not keeping up). So it is waited for as long as its
-# process lives, up to this.
+# advertises every drone's topics and services first, and that start-up
+# grows much faster than the drone count: on the build machine 14 s for
+# 1,000, 33 s for 2,000 and 410 s for 6,840 (an allowance of 60 + n / 20 s,
+# 402 s there, counted that swarm as not keeping up). One cause: ROS 1's
+# master checks each new registration against a list of the node's others
+# (rosmaster/registrations.py, NodeRef.add). So it is waited for as long as
+# its process lives, up to this.
 START_UP_CAP = 1800.0
 
 
@@ -231,6 +231,8 @@ def status_rtf(n, settle, paced=False, alive=lambda: True, receive=None, clock=t
             timeout = deadline - now
         try:
             s = receive(timeout)
+        except rospy.ROSInterruptException:
+            break  # rospy is shutting down: no status will come
         except rospy.ROSException:
             if deadline is None:
                 continue  # still starting, if it lives

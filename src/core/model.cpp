@@ -147,9 +147,11 @@ void Model::derivative_as(const BasicState<Rotors>& x, const StageInput<Rotors>&
   const auto Rt = R.transpose();
 
   // [T, tau]^T = A (eta Omega^2)                (rotor_wrench; eta_i = 1 unless failing)
-  // Column by column, in the order of Eigen's product (the columns scaled
-  // and added from the first): a Map of A in the product was copied member
-  // by member into its evaluator, about 20 instructions a stage.
+  // Column by column, in the order of Eigen's unrolled product for 4, 6 and
+  // 8 rotors (the columns scaled and added from the first): a Map of A in
+  // the product was copied member by member into its evaluator, about 24
+  // instructions a stage.
+  assert(n > 0 && "an airframe has rotors");
   const Rotors w = (Omega.array().square() * eta.array()).matrix();
   Eigen::Vector4d wrench = Eigen::Map<const Eigen::Vector4d>(A) * w(0);
   for (int i = 1; i < n; ++i) wrench += Eigen::Map<const Eigen::Vector4d>(A + 4 * i) * w(i);

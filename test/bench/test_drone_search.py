@@ -56,11 +56,15 @@ class Status:
 
 
 def swarm_statuses(clock, first_at, factors, interval=1.3):
-    """A receive(timeout) of a swarm whose first status comes at first_at s
-    (start-up), then one every interval s with the given factors."""
+    """A receive(timeout) of a swarm that starts up in first_at s and then
+    sends a status every interval s with the given factors."""
     queue = list(factors)
+    calls = []
 
     def receive(timeout):
+        calls.append(timeout)
+        if len(calls) > 1000 or timeout <= 0.0:
+            raise AssertionError("receive called %d times, last with timeout %g" % (len(calls), timeout))
         if clock.t < first_at and clock.t + timeout < first_at:
             clock.t += timeout
             raise rb.rospy.ROSException("timeout")

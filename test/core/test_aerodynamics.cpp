@@ -399,45 +399,71 @@ TEST(Aerodynamics, BadKeysAreRefusedNamingTheKey) {
   EXPECT_THROW(qs::validate_airframe(a), qs::AirframeError);
 }
 
+/// The wrench with the rotor count known at compile time, for 4 and 6.
+qs::BodyWrench fixed_count_wrench(const qs::AeroModel& aero, int n, const Matrix3d& R, const Vector3d& v_a,
+                                  const Vector3d& omega, double z, const qs::RotorVector& Omega,
+                                  const qs::RotorVector& eta) {
+  if (n == 4) return aero.wrench<4>(R, v_a, omega, z, Omega.data(), eta.data());
+  return aero.wrench<6>(R, v_a, omega, z, Omega.data(), eta.data());
+}
+
 // The whole-vehicle wrench works on arrays over the rotors, with the terms
 // in r_i,z left out when every hub is in the x-y plane; it must equal each
 // rotor's terms (rotor(), written rotor by rotor) plus the parasitic drag,
-// at any state, for hubs in the plane and off it, with the rotor count
-// known at compile time and not.
+// at any state, for every set of terms on, for hubs in the plane and off
+// it, for four and six rotors, with the rotor count known at compile time
+// and not.
 TEST(Aerodynamics, TheSummedWrenchEqualsTheRotorsOneByOne) {
-  for (const bool planar : {true, false}) {
-    qs::Airframe a = all_aero();
-    if (!planar) {
-      a.rotors[0].position.z() = 0.03;
-      a.rotors[2].position.z() = -0.02;
-    }
-    const qs::AeroModel aero(a, true);
-    for (int trial = 0; trial < 5; ++trial) {
-      const Vector3d v_a(1.5 - trial, 0.7 * trial - 1.0, 0.3 * trial);
-      const Vector3d omega(0.4 * trial - 0.9, 1.1 - 0.5 * trial, 0.6);
-      const Matrix3d R = Eigen::AngleAxisd(0.3 * trial, Vector3d(1, 2, 3).normalized()).toRotationMatrix();
-      const double z = 0.05 + 0.1 * trial;
-      qs::RotorVector Omega(4), eta(4);
-      Omega << 400 + 10 * trial, 450, 500 - 20 * trial, 470;
-      eta << 1.0, 0.8, 1.0, 0.5;
-      qs::BodyWrench want;
-      for (int i = 0; i < 4; ++i) {
-        const Vector3d r_i = a.rotors[i].position;
-        const Vector3d v_i = v_a + omega.cross(r_i);
-        const qs::BodyWrench w = aero.rotor(i, v_i, Omega(i), z + R.row(2).dot(r_i), eta(i));
-        want.force += w.force;
-        want.torque += w.torque;
+  for (int terms = 1; terms < 32; ++terms) {
+    for (const int n : {4, 6}) {
+      for (const bool planar : {true, false}) {
+        qs::Airframe a = with_aero(terms & 1, terms & 2, terms & 4, terms & 8, terms & 16);
+        if (n == 6) {
+          // A hexarotor: hubs every 60 deg at 0.17 m, spins alternating.
+          a.rotors.clear();
+          for (int i = 0; i < 6; ++i) {
+            const double angle = M_PI / 6.0 + i * M_PI / 3.0;
+            qs::RotorGeometry g;
+            g.position = 0.17 * Vector3d(std::cos(angle), std::sin(angle), 0.0);
+            g.spin = i % 2 == 0 ? qs::Spin::kCcw : qs::Spin::kCw;
+            a.rotors.push_back(g);
+          }
+        }
+        if (!planar) {
+          a.rotors[0].position.z() = 0.03;
+          a.rotors[2].position.z() = -0.02;
+        }
+        const qs::AeroModel aero(a, true);
+        for (int trial = 0; trial < 3; ++trial) {
+          const Vector3d v_a(1.5 - trial, 0.7 * trial - 1.0, 0.3 * trial + 0.2);
+          const Vector3d omega(0.4 * trial - 0.9, 1.1 - 0.5 * trial, 0.6);
+          const Matrix3d R = Eigen::AngleAxisd(0.3 * trial + 0.1, Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+          const double z = 0.05 + 0.1 * trial;
+          qs::RotorVector Omega(n), eta(n);
+          for (int i = 0; i < n; ++i) {
+            Omega(i) = 400.0 + 15.0 * i + 10.0 * trial;
+            eta(i) = i % 3 == 1 ? 0.8 : 1.0;
+          }
+          qs::BodyWrench want;
+          for (int i = 0; i < n; ++i) {
+            const Vector3d r_i = a.rotors[i].position;
+            const Vector3d v_i = v_a + omega.cross(r_i);
+            const qs::BodyWrench w = aero.rotor(i, v_i, Omega(i), z + R.row(2).dot(r_i), eta(i));
+            want.force += w.force;
+            want.torque += w.torque;
+          }
+          want.force -= v_a.norm() * a.aerodynamics.parasitic_drag.cwiseProduct(v_a);
+          const std::string at = "terms " + std::to_string(terms) + ", " + std::to_string(n) + " rotors, " +
+                                 (planar ? "planar" : "hubs off the plane") + ", trial " + std::to_string(trial);
+          const qs::BodyWrench got = aero.wrench(R, v_a, omega, z, Omega, eta);
+          expect_near(got.force, want.force, 1e-12, "force, " + at);
+          expect_near(got.torque, want.torque, 1e-12, "torque, " + at);
+          const qs::BodyWrench fixed = fixed_count_wrench(aero, n, R, v_a, omega, z, Omega, eta);
+          expect_near(fixed.force, want.force, 1e-12, "force, fixed count, " + at);
+          expect_near(fixed.torque, want.torque, 1e-12, "torque, fixed count, " + at);
+          EXPECT_GT(want.force.norm() + want.torque.norm(), 1e-6) << at;
+        }
       }
-      want.force -= v_a.norm() * a.aerodynamics.parasitic_drag.cwiseProduct(v_a);
-      const std::string at = std::string(planar ? "planar" : "hubs off the plane") + ", trial " +
-                             std::to_string(trial);
-      const qs::BodyWrench got = aero.wrench(R, v_a, omega, z, Omega, eta);
-      expect_near(got.force, want.force, 1e-12, "force, " + at);
-      expect_near(got.torque, want.torque, 1e-12, "torque, " + at);
-      const qs::BodyWrench got4 = aero.wrench<4>(R, v_a, omega, z, Omega.data(), eta.data());
-      expect_near(got4.force, want.force, 1e-12, "force, 4 rotors, " + at);
-      expect_near(got4.torque, want.torque, 1e-12, "torque, 4 rotors, " + at);
-      EXPECT_GT(want.torque.norm(), 1e-4);
     }
   }
 }
