@@ -170,19 +170,20 @@ template <int N, bool Planar>
     const Rotors F_x = -(w * (k_rotor_.x() * v_x));
     const Rotors F_y = -(w * (k_rotor_.y() * v_y));
     F_z -= w * (k_rotor_.z() * v_z);
-    // sum_i F_i and sum_i r_i x F_i.
-    F = Eigen::Vector3d(F_x.sum(), F_y.sum(), F_z.sum());
-    if (Planar) {
-      tau = Eigen::Vector3d((r_y * F_z).sum(), -(r_x * F_z).sum(), (r_x * F_y - r_y * F_x).sum());
-    } else {
-      tau = Eigen::Vector3d((r_y * F_z - r_z * F_y).sum(), (r_z * F_x - r_x * F_z).sum(),
-                            (r_x * F_y - r_y * F_x).sum());
+    // sum_i of the in-plane forces and their moments r_i x (F_x,i, F_y,i, 0).
+    F.x() = F_x.sum();
+    F.y() = F_y.sum();
+    tau.z() = (r_x * F_y - r_y * F_x).sum();
+    if (!Planar) {
+      tau.x() = -(r_z * F_y).sum();
+      tau.y() = (r_z * F_x).sum();
     }
-  } else if (thrust_terms_) {
-    // sum_i F_z,i e_z and sum_i r_i x (F_z,i e_z) = sum_i F_z,i (r_i,y, -r_i,x, 0).
+  }
+  if (rotor_drag_ || thrust_terms_) {
+    // sum_i F_z,i e_z and its moments sum_i r_i x (F_z,i e_z) = sum_i F_z,i (r_i,y, -r_i,x, 0).
     F.z() = F_z.sum();
-    tau.x() = (r_y * F_z).sum();
-    tau.y() = -(r_x * F_z).sum();
+    tau.x() += (r_y * F_z).sum();
+    tau.y() -= (r_x * F_z).sum();
   }
   if (flapping_) {
     // Blade flapping, sum_i k_flap w_i (v_i x e_z) = k_flap sum_i w_i (v_i,y, -v_i,x, 0).
