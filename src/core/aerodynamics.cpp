@@ -79,6 +79,7 @@ AeroModel::AeroModel(const Airframe& a, bool ground_plane) {
     planar_ = planar_ && r_[i].z() == 0.0;
   }
   active_ = rotor_drag_ || lift_ || flapping_ || parasitic_ || ground_;
+  all_terms_ = rotor_drag_ && lift_ && flapping_ && parasitic_ && ground_;
 }
 
 // One rotor's terms, added to F and tau (body frame), with their sources:

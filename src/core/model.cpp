@@ -118,8 +118,12 @@ State Model::derivative(const State& x, const Input& in) const {
   return dx;
 }
 
+// Flattened: every call in a stage is inlined into it. With the wrench's
+// copies for planar hubs and for every term on, GCC's size limits left
+// Eigen's rotation matrix and cross products as calls, and spilled around
+// them.
 template <typename Rotors, bool Extended>
-void Model::derivative_as(const BasicState<Rotors>& x, const StageInput<Rotors>& u,
+[[gnu::flatten]] void Model::derivative_as(const BasicState<Rotors>& x, const StageInput<Rotors>& u,
                           BasicState<Rotors>& dx) const {
   // The terms that only the extended path has (Extended false: none of them
   // is compiled in, and extended_ is false).
@@ -161,9 +165,10 @@ void Model::derivative_as(const BasicState<Rotors>& x, const StageInput<Rotors>&
   if (asymmetric_motor) {
     // Omega_dot_i = (Omega_cmd,i - Omega_i) / tau_i, tau_i = tau_m while the
     // rotor speeds up and tau_down while it slows down (the two constants of
-    // the RotorS and PX4 motor models).
+    // the RotorS and PX4 motor models). Without a branch: max(e, 0) / tau_m
+    // + min(e, 0) / tau_down, one of the two products zero.
     const auto e = (u.Omega_cmd - Omega).array();
-    dx.rotor_speeds = (e >= 0.0).select(e * inv_tau_up_, e * inv_tau_down_).matrix();
+    dx.rotor_speeds = (e.max(0.0) * inv_tau_up_ + e.min(0.0) * inv_tau_down_).matrix();
   } else {
     // Omega_dot = (Omega_cmd - Omega) / tau_m     (motor lag)
     dx.rotor_speeds = (u.Omega_cmd - Omega) / tau_m;

@@ -83,8 +83,9 @@ class AeroModel {
   void add_rotor(const Eigen::Vector3d& r_i, const Eigen::Vector3d& v_i, double Omega_i, double z_i,
                  double eta_i, Eigen::Vector3d& F, Eigen::Vector3d& tau) const;
   /// wrench<N>() with Planar: every hub in the body's x-y plane (r_i,z = 0),
-  /// the terms in r_i,z left out.
-  template <int N, bool Planar>
+  /// the terms in r_i,z left out; with AllTerms: every term on, known at
+  /// compile time, so that no term's flag is tested.
+  template <int N, bool Planar, bool AllTerms>
   BodyWrench wrench_as(const Eigen::Matrix3d& R, const Eigen::Vector3d& v_a, const Eigen::Vector3d& omega,
                        double z, const double* Omega, const double* eta) const;
   /// r_i row by row: (r_x, r_y, r_z) each an array over the rotors.
@@ -103,6 +104,7 @@ class AeroModel {
   bool rotor_drag_ = false, lift_ = false, flapping_ = false, parasitic_ = false, ground_ = false;
   bool thrust_terms_ = false;  ///< lift_ or ground_: the thrust changes
   bool planar_ = false;        ///< every r_i,z = 0
+  bool all_terms_ = false;     ///< every term on
   bool active_ = false;
 };
 
@@ -113,18 +115,23 @@ template <int N>
                                                            const Eigen::Vector3d& omega, double z,
                                                            const double* Omega, const double* eta) const {
   // Most airframes have their hubs in one plane through the centre of mass:
-  // a sixth of the work is in the terms of r_i,z.
-  return planar_ ? wrench_as<N, true>(R, v_a, omega, z, Omega, eta)
-                 : wrench_as<N, false>(R, v_a, omega, z, Omega, eta);
+  // a sixth of the work is in the terms of r_i,z. An airframe that models
+  // the rotors' aerodynamics at all usually sets every term, and that set
+  // runs without a test of each term's flag.
+  if (all_terms_ && planar_) return wrench_as<N, true, true>(R, v_a, omega, z, Omega, eta);
+  return planar_ ? wrench_as<N, true, false>(R, v_a, omega, z, Omega, eta)
+                 : wrench_as<N, false, false>(R, v_a, omega, z, Omega, eta);
 }
 
-template <int N, bool Planar>
+template <int N, bool Planar, bool AllTerms>
 [[gnu::always_inline]] inline BodyWrench AeroModel::wrench_as(const Eigen::Matrix3d& R, const Eigen::Vector3d& v_a,
                                                               const Eigen::Vector3d& omega, double z,
                                                               const double* Omega_in, const double* eta_in) const {
   // The same terms as add_rotor() for every rotor, as arrays over the
   // rotors (w_i = eta_i Omega_i); a test holds the two equal to 1e-12.
   using Rotors = Eigen::Array<double, N, 1, 0, N == Eigen::Dynamic ? kMaxRotors : N, 1>;
+  const bool rotor_drag = AllTerms || rotor_drag_, thrust_terms = AllTerms || thrust_terms_,
+             flapping = AllTerms || flapping_, parasitic = AllTerms || parasitic_, ground = AllTerms || ground_;
   const int n = n_;
   const Eigen::Map<const Rotors> Omega(Omega_in, n), eta(eta_in, n);
   // r_i's coordinates, each an array over the rotors (rows of r_rows_).
@@ -137,7 +144,7 @@ template <int N, bool Planar>
   // first and their results are used last, so that the terms between them
   // run while they are under way.
   Rotors ratio;  // T_IGE / T_OGE at each hub, 1 without the ground effect
-  if (ground_) {
+  if (ground) {
     // The ratio as ground_effect_ratio() gives it at the hub height
     // z_i = z + e_z . r_i (e_z: world up in the body frame).
     const Rotors z_i = Planar ? Rotors((z + R(2, 0) * r_x + R(2, 1) * r_y).max(z_min_))
@@ -146,7 +153,7 @@ template <int N, bool Planar>
   } else {
     ratio.setOnes(n);
   }
-  const double speed = parasitic_ ? v_a.norm() : 0.0;  // |v_a|
+  const double speed = parasitic ? v_a.norm() : 0.0;  // |v_a|
 
   // The air speed at each hub, v_i = v_a + omega x r_i, its x and y parts
   // (what the thrust terms and the flapping read).
@@ -154,7 +161,7 @@ template <int N, bool Planar>
   const Rotors v_y = Planar ? Rotors(v_a.y() + r * r_x) : Rotors(v_a.y() + r * r_x - p * r_z);
   // F_i, the force at hub i (body frame), as add_rotor() writes it.
   Rotors F_z;
-  if (thrust_terms_) {
+  if (thrust_terms) {
     // Translational lift and ground effect on rotor i:
     // T_i = eta_i ((k_f Omega_i^2 + k_h (v_i,x^2 + v_i,y^2)) ratio_i - k_f Omega_i^2).
     const Rotors T_0 = k_f_ * Omega * Omega;
@@ -164,7 +171,10 @@ template <int N, bool Planar>
     F_z.setZero(n);
   }
   Eigen::Vector3d F = Eigen::Vector3d::Zero(), tau = Eigen::Vector3d::Zero();
-  if (rotor_drag_) {
+  // Each hub's moments about body x and about body -y, summed once at the
+  // end: tau_x = sum_i M_x,i, tau_y = -sum_i M_y,i.
+  Rotors M_x, M_y;
+  if (rotor_drag) {
     // Rotor drag, H_i = -w_i diag(k_d, k_d, k_z) v_i at hub i.
     const Rotors v_z = v_a.z() + p * r_y - q * r_x;
     const Rotors F_x = -(w * (k_rotor_.x() * v_x));
@@ -174,23 +184,24 @@ template <int N, bool Planar>
     F.x() = F_x.sum();
     F.y() = F_y.sum();
     tau.z() = (r_x * F_y - r_y * F_x).sum();
-    if (!Planar) {
-      tau.x() = -(r_z * F_y).sum();
-      tau.y() = (r_z * F_x).sum();
-    }
+    // The moments of the hubs' vertical forces, r_i x (F_z,i e_z) = F_z,i
+    // (r_i,y, -r_i,x, 0), with those of the in-plane ones off the plane.
+    M_x = Planar ? Rotors(r_y * F_z) : Rotors(r_y * F_z - r_z * F_y);
+    M_y = Planar ? Rotors(r_x * F_z) : Rotors(r_x * F_z - r_z * F_x);
+  } else {
+    M_x = r_y * F_z;
+    M_y = r_x * F_z;
   }
-  if (rotor_drag_ || thrust_terms_) {
-    // sum_i F_z,i e_z and its moments sum_i r_i x (F_z,i e_z) = sum_i F_z,i (r_i,y, -r_i,x, 0).
-    F.z() = F_z.sum();
-    tau.x() += (r_y * F_z).sum();
-    tau.y() -= (r_x * F_z).sum();
-  }
-  if (flapping_) {
+  F.z() = F_z.sum();
+  if (flapping) {
     // Blade flapping, sum_i k_flap w_i (v_i x e_z) = k_flap sum_i w_i (v_i,y, -v_i,x, 0).
-    tau.x() += k_flap_ * (w * v_y).sum();
-    tau.y() -= k_flap_ * (w * v_x).sum();
+    const Rotors k = k_flap_ * w;
+    M_x += k * v_y;
+    M_y += k * v_x;
   }
-  if (parasitic_) {
+  tau.x() = M_x.sum();
+  tau.y() = -M_y.sum();
+  if (parasitic) {
     // Parasitic (body) drag in norm form, D = -|v_a| diag(c_Dx, c_Dy, c_Dz)
     // v_a at the centre of mass (RotorPy, Folk et al. 2023).
     F -= speed * c_D_.cwiseProduct(v_a);
