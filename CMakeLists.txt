@@ -193,7 +193,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/packaging/dependencies.test)
   # The benchmark's drone-count search (bench/run_benchmarks.py).
   add_rostest(test/bench/drone_search.test)
-  foreach(t basics lockstep timeout processes swarm rotors wind sensors)
+  foreach(t basics lockstep timeout processes swarm swarm_timeout rotors wind sensors)
     add_rostest(test/simulator/sim_${t}.test DEPENDENCIES simulator_node)
   endforeach()
   add_rostest(test/simulator/sim_battery.test DEPENDENCIES simulator_node)

@@ -96,6 +96,7 @@ void SimulatorNode::build_vehicles(ros::NodeHandle& nh, ParamReader& params) {
   const std::vector<Vehicle*> added = add_vehicles(*world_, entries, airframe_path, common, listed);
   std::vector<geometry_msgs::TransformStamped> sensor_frames;
   gate_ = std::make_unique<lockstep::Gate>(static_cast<int>(added.size()));
+  timeouts_ = std::make_unique<TimeoutLog>(static_cast<int>(added.size()));
   for (int i = 0; i < static_cast<int>(added.size()); ++i) {
     const std::string& vns = entries[i].ns;
     const VehicleFrames frames{world_frame, listed ? body_frame_in(vns) : lone_body};
@@ -219,9 +220,10 @@ void SimulatorNode::run() {
     // Each vehicle's report and sensor messages on the thread that stepped it.
     world.step([this, &world, dt = world.dt()](int i) {
       if (!VehicleInterface::stepped_news(world.vehicle(i))) return;
-      vehicles_[i]->report_step();
+      vehicles_[i]->report_step(*timeouts_);
       vehicles_[i]->publish_sensors(origin_, dt);
     });
+    timeouts_->flush(vehicles_);
     if (shard_ && world.odometry_due()) shard_->end_window(world);  // the barrier: see core/lockstep.hpp
     for (const auto& [a, b] : world.collisions()) {
       if (collision_log_.ready()) {

@@ -3,6 +3,8 @@
 #include <nav_msgs/Odometry.h>
 #include <std_msgs/Header.h>
 
+#include <algorithm>
+
 #include "quadrotor_sim/nodes/conversions.hpp"
 
 namespace quadrotor_sim {
@@ -121,12 +123,23 @@ bool VehicleInterface::on_set_rotor_efficiency(SetRotorEfficiency::Request& req,
   return true;
 }
 
-void VehicleInterface::report_step() {
-  const StepReport& r = vehicle_.last_step();
-  if (r.timed_out) {
-    ROS_WARN("%s: no command for %.2f s: spinning the rotors down", command_sub_.getTopic().c_str(),
-             vehicle_.options().command_timeout);
+void TimeoutLog::flush(const std::vector<std::unique_ptr<VehicleInterface>>& vehicles) {
+  const int n = count_.exchange(0, std::memory_order_relaxed);
+  if (n == 0) return;
+  // The threads added them in any order: name the lowest index.
+  const int first = *std::min_element(indices_.begin(), indices_.begin() + n);
+  const VehicleInterface& v = *vehicles[static_cast<std::size_t>(first)];
+  if (n == 1) {
+    ROS_WARN("%s: no command for %.2f s: spinning the rotors down", v.command_topic().c_str(), v.command_timeout());
+  } else {
+    ROS_WARN("%s and %d other vehicles' command topics: no command for %.2f s: spinning their rotors down",
+             v.command_topic().c_str(), n - 1, v.command_timeout());
   }
+}
+
+void VehicleInterface::report_step(TimeoutLog& timeouts) {
+  const StepReport& r = vehicle_.last_step();
+  if (r.timed_out) timeouts.add(index_);
   if (r.failed) {
     ROS_ERROR("%s: the simulation failed (%s); resetting to the initial state",
               name().empty() ? "vehicle" : name().c_str(), r.error.c_str());

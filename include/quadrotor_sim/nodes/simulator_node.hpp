@@ -95,6 +95,7 @@ class SimulatorNode {
   std::unique_ptr<lockstep::Gate> gate_;
   std::unique_ptr<ShardLink> shard_;  ///< one shard of a swarm split across processes
   std::vector<std::unique_ptr<VehicleInterface>> vehicles_;
+  std::unique_ptr<TimeoutLog> timeouts_;  ///< the vehicles whose command timeout began in a step
   BatteryPublishers batteries_;
   TfPublisher tf_;  ///< world -> body of every vehicle
   tf2_ros::StaticTransformBroadcaster static_tf_;

@@ -9,7 +9,9 @@
 #include <ros/ros.h>
 #include <std_srvs/Empty.h>
 
+#include <atomic>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -39,6 +41,8 @@ struct InterfaceOptions {
   bool rotors_topics = false;
 };
 
+class TimeoutLog;
+
 class VehicleInterface {
  public:
   /// `nh` is the namespace of the vehicle's topics and services; `index`
@@ -54,8 +58,12 @@ class VehicleInterface {
   void publish_sensors(const ros::Time& origin, double dt) { sensors_.publish(origin, dt); }
   std::vector<geometry_msgs::TransformStamped> sensor_transforms() const { return sensors_.static_transforms(); }
   void publish_status(const ros::Time& stamp, double sim_time, double real_time_factor);
-  /// Logs what the last step did (the rotors timed out, a step was refused).
-  void report_step();
+  /// Logs what the last step did: a refused step here, the command timeout
+  /// into `timeouts` (logged once for every vehicle that timed out with it).
+  void report_step(TimeoutLog& timeouts);
+  /// The topic the vehicle's rotor-speed commands come on, and their timeout (s).
+  std::string command_topic() const { return command_sub_.getTopic(); }
+  double command_timeout() const { return vehicle_.options().command_timeout; }
   /// Whether the last step of `vehicle` left report_step() or
   /// publish_sensors() anything to do. It reads the Vehicle alone, which the
   /// step just had in cache: in a swarm most steps of most vehicles have
@@ -102,6 +110,23 @@ class VehicleInterface {
   SensorPublishers sensors_;
   ListenedPublisher odom_pub_, rotors_odom_pub_, rotor_pub_, status_pub_, reset_pub_, wind_actual_pub_;
   ros::ServiceServer reset_srv_, set_pose_srv_, wrench_srv_, efficiency_srv_;
+};
+
+/// The vehicles whose command timeout began in one step, gathered on the
+/// threads that stepped them and logged after the step as one line: a swarm
+/// started without commands times out all at once, and a line per drone
+/// would flood the log.
+class TimeoutLog {
+ public:
+  explicit TimeoutLog(int vehicles) : indices_(static_cast<std::size_t>(vehicles)) {}
+  /// Vehicle i's timeout began in this step (any thread, once per vehicle).
+  void add(int i) { indices_[static_cast<std::size_t>(count_.fetch_add(1, std::memory_order_relaxed))] = i; }
+  /// After the step (every thread done): one warning for them, and forgets them.
+  void flush(const std::vector<std::unique_ptr<VehicleInterface>>& vehicles);
+
+ private:
+  std::vector<int> indices_;
+  std::atomic<int> count_{0};
 };
 
 }  // namespace quadrotor_sim
