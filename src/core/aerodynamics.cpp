@@ -132,7 +132,7 @@ BodyWrench AeroModel::rotor(int i, const Eigen::Vector3d& v_i, double Omega_i, d
 BodyWrench AeroModel::wrench(const Eigen::Matrix3d& R, const Eigen::Vector3d& v_a,
                              const Eigen::Vector3d& omega, double z, const RotorVector& Omega,
                              const RotorVector& eta) const {
-  return wrench<Eigen::Dynamic>(R, v_a, omega, z, Omega.data(), eta.data());
+  return wrench<Eigen::Dynamic>(R.row(2).transpose(), 1.0, v_a, omega, z, Omega.data(), eta.data());
 }
 
 }  // namespace quadrotor_sim

@@ -100,7 +100,15 @@ BodyWrench Model::aero_wrench(const BasicState<Rotors>& x, const Eigen::Matrix3d
   // 2017; RotorPy), the centre of mass at height z above the ground plane.
   const Eigen::Vector3d v_a = u.wind ? Eigen::Vector3d(x.velocity - R.transpose() * u.in.wind) : x.velocity;
   const double z = x.position.z() - airframe_.ground_height;
-  return aero_.wrench<Rotors::RowsAtCompileTime>(R, v_a, x.body_rates, z, x.rotor_speeds.data(),
+  // The world's up axis in the body frame, scaled by |q|^2 of the stage's
+  // quaternion as it is, so that the ground effect divides once and does not
+  // wait for the rotation's square root and division; R's third row for the
+  // Euler model.
+  double n_up = 1.0;
+  const Eigen::Vector3d up_n = options_.attitude_model == AttitudeModel::kEuler
+                                   ? Eigen::Vector3d(R.row(2).transpose())
+                                   : scaled_up_axis(x.attitude, n_up);
+  return aero_.wrench<Rotors::RowsAtCompileTime>(up_n, n_up, v_a, x.body_rates, z, x.rotor_speeds.data(),
                                                  efficiency_.data());
 }
 

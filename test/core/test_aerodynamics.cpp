@@ -400,11 +400,14 @@ TEST(Aerodynamics, BadKeysAreRefusedNamingTheKey) {
 }
 
 /// The wrench with the rotor count known at compile time, for 4 and 6.
-qs::BodyWrench fixed_count_wrench(const qs::AeroModel& aero, int n, const Matrix3d& R, const Vector3d& v_a,
-                                  const Vector3d& omega, double z, const qs::RotorVector& Omega,
+/// The attitude given as the up axis scaled by n_up (a stage's non-unit
+/// quaternion has n_up = |q|^2).
+qs::BodyWrench fixed_count_wrench(const qs::AeroModel& aero, int n, const Matrix3d& R, double n_up,
+                                  const Vector3d& v_a, const Vector3d& omega, double z, const qs::RotorVector& Omega,
                                   const qs::RotorVector& eta) {
-  if (n == 4) return aero.wrench<4>(R, v_a, omega, z, Omega.data(), eta.data());
-  return aero.wrench<6>(R, v_a, omega, z, Omega.data(), eta.data());
+  const Vector3d up_n = n_up * R.row(2).transpose();
+  if (n == 4) return aero.wrench<4>(up_n, n_up, v_a, omega, z, Omega.data(), eta.data());
+  return aero.wrench<6>(up_n, n_up, v_a, omega, z, Omega.data(), eta.data());
 }
 
 // The whole-vehicle wrench works on arrays over the rotors, with the terms
@@ -412,7 +415,7 @@ qs::BodyWrench fixed_count_wrench(const qs::AeroModel& aero, int n, const Matrix
 // rotor's terms (rotor(), written rotor by rotor) plus the parasitic drag,
 // at any state, for every set of terms on, for hubs in the plane and off
 // it, for four and six rotors, with the rotor count known at compile time
-// and not.
+// and not (that one given the up axis scaled by 1, 1.3 and 1.6).
 TEST(Aerodynamics, TheSummedWrenchEqualsTheRotorsOneByOne) {
   for (int terms = 1; terms < 32; ++terms) {
     for (const int n : {4, 6}) {
@@ -458,7 +461,7 @@ TEST(Aerodynamics, TheSummedWrenchEqualsTheRotorsOneByOne) {
           const qs::BodyWrench got = aero.wrench(R, v_a, omega, z, Omega, eta);
           expect_near(got.force, want.force, 1e-12, "force, " + at);
           expect_near(got.torque, want.torque, 1e-12, "torque, " + at);
-          const qs::BodyWrench fixed = fixed_count_wrench(aero, n, R, v_a, omega, z, Omega, eta);
+          const qs::BodyWrench fixed = fixed_count_wrench(aero, n, R, 1.0 + 0.3 * trial, v_a, omega, z, Omega, eta);
           expect_near(fixed.force, want.force, 1e-12, "force, fixed count, " + at);
           expect_near(fixed.torque, want.torque, 1e-12, "torque, fixed count, " + at);
           EXPECT_GT(want.force.norm() + want.torque.norm(), 1e-6) << at;

@@ -122,6 +122,22 @@ TEST(Attitude, TheHeadingAloneIsTheSameBitsAsTheFullEulerAngles) {
   }
 }
 
+TEST(Attitude, TheScaledUpAxisOfANonUnitQuaternionIsItsRotationsThirdRowTimesItsSquaredNorm) {
+  // An RK4 stage's quaternion is slightly off unit length; here far off
+  // (|q|^2 from 0.36 to 2.25), so that a missing factor shows.
+  for (const qs::Euler& e : attitude_grid()) {
+    for (const double scale : {0.6, 1.0, 1.5}) {
+      const Quaterniond unit = qs::quaternion_from_euler(e);
+      const Quaterniond q(scale * unit.coeffs());
+      double n = 0.0;
+      const Vector3d up_n = qs::scaled_up_axis(q, n);
+      EXPECT_NEAR(n, scale * scale, 1e-14);
+      const Vector3d up = q.normalized().toRotationMatrix().row(2).transpose();
+      EXPECT_LT((up_n / n - up).norm(), 1e-14) << e.phi << " " << e.theta << " " << e.psi << " x" << scale;
+    }
+  }
+}
+
 TEST(Attitude, EulerRateAndBodyRateAreInverse) {
   const Vector3d omega(0.3, -1.2, 2.5);
   for (const qs::Euler& e : attitude_grid()) {

@@ -74,10 +74,14 @@ class AeroModel {
   BodyWrench wrench(const Eigen::Matrix3d& R, const Eigen::Vector3d& v_a, const Eigen::Vector3d& omega,
                     double z, const RotorVector& Omega, const RotorVector& eta) const;
   /// The same with the rotor count N known at compile time (4, 6, 8 or
-  /// Eigen::Dynamic), Omega and eta one entry per rotor.
+  /// Eigen::Dynamic), Omega and eta one entry per rotor, and the attitude
+  /// as the world's up axis in the body frame scaled by any n_up > 0: up_n
+  /// = n_up R^T e_z (R's third row times n_up). The quaternion model passes
+  /// n_up = |q|^2 of its stage's non-unit quaternion, whose up_n needs no
+  /// division (scaled_up_axis in core/attitude.hpp).
   template <int N>
-  BodyWrench wrench(const Eigen::Matrix3d& R, const Eigen::Vector3d& v_a, const Eigen::Vector3d& omega,
-                    double z, const double* Omega, const double* eta) const;
+  BodyWrench wrench(const Eigen::Vector3d& up_n, double n_up, const Eigen::Vector3d& v_a,
+                    const Eigen::Vector3d& omega, double z, const double* Omega, const double* eta) const;
 
  private:
   void add_rotor(const Eigen::Vector3d& r_i, const Eigen::Vector3d& v_i, double Omega_i, double z_i,
@@ -86,8 +90,8 @@ class AeroModel {
   /// the terms in r_i,z left out; with AllTerms: every term on, known at
   /// compile time, so that no term's flag is tested.
   template <int N, bool Planar, bool AllTerms>
-  BodyWrench wrench_as(const Eigen::Matrix3d& R, const Eigen::Vector3d& v_a, const Eigen::Vector3d& omega,
-                       double z, const double* Omega, const double* eta) const;
+  BodyWrench wrench_as(const Eigen::Vector3d& up_n, double n, const Eigen::Vector3d& v_a,
+                       const Eigen::Vector3d& omega, double z, const double* Omega, const double* eta) const;
   /// r_i row by row: (r_x, r_y, r_z) each an array over the rotors.
   Eigen::Matrix<double, 3, kMaxRotors, Eigen::RowMajor> r_rows_ =
       Eigen::Matrix<double, 3, kMaxRotors, Eigen::RowMajor>::Zero();
@@ -111,22 +115,23 @@ class AeroModel {
 // Inlined into the model's stages: a call through the shared library
 // spilled every live register around it.
 template <int N>
-[[gnu::always_inline]] inline BodyWrench AeroModel::wrench(const Eigen::Matrix3d& R, const Eigen::Vector3d& v_a,
-                                                           const Eigen::Vector3d& omega, double z,
-                                                           const double* Omega, const double* eta) const {
+[[gnu::always_inline]] inline BodyWrench AeroModel::wrench(const Eigen::Vector3d& up_n, double n_up,
+                                                           const Eigen::Vector3d& v_a, const Eigen::Vector3d& omega,
+                                                           double z, const double* Omega, const double* eta) const {
   // Most airframes have their hubs in one plane through the centre of mass:
   // a sixth of the work is in the terms of r_i,z. An airframe that models
   // the rotors' aerodynamics at all usually sets every term, and that set
   // runs without a test of each term's flag.
-  if (all_terms_ && planar_) return wrench_as<N, true, true>(R, v_a, omega, z, Omega, eta);
-  return planar_ ? wrench_as<N, true, false>(R, v_a, omega, z, Omega, eta)
-                 : wrench_as<N, false, false>(R, v_a, omega, z, Omega, eta);
+  if (all_terms_ && planar_) return wrench_as<N, true, true>(up_n, n_up, v_a, omega, z, Omega, eta);
+  return planar_ ? wrench_as<N, true, false>(up_n, n_up, v_a, omega, z, Omega, eta)
+                 : wrench_as<N, false, false>(up_n, n_up, v_a, omega, z, Omega, eta);
 }
 
 template <int N, bool Planar, bool AllTerms>
-[[gnu::always_inline]] inline BodyWrench AeroModel::wrench_as(const Eigen::Matrix3d& R, const Eigen::Vector3d& v_a,
-                                                              const Eigen::Vector3d& omega, double z,
-                                                              const double* Omega_in, const double* eta_in) const {
+[[gnu::always_inline]] inline BodyWrench AeroModel::wrench_as(const Eigen::Vector3d& up_n, double n_up,
+                                                              const Eigen::Vector3d& v_a, const Eigen::Vector3d& omega,
+                                                              double z, const double* Omega_in,
+                                                              const double* eta_in) const {
   // The same terms as add_rotor() for every rotor, as arrays over the
   // rotors (w_i = eta_i Omega_i); a test holds the two equal to 1e-12.
   using Rotors = Eigen::Array<double, N, 1, 0, N == Eigen::Dynamic ? kMaxRotors : N, 1>;
@@ -146,10 +151,13 @@ template <int N, bool Planar, bool AllTerms>
   Rotors ratio;  // T_IGE / T_OGE at each hub, 1 without the ground effect
   if (ground) {
     // The ratio as ground_effect_ratio() gives it at the hub height
-    // z_i = z + e_z . r_i (e_z: world up in the body frame).
-    const Rotors z_i = Planar ? Rotors((z + R(2, 0) * r_x + R(2, 1) * r_y).max(z_min_))
-                              : Rotors((z + R(2, 0) * r_x + R(2, 1) * r_y + R(2, 2) * r_z).max(z_min_));
-    ratio = z_i * z_i / (z_i * z_i - R_squared_over_16_);
+    // z_i = z + e_up . r_i, written with h_i = n z_i = n z + up_n . r_i
+    // (e_up = up_n / n): z_i^2 / (z_i^2 - (R/4)^2) = h_i^2 / (h_i^2 - (R/4)^2 n^2),
+    // z_i held at R/2 or more as h_i at n R/2. One division, after none.
+    const Rotors h_i = Planar ? Rotors((z * n_up + up_n.x() * r_x + up_n.y() * r_y).max(z_min_ * n_up))
+                              : Rotors((z * n_up + up_n.x() * r_x + up_n.y() * r_y + up_n.z() * r_z)
+                                           .max(z_min_ * n_up));
+    ratio = h_i * h_i / (h_i * h_i - R_squared_over_16_ * (n_up * n_up));
   } else {
     ratio.setOnes(n);
   }

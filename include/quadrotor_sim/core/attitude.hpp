@@ -88,6 +88,16 @@ Eigen::Vector3d body_rate_from_euler_rate(const Euler& e,
                             0.5 * (-q2 * P + q1 * Q + q0 * R));
 }
 
+/// |q|^2 times the world's up axis in the body frame of q / |q| (the third
+/// row of its rotation matrix R(q / |q|), whose entries are quadratic in q
+/// over |q|^2: seed 001's R(q) for the unit quaternion), and |q|^2 in n: no
+/// division and no square root, for a stage's non-unit quaternion.
+[[gnu::always_inline]] inline Eigen::Vector3d scaled_up_axis(const Eigen::Quaterniond& q, double& n) {
+  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
+  n = w * w + x * x + y * y + z * z;
+  return Eigen::Vector3d(2.0 * (x * z - w * y), 2.0 * (y * z + w * x), (w * w + z * z) - (x * x + y * y));
+}
+
 /// Wraps an angle to (-pi, pi].
 double wrap_angle(double angle);
 
