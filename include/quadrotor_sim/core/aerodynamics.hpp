@@ -90,7 +90,7 @@ class AeroModel {
   /// the terms in r_i,z left out; with AllTerms: every term on, known at
   /// compile time, so that no term's flag is tested.
   template <int N, bool Planar, bool AllTerms>
-  BodyWrench wrench_as(const Eigen::Vector3d& up_n, double n, const Eigen::Vector3d& v_a,
+  BodyWrench wrench_as(const Eigen::Vector3d& up_n, double n_up, const Eigen::Vector3d& v_a,
                        const Eigen::Vector3d& omega, double z, const double* Omega, const double* eta) const;
   /// r_i row by row: (r_x, r_y, r_z) each an array over the rotors.
   Eigen::Matrix<double, 3, kMaxRotors, Eigen::RowMajor> r_rows_ =
