@@ -193,7 +193,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/packaging/dependencies.test)
   # The benchmark's drone-count search (bench/run_benchmarks.py).
   add_rostest(test/bench/drone_search.test)
-  foreach(t basics lockstep timeout processes swarm swarm_timeout rotors wind sensors)
+  foreach(t basics lockstep timeout processes swarm swarm_timeout rotors wind sensors step_grid)
     add_rostest(test/simulator/sim_${t}.test DEPENDENCIES simulator_node)
   endforeach()
   add_rostest(test/simulator/sim_battery.test DEPENDENCIES simulator_node)
@@ -214,6 +214,8 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(tests fuzz_commands)
   add_rostest(test/faults/fuzz.test DEPENDENCIES simulator_node fuzz_commands)
   add_rostest(test/nodes/strict_params.test DEPENDENCIES simulator_node controller_node)
+  # The main job's offline step (scripts/run_main.sh).
+  add_rostest(test/tools/main_job.test DEPENDENCIES quadrotor_sim_offline)
   add_rostest(test/tools/identify_bag.test
     DEPENDENCIES simulator_node controller_node quadrotor_sim_identify)
   add_rostest(test/integration/offline_equals_lockstep.test

@@ -67,8 +67,8 @@ def core_rate(airframe_path, m, steps):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="shorter runs")
-    parser.add_argument("--airframe", default=os.path.join(rospkg.RosPack().get_path("quadrotor_sim"), "config",
-                                                           "airframes", "hummingbird_x.yaml"))
+    parser.add_argument("--airframe", default=os.path.join(rospkg.RosPack().get_path("quadrotor_sim"), "test", "config",
+                                                           "airframes", "hummingbird_x_drag_free.yaml"))
     args = parser.parse_args()
     airframe = core.load_airframe(args.airframe)
     steps_one, steps_large = (50000, 500) if args.quick else (200000, 2000)

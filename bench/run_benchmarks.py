@@ -6,7 +6,8 @@
 Needs the workspace built and sourced (bench/run_benchmarks.sh does both).
 Starts its own roscore on a free port and stops everything it started.
 
-  core_rk4_steps_per_second       quadrotor_sim_bench, default airframe, dt 1 ms, sensors off
+  core_rk4_steps_per_second       quadrotor_sim_bench, the default airframe's frozen drag-free copy
+                                  (test/config/airframes), dt 1 ms, sensors off
   core_fixed_rk4_steps_per_second a hand-written fixed-size RK4 of the same model (bench/fixed_rk4.hpp),
                                   alternating with the core in the same run
   core_vs_fixed_rk4_ratio         the first over the second
@@ -418,8 +419,10 @@ def main():
         if "core" in only:
             share = output_of(["rospack", "find", "quadrotor_sim"]).strip()
             airframes = os.path.join(share, "config", "airframes")
+            # The drag-free copy kept with the tests: its figures stay
+            # comparable whatever config/airframes becomes.
             out = output_of(["rosrun", "quadrotor_sim", "quadrotor_sim_bench",
-                             os.path.join(airframes, "hummingbird_x.yaml"),
+                             os.path.join(share, "test", "config", "airframes", "hummingbird_x_drag_free.yaml"),
                              "2000000" if args.quick else "5000000",
                              os.path.join(airframes, "hummingbird_x_aero.yaml")])
             figure("core_rk4_steps_per_second", value(out, "rk4_steps_per_second"))

@@ -54,6 +54,7 @@ set(QS_CORE_SOURCES
   src/core/collisions.cpp
   src/core/vehicle.cpp
   src/core/vehicle_list.cpp
+  src/core/cadence.cpp
   src/core/world.cpp
   src/core/shard.cpp
   src/core/wind.cpp
@@ -137,7 +138,8 @@ macro(qs_add_library_targets)
   target_link_libraries(quadrotor_sim_control PUBLIC quadrotor_sim_core)
   target_compile_options(quadrotor_sim_control PRIVATE ${QS_LIBRARY_FLAGS})
 
-  add_executable(quadrotor_sim_offline ${QS_ROOT}/src/tools/offline_runner_main.cpp)
+  add_executable(quadrotor_sim_offline ${QS_ROOT}/src/tools/offline_runner_main.cpp
+    ${QS_ROOT}/src/tools/sensor_csv.cpp)
   target_link_libraries(quadrotor_sim_offline quadrotor_sim_control)
 
   # The core benchmark (prints figures; not a test), against its fixed-size
@@ -183,6 +185,7 @@ function(qs_library_test_setup target)
   target_compile_definitions(${target} PRIVATE
     QS_AIRFRAME_DIR="${QS_ROOT}/config/airframes"
     QS_CONFIG_DIR="${QS_ROOT}/config"
+    QS_TEST_AIRFRAME_DIR="${QS_ROOT}/test/config/airframes"
     QS_OFFLINE_RUNNER="$<TARGET_FILE:quadrotor_sim_offline>"
     QS_IDENTIFY="$<TARGET_FILE:quadrotor_sim_identify>"
   )

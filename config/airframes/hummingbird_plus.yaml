@@ -44,3 +44,9 @@ rotors:
     - {position: [ 0.0,   0.17, 0.0], spin: ccw}   # 2: RotorS's 1, left  (+1)
     - {position: [-0.17,  0.0,  0.0], spin: cw}    # 3: RotorS's 2, back  (-1)
     - {position: [ 0.0,  -0.17, 0.0], spin: ccw}   # 4: RotorS's 3, right (+1)
+# Rotor drag, RotorS's rotor_drag_coefficient 8.06428e-5 N/((m/s)(rad/s))
+# (rotors_description/urdf/hummingbird.xacro): each rotor's hub feels
+# -Omega k v_perp, its air velocity in the rotor plane, as RotorS's motor
+# model applies it; none along the spin axis.
+aerodynamics:
+  rotor_drag: [8.06428e-5, 8.06428e-5, 0.0]  # [k_d, k_d, k_z], N/((m/s)(rad/s))

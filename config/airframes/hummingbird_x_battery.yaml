@@ -49,6 +49,12 @@ rotors:
     - {position: [ 0.1202,  0.1202, 0.0], spin: ccw}   # 2 front-left  (RotorS "left")
     - {position: [-0.1202,  0.1202, 0.0], spin: cw}    # 3 rear-left   (RotorS "back")
     - {position: [-0.1202, -0.1202, 0.0], spin: ccw}   # 4 rear-right  (RotorS "right")
+# Rotor drag, RotorS's rotor_drag_coefficient 8.06428e-5 N/((m/s)(rad/s))
+# (rotors_description/urdf/hummingbird.xacro): each rotor's hub feels
+# -Omega k v_perp, its air velocity in the rotor plane, as RotorS's motor
+# model applies it; none along the spin axis.
+aerodynamics:
+  rotor_drag: [8.06428e-5, 8.06428e-5, 0.0]  # [k_d, k_d, k_z], N/((m/s)(rad/s))
 battery:
   enabled: true
   cells: 3                      # 3S

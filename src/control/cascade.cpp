@@ -1,5 +1,7 @@
 #include "quadrotor_sim/control/cascade.hpp"
 
+#include "quadrotor_sim/core/aerodynamics.hpp"
+
 #include <cassert>
 #include <cmath>
 
@@ -34,11 +36,13 @@ void Cascade::set_params(const ControllerParams& p) {
   params_ = p;
   position_params_ = {p.position_p, p.max_speed_xy, p.max_speed_z};
   velocity_params_ = {p.velocity, p.max_acceleration};
-  acceleration_params_ = {airframe_.mass, airframe_.gravity, p.max_tilt, p.gravity_feedforward};
+  const Eigen::Vector3d drag = hover_linear_drag(airframe_);
+  acceleration_params_ = {airframe_.mass, airframe_.gravity, p.max_tilt, p.gravity_feedforward, drag};
   attitude_params_ = {p.attitude_p, p.max_rate};
   rate_params_ = {p.rate, airframe_.inertia};
   geometric_params_ = {airframe_.mass,  airframe_.gravity, airframe_.inertia,    p.geometric,          p.max_tilt,
-                       p.max_speed_xy, p.max_speed_z,     p.max_acceleration, p.gravity_feedforward};
+                       p.max_speed_xy, p.max_speed_z,     p.max_acceleration, p.gravity_feedforward,
+                       drag};
 }
 
 RotorVector Cascade::idle_speeds() const {

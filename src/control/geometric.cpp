@@ -98,6 +98,7 @@ Wrench GeometricStage::update(const Params& P, const Measurement& m, const Desir
   if (a_norm > P.max_acceleration) a_ *= P.max_acceleration / a_norm;
   Eigen::Vector3d F_d = mass * a_;
   if (P.gravity_feedforward) F_d += mass * g * e_3;
+  F_d += drag_force_compensation(P.drag, m);  // the drag the body feels at v, added back
   const double F_xy = std::hypot(F_d.x(), F_d.y());
   const double F_xy_max = std::max(F_d.z(), 0.0) * std::tan(P.max_tilt);
   const bool limited = F_xy > F_xy_max || a_norm > P.max_acceleration;

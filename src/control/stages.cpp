@@ -96,6 +96,10 @@ Eigen::Vector3d flat_body_rates(const Eigen::Matrix3d& R_d, const Eigen::Vector3
   return Eigen::Vector3d(p, q, r);
 }
 
+Eigen::Vector3d drag_force_compensation(const Eigen::Vector3d& D, const Measurement& m) {
+  return m.R * D.cwiseProduct(m.R.transpose() * m.velocity);
+}
+
 AttitudeCommand AccelerationStage::update(const Params& P, const Measurement& m, const Eigen::Vector3d& a_cmd,
                                          double psi_d, const Eigen::Vector3d& j_ff, double psi_dot) const {
   // Thrust vector F = m (a_cmd + g e_up): gravity feed-forward, so no
@@ -104,6 +108,9 @@ AttitudeCommand AccelerationStage::update(const Params& P, const Measurement& m,
   const double mass = P.mass, g = P.gravity;
   Eigen::Vector3d F = mass * a_cmd;
   if (P.gravity_feedforward) F.z() += mass * g;
+  // Drag compensation: the body feels -R diag(D) R^T v (Faessler, Franchi
+  // and Scaramuzza, RA-L 2018, eq. 2), so the thrust adds it back.
+  F += drag_force_compensation(P.drag, m);
   // Tilt limit: the horizontal part may not exceed F_z tan(max_tilt).
   const double F_xy = std::hypot(F.x(), F.y());
   const double F_xy_max = std::max(F.z(), 0.0) * std::tan(P.max_tilt);

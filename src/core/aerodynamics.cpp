@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "quadrotor_sim/core/allocation.hpp"
 #include "quadrotor_sim/core/yaml_reader.hpp"
 
 namespace quadrotor_sim {
@@ -133,6 +134,11 @@ BodyWrench AeroModel::wrench(const Eigen::Matrix3d& R, const Eigen::Vector3d& v_
                              const Eigen::Vector3d& omega, double z, const RotorVector& Omega,
                              const RotorVector& eta) const {
   return wrench<Eigen::Dynamic>(R.row(2).transpose(), 1.0, v_a, omega, z, Omega.data(), eta.data());
+}
+
+Eigen::Vector3d hover_linear_drag(const Airframe& a) {
+  const double sum_Omega = Allocation(a).hover_speeds(a).sum();
+  return a.drag_linear + sum_Omega * a.aerodynamics.rotor_drag;
 }
 
 }  // namespace quadrotor_sim

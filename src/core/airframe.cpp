@@ -150,4 +150,17 @@ Airframe load_airframe(const std::string& path) {
   return parse_airframe(read_text_file<AirframeError>(path, "airframe file"), path);
 }
 
+bool feels_wind(const Airframe& a) {
+  const Aerodynamics& aero = a.aerodynamics;
+  return !a.drag_linear.isZero(0.0) || !a.drag_quadratic.isZero(0.0) || !aero.rotor_drag.isZero(0.0) ||
+         aero.translational_lift != 0.0 || aero.flapping != 0.0 || !aero.parasitic_drag.isZero(0.0);
+}
+
+std::string wind_not_felt(const Airframe& a) {
+  if (feels_wind(a)) return "";
+  return (a.source.empty() ? std::string("the airframe") : a.source) +
+         " has no drag and no aerodynamics, so the wind does not move it: give it drag.linear, drag.quadratic or "
+         "aerodynamics.rotor_drag (docs/airframe_keys.md) to feel the wind";
+}
+
 }  // namespace quadrotor_sim

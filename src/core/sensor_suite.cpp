@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "quadrotor_sim/core/world.hpp"
+#include "quadrotor_sim/core/config_error.hpp"
 
 namespace quadrotor_sim {
 
@@ -54,29 +54,20 @@ const SensorCommon& common(const SensorsConfig& c, Sensor s) {
   return c.noisy_odometry;
 }
 
-long delay_steps(double delay, double dt, const std::string& key) {
-  const long steps = std::lround(delay / dt);
-  if (std::abs(delay - static_cast<double>(steps) * dt) > 1e-9 * std::max(dt, delay)) {
-    throw ConfigError(key + ": " + std::to_string(delay) + " s is not a whole number of physics steps of " +
-                      std::to_string(dt) + " s");
-  }
-  return steps;
-}
-
 }  // namespace
 
 SensorSchedule schedule_sensors(const SensorsConfig& c, double dt, const std::string& source) {
   SensorSchedule s;
-  const std::string where = source.empty() ? "sensors." : source + ": sensors.";
+  const std::string where = source.empty() ? "" : source + ": ";
   for (int i = 0; i < kSensorCount; ++i) {
     const Sensor sensor = static_cast<Sensor>(i);
     const SensorCommon& sc = common(c, sensor);
     if (!sc.enabled) continue;
-    s.every[i] = steps_per_event(sc.rate, dt, where + sensor_key(sensor) + ".rate");
+    s.cadence[i] = Cadence(sc.rate, dt, std::string("sensors.") + sensor_key(sensor) + ".rate", where);
   }
-  s.delay[static_cast<int>(Sensor::kGps)] = delay_steps(c.gps.delay, dt, where + "gps.delay");
+  s.delay[static_cast<int>(Sensor::kGps)] = delay_in_steps(c.gps.delay, dt, where + "sensors.gps.delay");
   s.delay[static_cast<int>(Sensor::kNoisyOdometry)] =
-      delay_steps(c.noisy_odometry.delay, dt, where + "noisy_odometry.delay");
+      delay_in_steps(c.noisy_odometry.delay, dt, where + "sensors.noisy_odometry.delay");
   return s;
 }
 
@@ -90,7 +81,7 @@ SensorSuite::SensorSuite(const SensorsConfig& c, const SensorSchedule& schedule,
       barometer_model_(c.barometer, c.gps.altitude_m, NoiseStream(c.seed, 4)),
       rangefinder_model_(c.rangefinder, ground_height, ground, NoiseStream(c.seed, 5)),
       odometry_model_(c.noisy_odometry, NoiseStream(c.seed, 6)) {
-  for (int s = 0; s < kSensorCount; ++s) any_on_ = any_on_ || every(static_cast<Sensor>(s)) > 0;
+  for (int s = 0; s < kSensorCount; ++s) any_on_ = any_on_ || schedule_.on(static_cast<Sensor>(s));
 }
 
 void SensorSuite::sample(long k, const SensorTruth& truth) {

@@ -104,7 +104,12 @@ Verdict Vehicle::set_wind(const Eigen::Vector3d& wind) {
   if (!wind.allFinite()) return refuse_input("rejected a non-finite wind; the last good wind stays");
   wind_.set_mean(wind);
   input_.wind = wind;
-  return {};
+  Verdict v;
+  if (!wind.isZero(0.0) && !feels_wind(airframe())) {
+    v.unfelt = true;
+    v.why = wind_not_felt(airframe());
+  }
+  return v;
 }
 
 Verdict Vehicle::apply_wrench(const Eigen::Vector3d& force, const Eigen::Vector3d& torque, double duration) {

@@ -97,4 +97,14 @@ std::vector<Vehicle*> add_vehicles(World& world, const std::vector<VehicleEntry>
   return out;
 }
 
+std::vector<std::string> unfelt_wind(const std::vector<Vehicle*>& vehicles, const WindConfig& wind) {
+  std::vector<std::string> out;
+  if (wind.calm()) return out;
+  for (const Vehicle* v : vehicles) {
+    const std::string why = wind_not_felt(v->airframe());
+    if (!why.empty() && std::find(out.begin(), out.end(), why) == out.end()) out.push_back(why);
+  }
+  return out;
+}
+
 }  // namespace quadrotor_sim

@@ -6,31 +6,13 @@
 
 namespace quadrotor_sim {
 
-long steps_per_event(double rate, double dt, const std::string& name) {
-  std::ostringstream why;
-  if (!std::isfinite(rate) || rate < 0.0) {
-    why << name << ": must be >= 0 Hz (0: off), got " << rate;
-    throw ConfigError(why.str());
-  }
-  if (rate == 0.0) return 0;
-  const double exact = 1.0 / (rate * dt);
-  const long steps = std::lround(exact);
-  if (steps < 1 || std::abs(exact - static_cast<double>(steps)) > 1e-9 * exact) {
-    why << name << ": " << rate << " Hz does not divide the physics rate " << 1.0 / dt << " Hz (dt " << dt
-        << " s): it must be " << 1.0 / dt << " Hz divided by a whole number";
-    if (steps >= 1) why << ", such as " << 1.0 / (static_cast<double>(steps) * dt) << " Hz";
-    throw ConfigError(why.str());
-  }
-  return steps;
-}
-
 World::World(WorldOptions options) : options_(options) {
   if (!(std::isfinite(options_.dt) && options_.dt > 0.0)) {
     throw ConfigError("dt: the physics step must be > 0 s, got " + std::to_string(options_.dt));
   }
-  odom_every_ = steps_per_event(options_.odom_rate, options_.dt, "odom_rate");
-  if (options_.imu_rate >= 0.0) steps_per_event(options_.imu_rate, options_.dt, "imu_rate");
-  status_every_ = steps_per_event(options_.status_rate, options_.dt, "status_rate");
+  odometry_ = Cadence(options_.odom_rate, options_.dt, "odom_rate");
+  if (options_.imu_rate >= 0.0) Cadence(options_.imu_rate, options_.dt, "imu_rate");
+  status_ = Cadence(options_.status_rate, options_.dt, "status_rate");
   if (options_.first_index < 0) {
     throw ConfigError("first_index: must be >= 0, got " + std::to_string(options_.first_index));
   }
@@ -54,7 +36,7 @@ Vehicle& World::add_vehicle(const Airframe& airframe, VehicleOptions options) {
   vehicle.configure_sensors(sensors, schedule);
   stepped_.push_back(&vehicle);
   simulators_.push_back(&vehicle.simulator());
-  if (schedule.every[static_cast<int>(Sensor::kImu)] > 0) ++imu_vehicles_;
+  if (schedule.on(Sensor::kImu)) ++imu_vehicles_;
   return vehicle;
 }
 

@@ -36,14 +36,14 @@ sensor_msgs::BatteryState to_battery_msg(const BatteryReading& r, int cells) {
 void BatteryPublishers::add(ros::NodeHandle nh, const Vehicle& vehicle, double dt, const std::string& frame) {
   const Battery* battery = vehicle.battery();
   if (!battery) return;
-  const long every = steps_per_event(battery->config().rate, dt, vehicle.airframe().source + ": key 'battery.rate'");
-  if (every == 0) return;  // rate 0: no messages
-  entries_.push_back({&vehicle, every, frame, ListenedPublisher::advertise<sensor_msgs::BatteryState>(nh, "battery_state", 10)});
+  const Cadence cadence(battery->config().rate, dt, "battery.rate", vehicle.airframe().source + ": ");
+  if (!cadence.on()) return;  // rate 0: no messages
+  entries_.push_back({&vehicle, cadence, frame, ListenedPublisher::advertise<sensor_msgs::BatteryState>(nh, "battery_state", 10)});
 }
 
 void BatteryPublishers::publish_due(long steps, const ros::Time& stamp) {
   for (Entry& e : entries_) {
-    if (steps % e.every != 0) continue;
+    if (!e.cadence.due(steps)) continue;
     const Battery& battery = *e.vehicle->battery();
     const BatteryReading& r = battery.reading();
     sensor_msgs::BatteryState msg = to_battery_msg(r, battery.config().cells);

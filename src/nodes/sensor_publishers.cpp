@@ -79,7 +79,7 @@ SensorPublishers::SensorPublishers(ros::NodeHandle nh, const Vehicle& vehicle, s
     : vehicle_(vehicle), world_frame_(std::move(world_frame)), body_frame_(std::move(body_frame)) {
   for (int i = 0; i < kSensorCount; ++i) frames_.push_back(sensor_frame(body_frame_, static_cast<Sensor>(i)));
   const SensorSchedule& on = suite().schedule();
-  const auto enabled = [&](Sensor s) { return on.every[static_cast<int>(s)] > 0; };
+  const auto enabled = [&](Sensor s) { return on.on(s); };
   // Relative names (RotorS's where it has one): a namespace gives a second vehicle.
   // `imu` always, as before the other sensors (a subscriber may wait for it).
   imu_pub_ = ListenedPublisher::advertise<sensor_msgs::Imu>(nh, "imu", 10);
@@ -102,7 +102,7 @@ std::vector<geometry_msgs::TransformStamped> SensorPublishers::static_transforms
   const Mounting* mountings[kSensorCount] = {&c.imu.mounting,       &c.gps.mounting,         &c.magnetometer.mounting,
                                              &c.barometer.mounting, &c.rangefinder.mounting, &c.noisy_odometry.mounting};
   for (int i = 0; i < kSensorCount; ++i) {
-    if (suite().schedule().every[i] == 0) continue;
+    if (!suite().schedule().on(static_cast<Sensor>(i))) continue;
     geometry_msgs::TransformStamped tf;
     tf.header.frame_id = body_frame_;
     tf.child_frame_id = frames_[i];

@@ -44,7 +44,14 @@ std::optional<ShardConfig> read_shard_config(ParamReader& params, WorldOptions& 
   if (params.has("vehicles")) throw ConfigError("vehicles: a shard steps its block of ~swarm_count's uav1 ... uavN");
   if (c.swarm == 0) throw ConfigError("swarm_count: a shard steps its block of uav1 ... uavN: set ~swarm_count to N");
   c.timeout = params.positive("shard_timeout", timeout);
-  c.window_steps = steps_per_event(world.odom_rate, world.dt, "odom_rate");
+  const Cadence odometry(world.odom_rate, world.dt, "odom_rate");
+  if (odometry.period() == 0) {
+    // The barrier exchanges states at window ends of a whole number of steps.
+    throw ConfigError("odom_rate: a sharded swarm's window is the odometry period, whole physics steps: " +
+                      std::to_string(world.odom_rate) + " Hz does not divide the physics rate " +
+                      std::to_string(1.0 / world.dt) + " Hz; choose odom_rate or dt so that 1 / (odom_rate dt) is whole");
+  }
+  c.window_steps = odometry.period();
   c.collisions = world.collisions;
   c.spheres = world.spheres;
   world.collisions = false;  // the barrier's, once per window

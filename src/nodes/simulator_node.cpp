@@ -30,8 +30,8 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
   pacer_ = Pacer(loop_.time_source == TimeSource::kWallClock ? 1.0 : loop_.real_time_factor);
   try {
     world_ = std::make_unique<World>(world);
-    clock_every_ = steps_per_event(std::min(loop_.clock_rate, 1.0 / world.dt), world.dt, "clock_rate");
-    if (shard && clock_every_ % shard->window_steps != 0) {
+    clock_ticks_ = Cadence(std::min(loop_.clock_rate, 1.0 / world.dt), world.dt, "clock_rate");
+    if (shard && (clock_ticks_.period() == 0 || clock_ticks_.period() % shard->window_steps != 0)) {
       throw ConfigError("clock_rate: a shard's sim time moves at window ends: odom_rate divided by a whole number");
     }
     if (shard) shard_ = std::make_unique<ShardLink>(nh, *shard, queue_, [this] { return running(); });
@@ -94,6 +94,7 @@ void SimulatorNode::build_vehicles(ros::NodeHandle& nh, ParamReader& params) {
   const std::string lone_body = params.text("body_frame", body_frame_in(ns));
 
   const std::vector<Vehicle*> added = add_vehicles(*world_, entries, airframe_path, common, listed);
+  for (const std::string& why : unfelt_wind(added, common.wind)) ROS_WARN("parameter ~wind: %s", why.c_str());
   std::vector<geometry_msgs::TransformStamped> sensor_frames;
   gate_ = std::make_unique<lockstep::Gate>(static_cast<int>(added.size()));
   timeouts_ = std::make_unique<TimeoutLog>(static_cast<int>(added.size()));
@@ -232,7 +233,7 @@ void SimulatorNode::run() {
       }
     }
     const ros::Time stamp = stamp_at(world.step_count());
-    if (world.step_count() % clock_every_ == 0) clock_.tick(stamp);
+    if (clock_ticks_.due(world.step_count())) clock_.tick(stamp);
     if (world.odometry_due()) {
       publish_odometry(stamp);
       if (loop_.lockstep) wait_for_commands(stamp);

@@ -80,11 +80,13 @@ bool VehicleInterface::answer(const Verdict& v, const std::string& where) {
 
 void VehicleInterface::on_wind(const geometry_msgs::Vector3Stamped::ConstPtr& msg) {
   const std::string& frame = msg->header.frame_id;
-  answer(!frame.empty() && frame != frames_.world
-             ? vehicle_.refuse_input("rejected a wind in frame '" + frame + "': it must be in the world frame '" +
-                                     frames_.world + "'")
-             : vehicle_.set_wind(from_msg(msg->vector)),
-         wind_sub_.getTopic());
+  const Verdict v = !frame.empty() && frame != frames_.world
+                        ? vehicle_.refuse_input("rejected a wind in frame '" + frame +
+                                                "': it must be in the world frame '" + frames_.world + "'")
+                        : vehicle_.set_wind(from_msg(msg->vector));
+  answer(v, wind_sub_.getTopic());
+  if (v.unfelt && !unfelt_wind_told_) ROS_WARN("%s: %s", wind_sub_.getTopic().c_str(), v.why.c_str());
+  unfelt_wind_told_ = unfelt_wind_told_ || v.unfelt;
 }
 
 void VehicleInterface::reset() {

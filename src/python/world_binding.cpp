@@ -161,7 +161,15 @@ void PyWorld::command_rotor_speeds(const InArray& speeds) {
 
 void PyWorld::set_wind(const InArray& wind) {
   const Rows w(wind, world_.size(), kVectorColumns, "set_wind");
-  for (int i = 0; i < world_.size(); ++i) world_.vehicle(i).set_wind(Eigen::Vector3d(w[i][0], w[i][1], w[i][2]));
+  std::string unfelt;
+  for (int i = 0; i < world_.size(); ++i) {
+    const Verdict v = world_.vehicle(i).set_wind(Eigen::Vector3d(w[i][0], w[i][1], w[i][2]));
+    if (v.unfelt) unfelt = v.why;
+  }
+  // One warning a call (Python's warnings module shows each text once).
+  if (!unfelt.empty() && PyErr_WarnEx(PyExc_UserWarning, ("set_wind: " + unfelt).c_str(), 1) < 0) {
+    throw py::error_already_set();  // warnings turned into errors
+  }
 }
 
 void PyWorld::place(const InArray& states, const std::optional<InArray>& rotor_speeds) {
@@ -265,7 +273,7 @@ raises ValueError and changes nothing.)")
            }),
            py::arg("dt") = 0.001, py::arg("odom_rate") = 0.0, py::arg("imu_rate") = -1.0,
            py::arg("status_rate") = 0.0, py::arg("collisions") = false, py::arg("threads") = 1,
-           "dt: physics step (s). Rates (Hz) must divide 1/dt (ConfigError otherwise); imu_rate < 0: each "
+           "dt: physics step (s). Rates (Hz) at most 1/dt (ConfigError otherwise), sampled on the step grid; imu_rate < 0: each "
            "airframe's own, 0: none. collisions: sphere collisions between vehicles. threads: stepping threads.")
       .def(
           "add_vehicles",

@@ -23,6 +23,7 @@
 #include "quadrotor_sim/core/attitude.hpp"
 #include "quadrotor_sim/core/world.hpp"
 #include "command_line.hpp"
+#include "sensor_csv.hpp"
 
 namespace qs = quadrotor_sim;
 
@@ -36,7 +37,7 @@ const char* const kUsage =
     "         [--initial-position x,y,z] [--initial-rpy r,p,y] [--initial-velocity u,v,w]\n"
     "         [--initial-rates p,q,r] [--initial-rotor-speeds W1,...] [--attitude-only]\n"
     "         [--attitude-model quaternion|euler] [--no-ground] [--wind FILE.yaml] [--every N]\n"
-    "         [--output FILE]\n"
+    "         [--sensors PREFIX] [--output FILE]\n"
     "Writes CSV: t,x,y,z,qw,qx,qy,qz,roll,pitch,yaw,u,v,w,p,q,r,rotor1,...,rotorN,cmd1,...,cmdN\n"
     "(world ENU, body FLU, SI units, rotor speeds in rad/s, dt default 0.001 s; cmdI is the\n"
     "command rotor I flies from that row's time on, after the limits).\n"
@@ -45,7 +46,9 @@ const char* const kUsage =
     "  file) flies the setpoints (CSV t,x,y,z,yaw; each row holds until the next), answering\n"
     "  every odometry (--odom-rate, default 100 Hz) as controller_node does in lockstep.\n"
     "--wind: {mean: [x, y, z], turbulence: {intensity, scale_length, seed}, gusts: [...]},\n"
-    "  the form of the simulator's ~wind parameter (m/s, m, s).\n";
+    "  the form of the simulator's ~wind parameter (m/s, m, s).\n"
+    "--sensors PREFIX: the airframe's sensors sampled and written, one CSV per sensor that is on,\n"
+    "  PREFIX.imu.csv, PREFIX.gps.csv, ... (without it the sensors are off and their rates unchecked).\n";
 
 using qs::cli::bad;
 using qs::cli::parse_number;
@@ -97,6 +100,7 @@ struct Options {
   qs::AttitudeModel attitude_model = qs::AttitudeModel::kQuaternion;
   bool ground = true;
   long every = 1;
+  std::string sensors;
   std::string output;
 };
 
@@ -157,6 +161,8 @@ Options parse_args(int argc, char** argv) {
       const double every = parse_number(val, opt);
       if (every < 1 || every != std::floor(every)) bad(opt + ": expected a whole number >= 1");
       o.every = static_cast<long>(every);
+    } else if (opt == "--sensors") {
+      o.sensors = val;
     } else if (opt == "--output") {
       o.output = val;
     } else {
@@ -270,15 +276,17 @@ int run(const Options& o) {
   qs::WorldOptions world_options;
   world_options.dt = o.dt;
   world_options.odom_rate = closed_loop ? o.odom_rate : 0.0;
-  world_options.imu_rate = 0.0;
+  world_options.imu_rate = o.sensors.empty() ? 0.0 : -1.0;  // the airframe's own when written
   world_options.status_rate = 0.0;
-  qs::World world(world_options);  // throws ConfigError for a rate that does not divide 1/dt
+  qs::World world(world_options);  // throws ConfigError for a rate above the physics rate
 
   qs::VehicleOptions vehicle_options;
   vehicle_options.simulator.model.attitude_model = o.attitude_model;
   vehicle_options.simulator.model.attitude_only = o.attitude_only;
   vehicle_options.simulator.ground = o.ground;
   vehicle_options.restart_on_failure = false;  // a failed step ends the run (exit 1)
+  // Sensors are sampled only when they are written.
+  if (o.sensors.empty()) vehicle_options.sensors.enabled = false;
   if (!o.wind.empty()) vehicle_options.wind = qs::load_wind(o.wind);  // throws ConfigError
   vehicle_options.initial_position =
       o.has_initial_position ? o.initial_position : Eigen::Vector3d(0.0, 0.0, airframe.ground_height);
@@ -287,6 +295,9 @@ int run(const Options& o) {
   // controller answers every odometry, and the timeout is the simulator node's.
   if (!closed_loop) vehicle_options.command_timeout = 1e300;
   qs::Vehicle& vehicle = world.add_vehicle(airframe, vehicle_options);
+  if (!vehicle_options.wind.calm() && !qs::feels_wind(airframe)) {
+    std::cerr << "quadrotor_sim_offline: warning: --wind: " << qs::wind_not_felt(airframe) << '\n';
+  }
 
   std::unique_ptr<qs::FlightManager> manager;
   if (closed_loop) {
@@ -320,6 +331,8 @@ int run(const Options& o) {
     }
   };
   if (constant.size() == n) command(constant);
+  std::optional<qs::cli::SensorCsv> sensor_csv;
+  if (!o.sensors.empty()) sensor_csv.emplace(o.sensors, vehicle.sensors());
 
   std::ofstream file;
   if (!o.output.empty()) {
@@ -354,6 +367,7 @@ int run(const Options& o) {
       std::cerr << "quadrotor_sim_offline: simulation stopped: " << vehicle.last_step().error << '\n';
       return 1;
     }
+    if (sensor_csv) sensor_csv->write_fresh(vehicle.sensors(), o.dt);
     follow_schedule();
     // Time as k dt, not a running sum, so rows stay on the step grid.
     if (world.step_count() % o.every == 0) {
@@ -361,7 +375,7 @@ int run(const Options& o) {
     }
   }
   out.flush();
-  if (!out) {
+  if (!out || (sensor_csv && !sensor_csv->good())) {
     std::cerr << "quadrotor_sim_offline: writing the output failed\n";
     return 1;
   }

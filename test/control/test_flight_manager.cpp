@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -13,6 +14,7 @@
 
 #include "quadrotor_sim/control/closed_loop.hpp"
 #include "quadrotor_sim/control/flight_manager.hpp"
+#include "quadrotor_sim/core/vehicle_list.hpp"
 #include "../core/test_util.hpp"
 
 namespace qs = quadrotor_sim;
@@ -457,4 +459,65 @@ TEST(FlightManager, AFigureEightAtTwoMetresPerSecondIsTrackedWithinFiveCentimetr
     EXPECT_LT(rms, 0.05);
     EXPECT_LT(rms, 0.1 * bare);
   }
+}
+
+// The default airframe feels the wind through RotorS's rotor drag: a 5 m/s
+// wind moves an open-loop hover at least 0.1 m in 5 s, and the controller
+// holds its setpoint within 0.2 m in it.
+TEST(Wind, MovesTheDefaultAirframeAndTheControllerHoldsItWithinTwentyCentimetres) {
+  const qs::Airframe a = shipped("hummingbird_x");
+  ASSERT_TRUE(qs::feels_wind(a));
+  const auto open_loop_hover = [&](const Vector3d& wind) {
+    qs::World w(Flight::options());
+    qs::VehicleOptions o;
+    o.initial_position = Vector3d(0, 0, 1);
+    o.start_at_hover = true;
+    o.command_timeout = 1e300;
+    o.simulator.ground = false;
+    qs::Vehicle& v = w.add_vehicle(a, o);
+    EXPECT_TRUE(v.set_wind(wind).accepted);
+    while (w.time() < 5.0 - 1e-9) w.step();
+    return Vector3d(v.state().position);
+  };
+  const Vector3d calm = open_loop_hover(Vector3d::Zero());
+  const Vector3d windy = open_loop_hover(Vector3d(5, 0, 0));
+  EXPECT_GE((windy - calm).norm(), 0.1) << windy.transpose() << " vs " << calm.transpose();
+  EXPECT_GT(windy.x(), calm.x() + 0.1);  // downwind
+
+  Flight f;
+  f.manager.set_schedule(qs::SetpointSchedule({{0.0, Vector3d(0, 0, 1), 0.0}}));
+  f.fly(5.0);  // take off and settle in calm air
+  f.vehicle.set_wind(Vector3d(5, 0, 0));
+  double worst = 0.0;
+  f.fly_until(20.0, [&] {
+    worst = std::max(worst, (f.vehicle.state().position - Vector3d(0, 0, 1)).norm());
+    return false;
+  });
+  EXPECT_LT(worst, 0.2);
+  EXPECT_GT(worst, 0.005);  // it did feel the wind
+}
+
+// An airframe without drag or aerodynamics accepts the wind and says it
+// cannot feel it, naming the airframe and the keys.
+TEST(Wind, AnAirframeThatCannotFeelItSaysSo) {
+  qs::Airframe a = shipped("hummingbird_x");
+  a.aerodynamics = qs::Aerodynamics{};
+  a.source = "bare.yaml";
+  EXPECT_FALSE(qs::feels_wind(a));
+  qs::World w(Flight::options());
+  qs::Vehicle& v = w.add_vehicle(a, {});
+  const qs::Verdict windy = v.set_wind(Vector3d(5, 0, 0));
+  EXPECT_TRUE(windy.accepted);
+  EXPECT_TRUE(windy.unfelt);
+  EXPECT_NE(windy.why.find("bare.yaml has no drag and no aerodynamics"), std::string::npos) << windy.why;
+  EXPECT_NE(windy.why.find("drag.linear, drag.quadratic or aerodynamics.rotor_drag"), std::string::npos);
+  EXPECT_FALSE(v.set_wind(Vector3d::Zero()).unfelt);  // no wind: nothing to say
+  EXPECT_EQ(qs::unfelt_wind({&v}, qs::WindConfig{}).size(), 0u);
+  qs::WindConfig blowing;
+  blowing.mean = Vector3d(1, 0, 0);
+  qs::Vehicle& twin = w.add_vehicle(a, {});
+  EXPECT_EQ(qs::unfelt_wind({&v, &twin}, blowing).size(), 1u);  // one line for the airframe
+  a.drag_linear = Vector3d(0.1, 0.1, 0.1);
+  EXPECT_TRUE(qs::feels_wind(a));
+  EXPECT_EQ(qs::wind_not_felt(a), "");
 }

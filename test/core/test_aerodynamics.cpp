@@ -18,6 +18,7 @@ namespace qs = quadrotor_sim;
 using Eigen::Matrix3d;
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
+using qs::test::frozen;
 using qs::test::shipped;
 
 namespace {
@@ -29,7 +30,7 @@ constexpr double R_rotor = 0.1;
 
 /// hummingbird_x with the chosen aerodynamic terms.
 qs::Airframe with_aero(bool drag, bool lift, bool flap, bool parasitic, bool ground) {
-  qs::Airframe a = shipped("hummingbird_x");
+  qs::Airframe a = frozen("hummingbird_x_drag_free");
   if (drag) a.aerodynamics.rotor_drag = Vector3d(k_d, k_d, k_z);
   if (lift) a.aerodynamics.translational_lift = k_h;
   if (flap) a.aerodynamics.flapping = k_flap;
@@ -94,7 +95,7 @@ TEST(Aerodynamics, OneRotorAtAHubAirSpeedGivesTheClosedFormForceAndTorque) {
 
 TEST(Aerodynamics, TheModelAddsEveryTermAtAChosenStateAndTheImuReadsIt) {
   const qs::Airframe on = all_aero();
-  const qs::Airframe off = shipped("hummingbird_x");
+  const qs::Airframe off = frozen("hummingbird_x_drag_free");
   const qs::Model model_on(on), model_off(off);
   qs::State x;
   x.position = Vector3d(1.0, -2.0, 0.4);  // in ground effect
@@ -196,13 +197,13 @@ TEST(Aerodynamics, GroundEffectIsSixteenFifteenthsAtOneRadiusAndCappedNearContac
   qs::Simulator no_ground(a, free_flight());
   no_ground.reset(x);
   EXPECT_EQ(no_ground.specific_force(u).z() * a.mass,
-            qs::Simulator(shipped("hummingbird_x"), free_flight()).model().specific_force(x, u).z() * a.mass);
+            qs::Simulator(frozen("hummingbird_x_drag_free"), free_flight()).model().specific_force(x, u).z() * a.mass);
 }
 
 TEST(Aerodynamics, SpinUpTorqueAtAMotorStepIsJrTimesTheRotorsAcceleration) {
-  qs::Airframe a = shipped("hummingbird_x");
+  qs::Airframe a = frozen("hummingbird_x_drag_free");
   a.spin_up_torque = true;
-  const qs::Model model(a), model_off(shipped("hummingbird_x"));
+  const qs::Model model(a), model_off(frozen("hummingbird_x_drag_free"));
   qs::State x;
   x.rotor_speeds = model.allocation().hover_speeds(a);
   qs::Input u;
@@ -223,12 +224,12 @@ TEST(Aerodynamics, SpinUpTorqueAtAMotorStepIsJrTimesTheRotorsAcceleration) {
 }
 
 TEST(Aerodynamics, SpinUpAndSpinDownFollowTheirOwnTimeConstants) {
-  qs::Airframe a = shipped("hummingbird_x");
+  qs::Airframe a = frozen("hummingbird_x_drag_free");
   a.time_constant_down = 0.025;
   const double tau_up = a.time_constant, tau_down = a.time_constant_down;
   qs::SimulatorOptions o = free_flight();
   o.model.attitude_only = true;
-  qs::Simulator sim(a, o), symmetric(shipped("hummingbird_x"), o);
+  qs::Simulator sim(a, o), symmetric(frozen("hummingbird_x_drag_free"), o);
   qs::State x = sim.rest_state(Vector3d::Zero());
   x.rotor_speeds = qs::RotorVector::Constant(4, 400.0);
   x.rotor_speeds(0) = 300.0;
@@ -252,7 +253,7 @@ TEST(Aerodynamics, SpinUpAndSpinDownFollowTheirOwnTimeConstants) {
 TEST(Aerodynamics, WithEveryTermOffTheFlightIsBitIdentical) {
   // Zero coefficients, an empty section and no section fly the same bits
   // (the trajectory tests of test_model and test_integrator hold the rest).
-  const std::string base = std::string(QS_AIRFRAME_DIR) + "/hummingbird_x.yaml";
+  const std::string base = std::string(QS_TEST_AIRFRAME_DIR) + "/hummingbird_x_drag_free.yaml";
   const std::string text = qs::read_text_file<qs::AirframeError>(base, "airframe");
   const qs::Airframe absent = qs::parse_airframe(text, "absent");
   const qs::Airframe empty = qs::parse_airframe(text + "aerodynamics: {}\n", "empty");
@@ -288,7 +289,7 @@ TEST(Aerodynamics, WithEveryTermOffTheFlightIsBitIdentical) {
 TEST(Aerodynamics, ThePlainPathAndTheExtendedPathAgreeWhereNoTermIsOn) {
   // Model::derivative_as<Rotors, false> leaves the extended terms out of
   // the code; with none of them set it must give the extended path's bits.
-  const qs::Airframe a = shipped("hummingbird_x");
+  const qs::Airframe a = frozen("hummingbird_x_drag_free");
   const qs::Model model(a);
   EXPECT_FALSE(model.extended());
   using Rotors = Eigen::Matrix<double, 4, 1>;
@@ -326,7 +327,7 @@ TEST(Aerodynamics, ThePlainPathAndTheExtendedPathAgreeWhereNoTermIsOn) {
 }
 
 TEST(Aerodynamics, TheAeroAirframeHasEveryTermOnOverTheDefaultOne) {
-  const qs::Airframe x = shipped("hummingbird_x"), aero = shipped("hummingbird_x_aero");
+  const qs::Airframe x = frozen("hummingbird_x_drag_free"), aero = shipped("hummingbird_x_aero");
   EXPECT_EQ(aero.mass, x.mass);
   EXPECT_EQ(aero.inertia, x.inertia);
   EXPECT_EQ(aero.thrust_coefficient, x.thrust_coefficient);
@@ -347,7 +348,7 @@ TEST(Aerodynamics, TheAeroAirframeHasEveryTermOnOverTheDefaultOne) {
 
 TEST(Aerodynamics, BadKeysAreRefusedNamingTheKey) {
   const std::string text =
-      qs::read_text_file<qs::AirframeError>(std::string(QS_AIRFRAME_DIR) + "/hummingbird_x.yaml", "airframe");
+      qs::read_text_file<qs::AirframeError>(std::string(QS_TEST_AIRFRAME_DIR) + "/hummingbird_x_drag_free.yaml", "airframe");
   const auto error_of = [&](const std::string& extra, const std::string& rotors_extra = "") {
     std::string yaml = text;
     if (!rotors_extra.empty()) {
@@ -394,7 +395,7 @@ TEST(Aerodynamics, BadKeysAreRefusedNamingTheKey) {
     EXPECT_NE(got.find(message), std::string::npos) << extra << " -> " << got;
   }
   // Airframes built in code are checked too.
-  qs::Airframe a = shipped("hummingbird_x");
+  qs::Airframe a = frozen("hummingbird_x_drag_free");
   a.aerodynamics.flapping = -1.0;
   EXPECT_THROW(qs::validate_airframe(a), qs::AirframeError);
 }

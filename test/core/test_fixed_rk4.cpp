@@ -33,7 +33,7 @@ namespace {
 }  // namespace
 
 TEST(FixedRk4, AgreesWithTheCoreOverAFlightWithVaryingCommands) {
-  const qs::Airframe a = qs::test::shipped("hummingbird_x");
+  const qs::Airframe a = qs::test::frozen("hummingbird_x_drag_free");
   qs::WorldOptions options;
   options.odom_rate = options.imu_rate = options.status_rate = 0.0;
   qs::World world(options);
@@ -86,7 +86,7 @@ TEST(FixedRk4, AgreesWithTheCoreOverAFlightWithVaryingCommands) {
 }
 
 TEST(FixedRk4, KeepsTheLastGoodStateOnANonFiniteStep) {
-  const qs::Airframe a = qs::test::shipped("hummingbird_x");
+  const qs::Airframe a = qs::test::frozen("hummingbird_x_drag_free");
   Reference reference(a);
   Reference::State x0;
   x0.p = Eigen::Vector3d(0, 0, 1);
@@ -100,7 +100,7 @@ TEST(FixedRk4, KeepsTheLastGoodStateOnANonFiniteStep) {
 
 TEST(FixedRk4, RefusesAnAirframeWithTermsItDoesNotModel) {
   EXPECT_THROW(Reference(qs::test::shipped("hummingbird_x_aero")), std::invalid_argument);
-  qs::Airframe dragged = qs::test::shipped("hummingbird_x");
+  qs::Airframe dragged = qs::test::frozen("hummingbird_x_drag_free");
   dragged.drag_linear = Eigen::Vector3d(0.1, 0.1, 0.1);
   EXPECT_THROW(Reference{dragged}, std::invalid_argument);
 }

@@ -4,15 +4,20 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "quadrotor_sim/core/airframe.hpp"
 #include "test_util.hpp"
+
+namespace qs = quadrotor_sim;
 
 namespace {
 
@@ -154,8 +159,8 @@ TEST(OfflineRunner, AMisspeltOrRepeatedKeyOrAnOddRateIsRefusedNamingIt) {
        "key 'darg': unknown key; did you mean 'drag'?"},
       {"--airframe " + twice + " --duration 1 --rotor-speeds 1,2,3,4", "key 'mass': given twice"},
       {"--airframe " + airframe("hummingbird_x") + " --duration 1 --controller " + controller + " --setpoints " +
-           setpoints + " --odom-rate 30",
-       "odom_rate: 30 Hz does not divide the physics rate 1000 Hz"},
+           setpoints + " --odom-rate 3000",
+       "odom_rate: 3000 Hz is above the physics rate 1000 Hz"},
       {"--airframe " + airframe("hummingbird_x") + " --duration 1 --controller " + controller,
        "--controller and --setpoints go together"},
       {"--airframe " + airframe("hummingbird_x") + " --duration 1 --rotor-speeds-schedule " + setpoints,
@@ -171,10 +176,13 @@ TEST(OfflineRunner, AWindFileBlowsTheBodyAlongAsTheClosedForm) {
   std::ifstream shipped(airframe("hummingbird_x"));
   std::stringstream text;
   text << shipped.rdbuf();
-  const double m = 0.716, d = 0.3, W = 2.0, k_f = 8.54858e-6;
+  const double m = 0.716, W = 2.0, k_f = 8.54858e-6, k_d = 8.06428e-5;
   const std::string dragged = write_file("dragged.yaml", text.str() + "drag: {linear: [0.3, 0.3, 0.3]}\n");
   const std::string wind = write_file("wind.yaml", "mean: [2.0, 0.0, 0.0]\n");
   const double Omega = std::sqrt(m * 9.81 / (4.0 * k_f));
+  // The body's 0.3 and the four hubs' rotor drag at hover, Omega k_d each
+  // (the hubs in the body's plane, so no moment).
+  const double d = 0.3 + 4.0 * Omega * k_d;
   const std::string w = std::to_string(Omega);
   const std::string speeds = w + "," + w + "," + w + "," + w;
   const Result r = run("--airframe " + dragged + " --duration 2 --every 1000 --rotor-speeds " + speeds +
@@ -233,4 +241,109 @@ TEST(OfflineRunner, HelpExitsZero) {
   const Result r = run("--help");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.out.find("usage: quadrotor_sim_offline"), std::string::npos);
+}
+
+/// Lines of a file (0 if it is not there).
+int file_lines(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return lines(text.str());
+}
+
+/// Every airframe file that ships, so that a new one is covered too.
+std::vector<std::string> shipped_airframe_files() {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(QS_AIRFRAME_DIR)) {
+    if (e.path().extension() == ".yaml") out.push_back(e.path().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// Every shipped airframe at every step from 0.1 ms to 5 ms (the default
+// IMU's period), with its default sensors sampled and written: the rates
+// that do not divide the physics rate fall on the step grid, each sensor
+// giving floor(duration rate) readings (the delayed GPS's those measured
+// by the end less its delay).
+TEST(OfflineRunner, EveryShippedAirframeRunsAtEveryStepFromATenthOfAMillisecondToFive) {
+  const std::vector<std::string> files = shipped_airframe_files();
+  ASSERT_GE(files.size(), 6u);
+  const double duration = 0.5;
+  for (const std::string& file : files) {
+    const qs::Airframe a = qs::load_airframe(file);
+    std::string zeros = "0";
+    for (int i = 1; i < a.rotor_count(); ++i) zeros += ",0";
+    for (const double dt : {0.0001, 0.0003, 0.001, 0.002, 0.003, 0.004, 0.005}) {
+      const std::string prefix = scratch("sweep");
+      char step[32];
+      std::snprintf(step, sizeof step, "%g", dt);
+      const Result r = run("--airframe " + file + " --duration 0.5 --dt " + step + " --no-ground --every 1000000" +
+                           " --initial-position 0,0,10 --rotor-speeds " + zeros + " --sensors " + prefix);
+      ASSERT_EQ(r.exit_code, 0) << file << " dt " << dt << ": " << r.err;
+      const qs::SensorsConfig& s = a.sensors;
+      const auto expect_rows = [&](const char* key, bool on, double rate, double delay) {
+        const std::string path = prefix + "." + key + ".csv";
+        if (!on) {
+          EXPECT_EQ(file_lines(path), 0) << path;
+          return;
+        }
+        const long steps_of_delay = std::lround(std::ceil(delay / dt - 1e-9));
+        const double measured_by = duration - static_cast<double>(steps_of_delay) * dt;
+        // Readings at n / rate, n >= 1, measured by `measured_by`; one step of
+        // lateness can push the last one past the end.
+        const int most = static_cast<int>(std::floor(measured_by * rate + 1e-9));
+        const int rows = file_lines(path) - 1;  // less the header
+        EXPECT_LE(rows, most) << path << " dt " << dt;
+        EXPECT_GE(rows, delay > 0.0 ? most - 1 : most) << path << " dt " << dt;
+      };
+      expect_rows("imu", s.imu.enabled, s.imu.rate, 0.0);
+      expect_rows("gps", s.gps.enabled, s.gps.rate, s.gps.delay);
+      expect_rows("magnetometer", s.magnetometer.enabled, s.magnetometer.rate, 0.0);
+      expect_rows("barometer", s.barometer.enabled, s.barometer.rate, 0.0);
+      for (const char* key : {"imu", "gps", "magnetometer", "barometer", "rangefinder", "noisy_odometry"}) {
+        std::remove((prefix + "." + key + ".csv").c_str());
+      }
+    }
+  }
+}
+
+// Without --sensors the sensors are off, so a step that no sensor rate could
+// use (seed 001's 0.0499 s, 126 steps a turn) runs as it always did.
+TEST(OfflineRunner, WithoutSensorsAnyStepRuns) {
+  const Result r = run("--airframe " + airframe("seed001") + " --duration 1 --dt 0.0498666 --attitude-only"
+                       " --rotor-speeds-squared 110,110,90,90");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(csv(r.out).size(), 1u + 1u + 20u);  // header, t = 0, 20 steps
+  // A rate above the physics rate is still refused, naming what to change.
+  const Result fast = run("--airframe " + airframe("hummingbird_x") + " --duration 1 --dt 0.01 --sensors " +
+                          scratch("fast") + " --rotor-speeds 0,0,0,0");
+  EXPECT_EQ(fast.exit_code, 2) << fast.err;
+  EXPECT_NE(fast.err.find("sensors.imu.rate: 200 Hz is above the physics rate 100 Hz (dt 0.01 s): lower "
+                          "sensors.imu.rate to at most 100 Hz, or make dt at most 0.005 s"),
+            std::string::npos)
+      << fast.err;
+}
+
+// The wind moves the default airframe (RotorS's rotor drag), and an airframe
+// without drag says on stderr that it cannot feel it.
+TEST(OfflineRunner, WindMovesTheDefaultAirframeAndABareOneSaysWhy) {
+  const std::string wind = write_file("wind5.yaml", "mean: [5, 0, 0]\n");
+  const std::string hover = " --duration 5 --every 5000 --no-ground --initial-position 0,0,1"
+                            " --rotor-speeds 453.2,453.2,453.2,453.2";
+  const Result calm = run("--airframe " + airframe("hummingbird_x") + hover);
+  const Result windy = run("--airframe " + airframe("hummingbird_x") + hover + " --wind " + wind);
+  ASSERT_EQ(calm.exit_code, 0) << calm.err;
+  ASSERT_EQ(windy.exit_code, 0) << windy.err;
+  EXPECT_EQ(windy.err, "");
+  const auto c = csv(calm.out), w = csv(windy.out);
+  ASSERT_EQ(c.size(), 3u);
+  ASSERT_EQ(w.size(), 3u);
+  EXPECT_GT(std::stod(w[2][1]) - std::stod(c[2][1]), 0.1);  // x, downwind
+  const Result bare = run("--airframe " + airframe("seed003") + " --duration 0.1 --rotor-speeds " +
+                          "0,0,0,0 --wind " + wind);
+  ASSERT_EQ(bare.exit_code, 0) << bare.err;
+  EXPECT_NE(bare.err.find("warning: --wind: " + airframe("seed003") + " has no drag and no aerodynamics"),
+            std::string::npos)
+      << bare.err;
 }

@@ -154,7 +154,7 @@ TEST(Rangefinder, ReadsHeightOverCosineOfTiltWithinRange) {
   qs::SensorsConfig sensors;
   sensors.rangefinder = c;
   qs::SensorSchedule schedule;
-  schedule.every[static_cast<int>(qs::Sensor::kRangefinder)] = 1;
+  schedule.cadence[static_cast<int>(qs::Sensor::kRangefinder)] = qs::Cadence(1000.0, 0.001, "rangefinder");
   qs::SensorSuite suite(sensors, schedule, 0.5, true);
   const auto range = [&](const qs::State& x) {
     qs::SensorTruth truth;
@@ -242,20 +242,60 @@ TEST(SensorSuite, AnyFreshIsTrueOnTheStepsWithAReading) {
   EXPECT_EQ(steps_with_a_reading(false), 0);
 }
 
-TEST(SensorSuite, ARateThatDoesNotDivideThePhysicsRateNamesTheKey) {
+TEST(SensorSuite, ARateAboveThePhysicsRateNamesTheKey) {
   qs::World w(qs::WorldOptions{});
   qs::Airframe a = qs::test::shipped("hummingbird_x");
-  a.sensors.magnetometer.rate = 30.0;
+  a.sensors.magnetometer.rate = 3000.0;
   try {
     w.add_vehicle(a, {});
     FAIL() << "no error";
   } catch (const qs::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("hummingbird_x.yaml: sensors.magnetometer.rate: 30 Hz does not divide"),
+    EXPECT_NE(std::string(e.what()).find("hummingbird_x.yaml: sensors.magnetometer.rate: 3000 Hz is above the "
+                                         "physics rate 1000 Hz"),
               std::string::npos)
         << e.what();
   }
   EXPECT_EQ(w.size(), 0);
+}
+
+// Rates that do not divide the physics rate and delays that are not whole
+// steps: each sample at the first step at or after its nominal time, each
+// delayed reading released at the first step at or after its delay, so the
+// long-run rates are exact.
+TEST(SensorSuite, RatesThatDoNotDivideThePhysicsRateSampleOnTheStepGrid) {
+  qs::WorldOptions o;
+  o.dt = 0.003;  // 333.3 Hz: divides none of the default rates
+  qs::World w(o);
+  qs::Airframe a = qs::test::shipped("hummingbird_x");
+  a.sensors.imu.rate = 200.0;
+  a.sensors.gps.enabled = true;
+  a.sensors.gps.rate = 10.0;
+  a.sensors.gps.delay = 0.1;  // 33.3 steps: released after 34
+  a.sensors.magnetometer.enabled = true;
   a.sensors.magnetometer.rate = 100.0;
-  a.sensors.gps.delay = 0.0005;
-  EXPECT_THROW(w.add_vehicle(a, {}), qs::ConfigError);
+  qs::Vehicle& v = w.add_vehicle(a, {});
+  long imu = 0, gps = 0, mag = 0;
+  long first_gps_step = -1;
+  const long steps = 3000;  // 9 s
+  for (long k = 1; k <= steps; ++k) {
+    w.step();
+    const qs::SensorSuite& s = v.sensors();
+    if (s.fresh(qs::Sensor::kImu)) {
+      ++imu;
+      EXPECT_EQ(s.imu().step, k);
+    }
+    if (s.fresh(qs::Sensor::kGps)) {
+      ++gps;
+      if (first_gps_step < 0) first_gps_step = k;
+      EXPECT_EQ(k - s.gps().step, 34) << k;  // measured 34 steps before
+    }
+    mag += s.fresh(qs::Sensor::kMagnetometer);
+  }
+  // Outputs at the nominal times n / rate in (0, 9 s]: 200 x 9, 100 x 9. The
+  // GPS's n-th is measured at step ceil(33.33 n) and released 34 steps on:
+  // by step 3000 for n <= 88.
+  EXPECT_EQ(imu, 1800);
+  EXPECT_EQ(mag, 900);
+  EXPECT_EQ(gps, 88);
+  EXPECT_EQ(first_gps_step, 34 + 34);  // measured at 0.1 s (step 34 = 0.102 s), released 34 steps on
 }

@@ -19,6 +19,12 @@ inline Airframe shipped(const std::string& name) {
   return load_airframe(std::string(QS_AIRFRAME_DIR) + "/" + name + ".yaml");
 }
 
+/// A frozen airframe kept with the tests (test/config/airframes/NAME.yaml):
+/// hummingbird_x_drag_free is the default airframe with no aerodynamic term.
+inline Airframe frozen(const std::string& name) {
+  return load_airframe(std::string(QS_TEST_AIRFRAME_DIR) + "/" + name + ".yaml");
+}
+
 inline const char* const kShippedAirframes[] = {"hummingbird_x", "hummingbird_plus", "seed001", "seed003"};
 
 /// Runs the simulator for `duration` seconds with constant input.

@@ -39,7 +39,7 @@ void run(qs::World& w, double seconds) {
 
 std::string config_error(double rate, double dt) {
   try {
-    qs::steps_per_event(rate, dt, "odom_rate");
+    qs::Cadence(rate, dt, "odom_rate");
   } catch (const qs::ConfigError& e) {
     return e.what();
   }
@@ -85,8 +85,54 @@ TEST(World, EventsFallDueOnStepDivisors) {
   EXPECT_EQ(odom, 100);
   EXPECT_EQ(imu, 250);
   EXPECT_EQ(status, 0);
-  EXPECT_EQ(qs::steps_per_event(50.0, 0.002, "x"), 10);
-  EXPECT_EQ(qs::steps_per_event(0.0, 0.001, "x"), 0);
+  EXPECT_EQ(qs::Cadence(50.0, 0.002, "x").period(), 10);
+  EXPECT_FALSE(qs::Cadence(0.0, 0.001, "x").on());
+}
+
+// A rate that does not divide the physics rate: each output at the first
+// step at or after its nominal time n / rate, so the long-run count is
+// exact and no output is later than one step.
+TEST(Cadence, OutputsFallOnTheFirstStepAtOrAfterEachNominalTime) {
+  struct Case {
+    double rate, dt;
+  };
+  for (const Case c : {Case{10.0, 0.003}, Case{30.0, 0.001}, Case{200.0, 0.0003}, Case{100.0, 0.0007},
+                       Case{10.0, 0.0498666}, Case{333.0, 0.001}, Case{1000.0 / 3.0, 0.001}}) {
+    const qs::Cadence cadence(c.rate, c.dt, "x");
+    EXPECT_EQ(cadence.period(), c.rate == 1000.0 / 3.0 ? 3 : 0) << c.rate << " Hz, dt " << c.dt;
+    const long steps = std::lround(50.0 / c.dt);  // 50 s
+    long n = 0;  // outputs so far: the next nominal time is n / rate
+    for (long k = 0; k <= steps; ++k) {
+      const double t = static_cast<double>(k) * c.dt;
+      if (!cadence.due(k)) continue;
+      const double nominal = static_cast<double>(n) / c.rate;
+      // At or after its nominal time, and less than a step late.
+      ASSERT_GE(t, nominal - 1e-9) << c.rate << " Hz, dt " << c.dt << ", step " << k;
+      ASSERT_LT(t - nominal, c.dt - 1e-12) << c.rate << " Hz, dt " << c.dt << ", step " << k;
+      ++n;
+    }
+    // Every nominal time in [0, 50 s] had its output: exactly floor(50 rate) + 1.
+    EXPECT_EQ(n, static_cast<long>(std::floor(50.0 * c.rate + 1e-9)) + 1) << c.rate << " Hz, dt " << c.dt;
+  }
+}
+
+TEST(Cadence, ADividingRateIsEveryPeriodStepsAsBefore) {
+  for (const double dt : {0.001, 0.002, 0.0005, 0.0001}) {
+    const qs::Cadence cadence(100.0, dt, "x");
+    const long period = std::lround(0.01 / dt);
+    ASSERT_EQ(cadence.period(), period) << dt;
+    for (long k = 0; k < 100000; ++k) ASSERT_EQ(cadence.due(k), k % period == 0) << dt << " " << k;
+  }
+  // The physics rate itself: every step.
+  const qs::Cadence every(1000.0, 0.001, "x");
+  for (long k = 0; k < 10; ++k) EXPECT_TRUE(every.due(k));
+}
+
+TEST(Cadence, DelaysAreRoundedUpToWholeSteps) {
+  EXPECT_EQ(qs::delay_in_steps(0.1, 0.001, "gps.delay"), 100);
+  EXPECT_EQ(qs::delay_in_steps(0.1, 0.003, "gps.delay"), 34);  // 99.9 ms -> 102 ms
+  EXPECT_EQ(qs::delay_in_steps(0.0, 0.003, "gps.delay"), 0);
+  EXPECT_THROW(qs::delay_in_steps(-0.1, 0.001, "gps.delay"), qs::ConfigError);
 }
 
 TEST(World, TheImuFallsDueWhenOneVehicleHasItOnAndNeverWhenNoneHas) {
@@ -117,15 +163,18 @@ TEST(World, TheImuFallsDueWhenOneVehicleHasItOnAndNeverWhenNoneHas) {
   }
 }
 
-TEST(World, ARateThatDoesNotDivideThePhysicsRateIsAnError) {
-  const std::string e = config_error(30.0, 0.001);
-  EXPECT_NE(e.find("odom_rate: 30 Hz does not divide the physics rate 1000 Hz"), std::string::npos) << e;
-  EXPECT_NE(e.find("such as"), std::string::npos) << e;
-  EXPECT_NE(config_error(2000.0, 0.001).find("does not divide"), std::string::npos);
+TEST(World, ARateAboveThePhysicsRateIsAnErrorThatSaysWhatToChange) {
+  EXPECT_EQ(config_error(30.0, 0.001), "");  // does not divide: sampled on the step grid
+  const std::string e = config_error(2000.0, 0.001);
+  EXPECT_NE(e.find("odom_rate: 2000 Hz is above the physics rate 1000 Hz (dt 0.001 s)"), std::string::npos) << e;
+  EXPECT_NE(e.find("lower odom_rate to at most 1000 Hz, or make dt at most 0.0005 s"), std::string::npos) << e;
   EXPECT_NE(config_error(-1.0, 0.001).find("must be >= 0"), std::string::npos);
   qs::WorldOptions o = quiet();
-  o.imu_rate = 333.0;
+  o.imu_rate = 1500.0;
   EXPECT_THROW(qs::World{o}, qs::ConfigError);
+  o = quiet();
+  o.imu_rate = 333.0;  // does not divide 1 kHz: a World all the same
+  EXPECT_NO_THROW(qs::World{o});
   o = quiet();
   o.dt = 0.0;
   EXPECT_THROW(qs::World{o}, qs::ConfigError);

@@ -62,11 +62,12 @@ class StrictParams(unittest.TestCase):
         self.refused("simulator_node", [("initial_position", "[0,0]")],
                      "parameter ~initial_position must be a list of 3 finite numbers")
 
-    def test_a_rate_that_does_not_divide_the_physics_rate(self):
-        self.refused("simulator_node", [("odom_rate", "30")],
-                     "parameter ~odom_rate: 30 Hz does not divide the physics rate 1000 Hz (dt 0.001 s)")
-        self.refused("simulator_node", [("imu_rate", "300"), ("dt", "0.002")],
-                     "parameter ~imu_rate: 300 Hz does not divide the physics rate 500 Hz")
+    def test_a_rate_above_the_physics_rate(self):
+        self.refused("simulator_node", [("odom_rate", "3000")],
+                     "parameter ~odom_rate: 3000 Hz is above the physics rate 1000 Hz (dt 0.001 s): "
+                     "lower odom_rate to at most 1000 Hz, or make dt at most 0.000333333 s")
+        self.refused("simulator_node", [("imu_rate", "600"), ("dt", "0.002")],
+                     "parameter ~imu_rate: 600 Hz is above the physics rate 500 Hz")
 
     def test_unknown_parameters(self):
         self.refused("simulator_node", [("odom_rat", "50")], "unknown parameter: ~odom_rat (did you mean ~odom_rate?)")

@@ -5,10 +5,12 @@ controllers reach a setpoint, the sensors read what a vehicle at rest feels,
 and bad input raises ValueError naming what is wrong without changing any
 vehicle."""
 import csv
+import math
 import os
 import subprocess
 import tempfile
 import unittest
+import warnings
 
 import numpy as np
 import rospkg
@@ -153,6 +155,47 @@ class Sensors(unittest.TestCase):
         np.testing.assert_allclose(imu[:, 4:], 0.0, atol=1e-12)
 
 
+class StepGrid(unittest.TestCase):
+    def test_every_shipped_airframe_at_steps_that_divide_no_rate(self):
+        """The default rates on steps of 0.1 ms to 5 ms: each sensor samples at the
+        first step at or after each n / rate, so it gives rate x time readings."""
+        folder = os.path.join(REPO, "config", "airframes")
+        files = sorted(f for f in os.listdir(folder) if f.endswith(".yaml"))
+        self.assertGreaterEqual(len(files), 6)
+        for name in files:
+            airframe = core.load_airframe(os.path.join(folder, name))
+            for dt in (0.0001, 0.0003, 0.003, 0.004, 0.005):
+                world = core.World(dt=dt, odom_rate=100.0, status_rate=10.0)
+                world.add_vehicles(airframe, np.array([[0.0, 0.0, 0.0]]), noise=False)
+                steps = int(round(1.0 / dt))
+                fresh = 0
+                for _ in range(steps):
+                    world.step()
+                    fresh += int(world.sensor_fresh("imu")[0])
+                # The default IMU's 200 Hz: one reading per 1/200 s up to the last step's time.
+                self.assertEqual(fresh, int(math.floor(200.0 * steps * dt + 1e-9)), "%s dt %g" % (name, dt))
+                self.assertAlmostEqual(world.time, steps * dt, places=9)
+
+    def test_wind_moves_the_default_airframe_and_a_bare_one_warns(self):
+        def drift(airframe):
+            world = core.World(dt=DT)
+            world.add_vehicles(airframe, np.array([[0.0, 0.0, 1.0]]), start_at_hover=True, ground=False,
+                               command_timeout=1e9, sensors=False)
+            with warnings.catch_warnings(record=True) as told:
+                warnings.simplefilter("always")
+                world.set_wind(np.array([[5.0, 0.0, 0.0]]))
+            world.step(5000)
+            return world.states()[0, 0], [str(w.message) for w in told]
+        x, told = drift(core.load_airframe(AIRFRAME))
+        self.assertGreater(x, 0.1)
+        self.assertEqual(told, [])
+        bare = os.path.join(REPO, "config", "airframes", "seed003.yaml")
+        x, told = drift(core.load_airframe(bare))
+        self.assertEqual(x, 0.0)
+        self.assertEqual(len(told), 1)
+        self.assertIn("seed003.yaml has no drag and no aerodynamics", told[0])
+
+
 class BadInput(unittest.TestCase):
     def twins(self):
         """Two equal worlds of three hovering vehicles: one gets the bad input, the other nothing."""
@@ -234,8 +277,8 @@ class BadInput(unittest.TestCase):
             text = f.read().replace("mass:", "mas:", 1)
         with self.assertRaisesRegex(ValueError, "typo.yaml.*mas.*mass"):
             core.parse_airframe(text, "typo.yaml")
-        with self.assertRaisesRegex(core.ConfigError, "odom"):
-            core.World(dt=0.001, odom_rate=300.0)
+        with self.assertRaisesRegex(core.ConfigError, "odom_rate: 3000 Hz is above the physics rate 1000 Hz"):
+            core.World(dt=0.001, odom_rate=3000.0)
         with tempfile.NamedTemporaryFile("w", suffix=".yaml") as f:
             f.write("position_p: [1, 1]\n")
             f.flush()

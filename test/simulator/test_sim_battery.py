@@ -92,9 +92,9 @@ class SimBattery(unittest.TestCase):
             self.assertAlmostEqual(m.voltage, v_oc, delta=2e-3)  # less what 0.5 s of hover drew
             self.assertEqual(m.power_supply_status, BatteryState.POWER_SUPPLY_STATUS_NOT_CHARGING)
 
-    def test_a_rate_that_does_not_divide_the_physics_rate_is_refused(self):
+    def test_a_rate_above_the_physics_rate_is_refused(self):
         with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:
-            f.write(self.text.replace("rate: 10.0", "rate: 7.0"))
+            f.write(self.text.replace("rate: 10.0", "rate: 2000.0"))
         proc = processes.start(["rosrun", "quadrotor_sim", "simulator_node", "__name:=node", "__ns:=bad_rate",
                                 "_airframe:=" + f.name], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                universal_newlines=True)
@@ -104,7 +104,7 @@ class SimBattery(unittest.TestCase):
             processes.stop(proc)
             os.unlink(f.name)
         self.assertEqual(proc.returncode, 1, out)
-        self.assertIn(f.name + ": key 'battery.rate': 7 Hz does not divide the physics rate 1000 Hz", out)
+        self.assertIn(f.name + ": battery.rate: 2000 Hz is above the physics rate 1000 Hz", out)
 
 
 if __name__ == "__main__":

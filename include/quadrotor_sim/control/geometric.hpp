@@ -37,6 +37,9 @@ class GeometricStage {
     double max_speed_z = 0.0;                            ///< m/s, the same vertically
     double max_acceleration = 0.0;                       ///< m/s^2, norm of the commanded acceleration
     bool gravity_feedforward = true;                     ///< the m g e_3 term of f
+    /// D, N/(m/s), body axes: the airframe's linear drag (hover_linear_drag),
+    /// compensated in F_d as the cascade does (drag_force_compensation).
+    Eigen::Vector3d drag = Eigen::Vector3d::Zero();
   };
 
   /// The trajectory to track: x_d with x_dot_d, x_ddot_d and x_dddot_d

@@ -89,7 +89,12 @@ struct AttitudeCommand {
 Eigen::Vector3d flat_body_rates(const Eigen::Matrix3d& R_d, const Eigen::Vector3d& F, const Eigen::Vector3d& F_dot,
                                 double psi, double psi_dot);
 
-/// Acceleration -> thrust vector F = m (a_cmd + g e_up) limited in tilt ->
+/// R diag(D) R^T v: the force (world, N) that cancels the drag -R diag(D)
+/// R^T v of a body at the measured attitude R and velocity v (world).
+Eigen::Vector3d drag_force_compensation(const Eigen::Vector3d& D, const Measurement& m);
+
+/// Acceleration -> thrust vector F = m (a_cmd + g e_up) + R diag(D) R^T v
+/// (the drag the body feels at velocity v, compensated) limited in tilt ->
 /// desired attitude (body z along F, heading psi_d) and collective thrust
 /// T = F . e_z, never below a floor.
 class AccelerationStage {
@@ -99,6 +104,8 @@ class AccelerationStage {
     double gravity = 0.0;             ///< m/s^2
     double max_tilt = 0.0;            ///< rad, angle of the thrust from vertical
     bool gravity_feedforward = true;  ///< add g to the commanded acceleration
+    /// D, N/(m/s), body axes: the airframe's linear drag (hover_linear_drag).
+    Eigen::Vector3d drag = Eigen::Vector3d::Zero();
   };
   /// The collective thrust floor, as a share of the weight.
   static constexpr double kMinThrustShare = 0.3;

@@ -32,6 +32,15 @@ void parse_aerodynamics(const YamlReader<AirframeError>& in, const YAML::Node& r
 /// Checks the values parse_aerodynamics reads (for airframes built in code).
 void validate_aerodynamics(const Airframe& a);
 
+/// The drag that is linear in the body's air velocity, linearised at hover
+/// (N/(m/s), body axes): D = drag.linear + (sum_i Omega_i,hover) (k_d, k_d, k_z),
+/// the rotor drag H_i = -Omega_i diag(k_d, k_d, k_z) v_i summed over the
+/// rotors with each at its hover speed and every hub at the body's velocity.
+/// The body then feels about -R diag(D) R^T v (Faessler, Franchi and
+/// Scaramuzza, "Differential Flatness of Quadrotor Dynamics Subject to Rotor
+/// Drag", RA-L 2018, eq. 2, their D).
+Eigen::Vector3d hover_linear_drag(const Airframe& a);
+
 /// A force and a torque in the body frame, the torque about the centre of mass.
 struct BodyWrench {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< N

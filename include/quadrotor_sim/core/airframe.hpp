@@ -81,4 +81,12 @@ Airframe parse_airframe(const std::string& yaml_text, const std::string& source)
 /// Checks every value the loader checks (for airframes built in code).
 void validate_airframe(const Airframe& airframe);
 
+/// Whether the air's velocity reaches the body: some term that acts on the
+/// air-relative velocity is non-zero (drag.linear, drag.quadratic, or
+/// aerodynamics.rotor_drag, translational_lift, flapping, parasitic_drag).
+bool feels_wind(const Airframe& airframe);
+/// For an airframe that does not feel the wind, a sentence for a warning that
+/// names the airframe and the keys that would make it; "" when it does.
+std::string wind_not_felt(const Airframe& airframe);
+
 }  // namespace quadrotor_sim

@@ -22,7 +22,7 @@ struct Mounting {
 /// What every sensor has.
 struct SensorCommon {
   bool enabled = true;
-  double rate = 0.0;   ///< Hz of sim time; must divide the physics rate
+  double rate = 0.0;   ///< Hz of sim time, at most the physics rate (sampled on the step grid)
   bool noise = true;   ///< false: exact (no noise, no bias)
   Mounting mounting;
 };
@@ -55,7 +55,7 @@ struct GpsConfig : SensorCommon {
   double latitude_deg = 0.0, longitude_deg = 0.0, altitude_m = 0.0;  ///< world origin; altitude above WGS84
   GaussMarkovConfig horizontal, vertical;
   double velocity_sigma = 0.0;  ///< m/s, white, per axis
-  double delay = 0.0;           ///< s, a multiple of the physics step
+  double delay = 0.0;           ///< s (rounded up to whole physics steps)
   GpsConfig();
 };
 
@@ -86,7 +86,7 @@ struct NoisyOdometryConfig : SensorCommon {
   double orientation_sigma = 0.0;       ///< rad (a rotation vector's, per axis)
   double velocity_sigma = 0.0;          ///< m/s, body
   double angular_velocity_sigma = 0.0;  ///< rad/s, body
-  double delay = 0.0;                   ///< s, a multiple of the physics step
+  double delay = 0.0;                   ///< s (rounded up to whole physics steps)
   NoisyOdometryConfig();
 };
 

@@ -1,5 +1,5 @@
 // A vehicle's sensors on the World's step clock: which fall due on which
-// step (rates as divisors of the physics rate), their delays, the truth each
+// step (each rate's Cadence on the step grid), their delays, the truth each
 // measures at its mounting, and the latest readings for a front end to
 // publish. The World samples them after every step, so every front end gets
 // the same samples. No ROS.
@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 
+#include "quadrotor_sim/core/cadence.hpp"
 #include "quadrotor_sim/core/gps.hpp"
 #include "quadrotor_sim/core/imu.hpp"
 #include "quadrotor_sim/core/model.hpp"
@@ -41,15 +42,17 @@ struct SensorOverrides {
 /// density sigma / sqrt(rate) (Kalibr: sigma_d = sigma / sqrt(dt)).
 SensorsConfig apply_overrides(SensorsConfig config, const SensorOverrides& overrides, double imu_rate);
 
-/// Physics steps between samples of each sensor (0: off) and of its delay.
+/// On which steps each sensor samples (a default Cadence: off), and its
+/// delay in whole steps.
 struct SensorSchedule {
-  std::array<long, kSensorCount> every{};
+  std::array<Cadence, kSensorCount> cadence{};
   std::array<long, kSensorCount> delay{};
+  bool on(Sensor s) const { return cadence[static_cast<int>(s)].on(); }
 };
 
-/// Throws ConfigError naming `source`: sensors.<name>.rate when a rate does
-/// not divide the physics rate 1/dt, sensors.<name>.delay when a delay is
-/// not a whole number of steps.
+/// Throws ConfigError naming `source` and sensors.<name>.rate when a rate
+/// is above the physics rate 1/dt. A rate that does not divide it samples on
+/// the step grid (Cadence); a delay is rounded up to whole steps.
 SensorSchedule schedule_sensors(const SensorsConfig& config, double dt, const std::string& source);
 
 /// A reading and the step it was measured at (its time: step dt).
@@ -94,7 +97,7 @@ class SensorSuite {
   /// `ground_height`, `ground`: the airframe's ground plane (rangefinder).
   SensorSuite(const SensorsConfig& config, const SensorSchedule& schedule, double ground_height, bool ground);
 
-  bool due(Sensor s, long k) const { return every(s) > 0 && k % every(s) == 0; }
+  bool due(Sensor s, long k) const { return schedule_.cadence[static_cast<int>(s)].due(k); }
   /// Whether the sensor's mounting has a lever arm (the IMU then needs the
   /// angular acceleration).
   bool imu_lever_arm() const { return !config_.imu.mounting.position.isZero(0.0); }
@@ -129,7 +132,6 @@ class SensorSuite {
   const NoisyOdometryModel& odometry_model() const { return odometry_model_; }
 
  private:
-  long every(Sensor s) const { return schedule_.every[static_cast<int>(s)]; }
   long delay(Sensor s) const { return schedule_.delay[static_cast<int>(s)]; }
 
   SensorsConfig config_;

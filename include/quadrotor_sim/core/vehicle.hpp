@@ -60,6 +60,7 @@ struct Verdict {
   bool accepted = true;
   bool clamped = false;  ///< rotor commands: accepted, but limited to the rotors' range
   bool resumed = false;  ///< rotor commands: the first after a timeout, rotors spinning up
+  bool unfelt = false;   ///< wind: accepted, but the airframe does not feel it (why says so)
   std::string why;       ///< the reason, when refused or clamped
   explicit operator bool() const { return accepted; }
 };
@@ -82,7 +83,8 @@ class Vehicle {
   Verdict command(const std::vector<double>& speeds);
   Verdict command(const RotorVector& speeds);
   /// The mean wind in the world frame, m/s, held until the next one; the
-  /// turbulence and gusts of options().wind add to it.
+  /// turbulence and gusts of options().wind add to it. A non-zero wind on an
+  /// airframe that does not feel it (feels_wind) is accepted, `unfelt`.
   Verdict set_wind(const Eigen::Vector3d& wind);
   /// A force (world, N) and torque (world, N m) for `duration` s from now.
   Verdict apply_wrench(const Eigen::Vector3d& force, const Eigen::Vector3d& torque, double duration);

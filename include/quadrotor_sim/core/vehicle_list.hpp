@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "quadrotor_sim/core/wind.hpp"
+
 namespace quadrotor_sim {
 
 struct VehicleEntry {
@@ -37,5 +39,9 @@ struct VehicleOptions;
 std::vector<Vehicle*> add_vehicles(World& world, const std::vector<VehicleEntry>& entries,
                                    const std::string& default_airframe, const VehicleOptions& common,
                                    bool seed_per_vehicle);
+
+/// For a wind that blows (not calm): one sentence per airframe among
+/// `vehicles` that does not feel it (wind_not_felt), each airframe once.
+std::vector<std::string> unfelt_wind(const std::vector<Vehicle*>& vehicles, const WindConfig& wind);
 
 }  // namespace quadrotor_sim

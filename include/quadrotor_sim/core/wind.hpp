@@ -40,6 +40,8 @@ struct WindConfig {
   std::vector<Gust> gusts;
 
   bool steady() const { return !turbulence.enabled && gusts.empty(); }
+  /// No mean, no turbulence, no gusts.
+  bool calm() const { return steady() && mean.isZero(0.0); }
 };
 
 /// Parses `{mean: [x, y, z], turbulence: {intensity: [..], scale_length: [..],

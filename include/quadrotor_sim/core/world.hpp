@@ -13,22 +13,13 @@
 #include <utility>
 #include <vector>
 
+#include "quadrotor_sim/core/cadence.hpp"
 #include "quadrotor_sim/core/collisions.hpp"
+#include "quadrotor_sim/core/config_error.hpp"
 #include "quadrotor_sim/core/vehicle.hpp"
 #include "quadrotor_sim/core/worker_pool.hpp"
 
 namespace quadrotor_sim {
-
-/// A rate or option that cannot be used; what() names it and says why.
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-/// Physics steps of dt between two events of `rate` Hz. The rate must divide
-/// the physics rate 1/dt (1/(rate dt) a whole number >= 1); otherwise throws
-/// ConfigError naming `name`. A rate of 0 means never: returns 0.
-long steps_per_event(double rate, double dt, const std::string& name);
 
 struct WorldOptions {
   double dt = 0.001;          ///< physics step, s
@@ -52,13 +43,14 @@ struct WorldOptions {
 
 class World {
  public:
-  /// Throws ConfigError for a step that is not > 0 or a rate that does not
-  /// divide the physics rate.
+  /// Throws ConfigError for a step that is not > 0 or a rate above the
+  /// physics rate. Rates that do not divide it fall due on the step grid
+  /// (Cadence).
   explicit World(WorldOptions options);
 
   /// Adds a vehicle; the reference stays valid for the World's lifetime.
   /// Throws ConfigError naming the airframe file and the key when a sensor
-  /// rate does not divide the physics rate or a delay is not whole steps.
+  /// rate is above the physics rate.
   Vehicle& add_vehicle(const Airframe& airframe, VehicleOptions options);
 
   /// One physics step of every vehicle from t_k = k dt to t_{k+1}, the
@@ -88,11 +80,11 @@ class World {
   double dt() const { return options_.dt; }
 
   /// Whether the step just taken ends on an event of that kind.
-  bool odometry_due() const { return due(odom_every_); }
+  bool odometry_due() const { return odometry_.due(k_); }
   /// Whether any vehicle's IMU gave a sample in the step just taken.
   bool imu_due() const { return imu_sampled_; }
-  bool status_due() const { return due(status_every_); }
-  long odometry_every() const { return odom_every_; }
+  bool status_due() const { return status_.due(k_); }
+  const Cadence& odometry_cadence() const { return odometry_; }
 
   int size() const { return static_cast<int>(stepped_.size()); }
   Vehicle& vehicle(int i) { return *stepped_[i]; }
@@ -102,10 +94,8 @@ class World {
   const WorldOptions& options() const { return options_; }
 
  private:
-  bool due(long every) const { return every > 0 && k_ % every == 0; }
-
   WorldOptions options_;
-  long odom_every_ = 0, status_every_ = 0;
+  Cadence odometry_, status_;
   bool imu_sampled_ = false;
   template <typename After>
   void step_with(const After& after);

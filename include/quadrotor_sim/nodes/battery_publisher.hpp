@@ -22,7 +22,8 @@ class BatteryPublishers {
  public:
   /// Advertises battery_state in `nh` if the vehicle has a battery. Throws
   /// ConfigError naming the airframe file and battery.rate when the rate
-  /// does not divide the physics rate 1/dt.
+  /// is above the physics rate 1/dt (one that does not divide it falls due
+  /// on the step grid).
   void add(ros::NodeHandle nh, const Vehicle& vehicle, double dt, const std::string& frame);
   /// Publishes the states due after `steps` steps of the world, stamped
   /// `stamp`; logs a cut-off once.
@@ -31,7 +32,7 @@ class BatteryPublishers {
  private:
   struct Entry {
     const Vehicle* vehicle;
-    long every;  ///< steps between messages
+    Cadence cadence;  ///< the steps that carry a message
     std::string frame;
     ListenedPublisher pub;
     bool cut_off_told = false;

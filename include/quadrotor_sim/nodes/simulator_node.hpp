@@ -105,7 +105,7 @@ class SimulatorNode {
   bool paused_ = false;
   ros::Time origin_;
   Pacer pacer_;
-  long clock_every_ = 1;
+  Cadence clock_ticks_;  ///< the steps that carry /clock
   WallThrottle lockstep_log_{5.0};
 };
 

@@ -106,6 +106,7 @@ class VehicleInterface {
   SimulatorStatus status_;
   CommandSources sources_;
   WallThrottle reject_log_, clamp_log_, input_log_, sources_log_;
+  bool unfelt_wind_told_ = false;  ///< the wind topic's "does not feel it", once
   ros::Subscriber command_sub_, motor_speed_sub_, wind_sub_;
   SensorPublishers sensors_;
   ListenedPublisher odom_pub_, rotors_odom_pub_, rotor_pub_, status_pub_, reset_pub_, wind_actual_pub_;
