@@ -107,6 +107,10 @@ FlightManager::FlightManager(const Airframe& airframe, const ControllerParams& g
   max_thrust_ = cascade_.allocation().matrix().row(0).sum() * airframe.max_speed * airframe.max_speed;
 }
 
+const char* FlightManager::level_flown() const {
+  return command_ == Command::kTrajectory ? "trajectory" : level_name(reference_.level);
+}
+
 double FlightManager::heading() const { return heading_from_quaternion(measurement_.attitude); }
 
 bool FlightManager::on_ground() const {

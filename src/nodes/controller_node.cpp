@@ -144,7 +144,7 @@ void ControllerNode::on_status(const ros::WallTimerEvent&) {
   const ControllerStatus::Ptr status = boost::make_shared<ControllerStatus>();
   status->header.stamp = ros::Time::now();
   status->state = flight_state_name(manager_->state());
-  status->level = level_name(manager_->level());
+  status->level = manager_->level_flown();
   status->thrust_limited = manager_->thrust_limited();
   status->topics = topics_;
   status->rejected = rejected_;

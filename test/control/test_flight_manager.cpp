@@ -145,6 +145,7 @@ TEST(FlightManager, AVelocityCommandTimesOutIntoAPositionHold) {
   EXPECT_FALSE(f.manager.velocity(Vector3d(std::nan(""), 0, 0), 0.0, f.world.time()).ok);
   f.fly(0.4);
   EXPECT_EQ(f.manager.reference().level, qs::Level::kVelocity);
+  EXPECT_STREQ(f.manager.level_flown(), "velocity");
   EXPECT_GT(f.vehicle.state().world_velocity().x(), 0.3);
   f.fly(0.2);  // past the 0.5 s timeout
   EXPECT_EQ(f.manager.reference().level, qs::Level::kPosition);
@@ -252,9 +253,11 @@ TEST(FlightManager, ABodyRateCommandSpinsTheVehicleThenTimesOutIntoAHold) {
     f.fly(0.01);
   }
   EXPECT_EQ(f.manager.level(), qs::Level::kRates);
+  EXPECT_STREQ(f.manager.level_flown(), "rates");
   EXPECT_NEAR(f.vehicle.state().body_rates.z(), 1.0, 0.05);
   f.fly(1.0);  // past rates_timeout
   EXPECT_EQ(f.manager.level(), qs::Level::kPosition);
+  EXPECT_STREQ(f.manager.level_flown(), "position");
   EXPECT_TRUE(f.logged("no rates command for 0.50 s: holding position"));
   f.fly(4.0);
   EXPECT_LT(f.vehicle.state().body_rates.norm(), 0.01);
@@ -319,8 +322,11 @@ TEST(FlightManager, ATrajectoryIsFlownWithFeedForwardAndHeldAfterItsEnd) {
   for (qs::TrajectoryPoint& p : bare) p.velocity = p.acceleration = Vector3d::Zero();
   Flight g;
   g.fly(6.0);
+  EXPECT_STREQ(f.manager.level_flown(), "position");  // the take-off
   ASSERT_TRUE(f.manager.trajectory(qs::TimedTrajectory(points)).ok);
   ASSERT_TRUE(g.manager.trajectory(qs::TimedTrajectory(bare)).ok);
+  // A regression: the status named the position level it enters at.
+  EXPECT_STREQ(f.manager.level_flown(), "trajectory");
   double worst = 0.0, worst_bare = 0.0;
   const qs::TimedTrajectory reference(points);
   // A sample's jerk is the slope of the acceleration between its points:
@@ -343,8 +349,10 @@ TEST(FlightManager, ATrajectoryIsFlownWithFeedForwardAndHeldAfterItsEnd) {
   EXPECT_LT(worst, 0.25 * worst_bare);
   f.fly(0.4);
   EXPECT_EQ(f.manager.active_trajectory() != nullptr, true);  // within trajectory_timeout of its end
+  EXPECT_STREQ(f.manager.level_flown(), "trajectory");
   f.fly(0.2);
   EXPECT_EQ(f.manager.active_trajectory(), nullptr);
+  EXPECT_STREQ(f.manager.level_flown(), "position");  // holding its last point
   EXPECT_TRUE(f.logged("the trajectory ended 0.50 s ago: holding its last point"));
   f.fly(3.0);
   EXPECT_LT((f.vehicle.state().position - Vector3d(3, 0, 1)).norm(), 0.02);
@@ -392,6 +400,7 @@ TEST(FlightManager, WaypointsAreFlownAlongAMinimumSnapPathWithinTheLimits) {
   const qs::Outcome o = f.manager.waypoints(path, f.world.time());
   ASSERT_TRUE(o.ok) << o.message;
   ASSERT_NE(f.manager.active_trajectory(), nullptr);
+  EXPECT_STREQ(f.manager.level_flown(), "trajectory");
   const qs::TimedTrajectory planned = *f.manager.active_trajectory();
   double v_max = 0.0;
   for (const qs::TrajectoryPoint& p : planned.points()) v_max = std::max(v_max, p.velocity.norm());

@@ -192,6 +192,11 @@ class Levels(unittest.TestCase):
             want = (A * math.sin(omega * t), A / 2 * math.sin(2 * omega * t), 1.5)
             errors.append(distance(m, want) ** 2)
         self.assertGreater(len(errors), 1000)
+        # controller_status names the level being flown: the trajectory (not
+        # the position level that it enters the cascade at).
+        flying = [s.level for s in self.status if t_start + 1.0 <= s.header.stamp.to_sec() <= t_start + 19.0]
+        self.assertGreater(len(flying), 10)
+        self.assertEqual(set(flying), {"trajectory"})
         return math.sqrt(sum(errors) / len(errors))
 
     def test_5_a_2_m_s_figure_eight_is_tracked_with_feed_forward(self):

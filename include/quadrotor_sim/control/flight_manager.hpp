@@ -114,6 +114,13 @@ class FlightManager {
   FlightState state() const { return state_; }
   /// The level of the last command given (what the cascade is entered at).
   Level level() const { return reference_.level; }
+  /// The level being flown, as controller_status names it: "trajectory"
+  /// while a trajectory or a path through waypoints is flown (it enters the
+  /// cascade at the position level, with its feed-forward), else the name of
+  /// level(): position (also a take-off, a landing and every hold),
+  /// velocity, acceleration, attitude (also roll, pitch and yaw rate) or
+  /// rates.
+  const char* level_flown() const;
   /// Commands whose thrust was beyond the rotors' and was limited.
   unsigned long thrust_limited() const { return thrust_limited_; }
   /// The trajectory being flown, if any.
