@@ -208,9 +208,10 @@ class Mission(object):
             self.write_csv()
         line = "demo finished: %s, flight time %.1f s (sim), largest tracking error %.3f m, wall time %.1f s" % (
             self.mission, flight_time, self.worst, time.monotonic() - self.started)
+        # Printed once, without a log prefix (a rospy.loginfo of it as well
+        # printed it twice on the screen of a node with output="screen").
         print(line)
         sys.stdout.flush()
-        rospy.loginfo(line)
 
     def write_csv(self):
         columns = flight_log.header(len(self.rotors), True)

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """launch/demo.launch headless and unpaced: it flies its square (and, as
 the path mission, a minimum-snap path through the square's corners),
-lands, exits by itself with code 0 and one summary line, in seconds of wall
-time, without a node reported dead."""
+lands, exits by itself with code 0 and its summary printed once, in
+seconds of wall time, without a node reported dead."""
 import math
 import os
 import re
@@ -31,6 +31,9 @@ class Demo(unittest.TestCase):
         lines = [l for l in run.stdout.splitlines() if l.startswith("demo finished:")]
         self.assertEqual(len(lines), 1, "no summary line. stdout:\n" + run.stdout[-1500:] +
                          "\nstderr:\n" + run.stderr[-3000:])
+        # A regression: it was printed and logged, so it showed twice.
+        said_anywhere = [l for l in (run.stdout + run.stderr).splitlines() if "demo finished:" in l]
+        self.assertEqual(len(said_anywhere), 1, "\n".join(said_anywhere))
         # The mission ends the launch as Ctrl-C does: no node died on the way.
         self.assertNotIn("REQUIRED process", run.stdout + run.stderr,
                          "stdout:\n" + run.stdout[-1500:] + "\nstderr:\n" + run.stderr[-3000:])
