@@ -6,16 +6,27 @@ Missions (~mission):
   square  take off, a 2 m square at 1.5 m facing the way it flies (yaw
           0, 90, 180, -90 deg), back, land.
   step    take off, hold, a step to (2, 1, 3) with yaw 90 deg, hold, land.
-  path    take off, the square's corners as one path of waypoints
-          (command/waypoints): the controller plans a minimum-snap
-          trajectory through them and flies it (rviz shows the planned path
-          and the moving reference), land.
+  path    take off, climb to the square's first corner, then the square
+          as one path of waypoints (command/waypoints): its corners and
+          points along its edges, each facing the way it flies. The
+          controller plans a minimum-snap trajectory through them and flies
+          it (rviz shows the planned path and the moving reference), land.
+          Through the corners alone the planned path would swing about 1 m
+          outside the square; the points along the edges keep it within a
+          few centimetres of them, and slow it at the corners.
 
-It waits for each waypoint to be reached (5 cm, nearly still), so it works
-at any real-time factor. The summary: sim time from take-off to touch-down,
-and the largest tracking error, the distance of the drone from the straight
-leg it was flying (path: from the reference moving along the planned path). ~csv writes the flight (the offline runner's columns plus
-x_ref, y_ref, z_ref, yaw_ref) for plot_flight.py.
+It waits for each waypoint to be reached (5 cm, nearly still; the first
+corner 2 cm), so it works at any real-time factor. The summary: sim time
+from take-off to touch-down; the largest tracking error, the distance of the
+drone from the straight leg it was flying (path: from the reference moving
+along the planned path); and for the square and the path, the largest
+distance of the flown path (the odometry positions) from the square:
+across, from its edges in the horizontal plane, and in height, from its
+1.5 m. That is measured from the first odometry within 2 cm of the first
+corner (the climb's end) to the first one settled there again (5 cm, under
+0.1 m/s) after having been more than 0.5 m away. ~csv writes the flight (the
+offline runner's columns plus x_ref, y_ref, z_ref, yaw_ref) for
+plot_flight.py.
 
 Started by roslaunch (demo.launch), it ends the launch when the mission is
 done the way Ctrl-C does: it sends SIGINT to that roslaunch, which stops every
@@ -38,14 +49,38 @@ from std_srvs.srv import Trigger
 from quadrotor_sim import flight_log
 from quadrotor_sim.msg import RotorSpeeds
 
+SQUARE = [(0.0, 0.0), (2.0, 0.0), (2.0, 2.0), (0.0, 2.0)]  # corners, m, flown in this order
+SQUARE_HEIGHT = 1.5  # m
 MISSIONS = {
     "square": [(0.0, 0.0, 1.5, 0.0), (2.0, 0.0, 1.5, 0.0), (2.0, 2.0, 1.5, 90.0),
                (0.0, 2.0, 1.5, 180.0), (0.0, 0.0, 1.5, -90.0), (0.0, 0.0, 1.5, 0.0)],
     "step": [(0.0, 0.0, 1.0, 0.0), (2.0, 1.0, 3.0, 90.0)],
 }
-# The square's corners; the yaw turns on the way (a path's waypoints may
-# not repeat a place, so the last yaw is the one it ends with).
-MISSIONS["path"] = MISSIONS["square"][1:5]
+# Where the edges get points of their own, as fractions of their length.
+EDGE_POINTS = (0.1, 0.5, 0.9)
+
+
+def path_along_the_square():
+    """The path mission's waypoints (x, y, z, yaw_deg) from the first corner
+    round and back to it: on each edge the points at EDGE_POINTS, facing
+    along the edge, then its end corner, facing halfway between the edge and
+    the next (the last faces along the last edge: a path's waypoints may not
+    repeat a place, so it ends with that yaw)."""
+    corners = SQUARE + SQUARE[:1]
+    headings = [math.degrees(math.atan2(b[1] - a[1], b[0] - a[0])) for a, b in zip(corners, corners[1:])]
+    path = []
+    for i, (a, b) in enumerate(zip(corners, corners[1:])):
+        for f in EDGE_POINTS:
+            path.append((a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), SQUARE_HEIGHT, headings[i]))
+        if i + 1 < len(headings):
+            turn = (headings[i + 1] - headings[i] + 180.0) % 360.0 - 180.0
+            path.append((b[0], b[1], SQUARE_HEIGHT, headings[i] + turn / 2.0))
+        else:
+            path.append((b[0], b[1], SQUARE_HEIGHT, headings[i]))
+    return path
+
+
+MISSIONS["path"] = path_along_the_square()
 HOLD = {"square": 0.0, "step": 8.0, "path": 0.0}  # s of sim time at each waypoint
 
 
@@ -57,11 +92,48 @@ def as_pose(odom):
 
 
 def segment_distance(p, a, b):
-    ab = [b[i] - a[i] for i in range(3)]
-    ap = [p[i] - a[i] for i in range(3)]
+    n = len(p)
+    ab = [b[i] - a[i] for i in range(n)]
+    ap = [p[i] - a[i] for i in range(n)]
     n2 = sum(c * c for c in ab)
-    s = 0.0 if n2 == 0 else max(0.0, min(1.0, sum(ap[i] * ab[i] for i in range(3)) / n2))
-    return math.sqrt(sum((ap[i] - s * ab[i]) ** 2 for i in range(3)))
+    s = 0.0 if n2 == 0 else max(0.0, min(1.0, sum(ap[i] * ab[i] for i in range(n)) / n2))
+    return math.sqrt(sum((ap[i] - s * ab[i]) ** 2 for i in range(n)))
+
+
+def distance_from_square(p):
+    """(across, in height): the distance of the point p from the square's
+    edges in the horizontal plane, and from its height."""
+    corners = SQUARE + SQUARE[:1]
+    across = min(segment_distance(p[:2], a, b) for a, b in zip(corners, corners[1:]))
+    return across, abs(p[2] - SQUARE_HEIGHT)
+
+
+class SquareWindow(object):
+    """The largest distance from the square over the odometry from the first
+    within AT_CORNER of its first corner to the first settled there again
+    (5 cm, under 0.1 m/s) after having been more than 0.5 m away."""
+
+    AT_CORNER = 0.02  # m
+
+    def __init__(self):
+        self.corner = SQUARE[0] + (SQUARE_HEIGHT,)
+        self.phase = "before"  # then "on", "away" and "done"
+        self.across = self.height = 0.0
+
+    def add(self, p, speed):
+        if self.phase == "done":
+            return
+        d = math.sqrt(sum((p[i] - self.corner[i]) ** 2 for i in range(3)))
+        if self.phase == "before":
+            if d >= self.AT_CORNER:
+                return
+            self.phase = "on"
+        across, height = distance_from_square(p)
+        self.across, self.height = max(self.across, across), max(self.height, height)
+        if self.phase == "on" and d > 0.5:
+            self.phase = "away"
+        elif self.phase == "away" and d < 0.05 and speed < 0.1:
+            self.phase = "done"
 
 
 class Mission(object):
@@ -81,6 +153,7 @@ class Mission(object):
         self.on_path = False  # the error is then the distance from the moving reference
         self.refs_by_stamp = flight_log.StampPairs()  # odometry positions and references
         self.worst = 0.0
+        self.square = None  # a SquareWindow once the climb to the first corner begins
         self.csv_path = rospy.get_param("~csv", "")
         self.pose_pub = rospy.Publisher("command/pose", PoseStamped, queue_size=10, latch=True)
         self.path_pub = rospy.Publisher("command/waypoints", Path, queue_size=10, latch=True)
@@ -125,6 +198,9 @@ class Mission(object):
             p = msg.pose.pose.position
             if self.leg is not None:
                 self.worst = max(self.worst, segment_distance((p.x, p.y, p.z), *self.leg))
+            if self.square is not None:
+                v = msg.twist.twist.linear
+                self.square.add((p.x, p.y, p.z), math.sqrt(v.x ** 2 + v.y ** 2 + v.z ** 2))
             self.path_error(self.refs_by_stamp.add(0, msg.header.stamp, p))
 
     def wait(self, predicate, what):
@@ -162,6 +238,8 @@ class Mission(object):
         msg = Path()
         msg.header.frame_id = "world"
         msg.poses = [self.pose(*wp) for wp in waypoints]
+        with self.lock:
+            self.leg = None  # from now on the error is from the moving reference
         self.wait(lambda: self.path_pub.get_num_connections() > 0, "the controller's waypoints")
         self.path_pub.publish(msg)
         end = waypoints[-1][:3]
@@ -171,12 +249,12 @@ class Mission(object):
         self.wait(lambda: self.settled_at(end), "the end of the path")
         self.on_path = False
 
-    def fly_to(self, x, y, z, yaw_deg):
+    def fly_to(self, x, y, z, yaw_deg, tolerance=0.05):
         msg = self.pose(x, y, z, yaw_deg)
         with self.lock:
             self.leg = (self.position(), (x, y, z))
         self.pose_pub.publish(msg)
-        self.wait(lambda: self.settled_at((x, y, z)), "waypoint (%.1f, %.1f, %.1f)" % (x, y, z))
+        self.wait(lambda: self.settled_at((x, y, z), tolerance), "waypoint (%.1f, %.1f, %.1f)" % (x, y, z))
 
     def hold(self, seconds):
         t0 = self.now()
@@ -189,10 +267,18 @@ class Mission(object):
         rospy.loginfo("demo_mission: %s: waiting for the take-off", self.mission)
         self.wait(lambda: self.now() > t_start + 0.5 and self.settled_at((self.position()[0], self.position()[1], 1.0), 0.05),
                   "the take-off")
+        legs = MISSIONS[self.mission]
+        if self.mission in ("square", "path"):
+            # The climb to the first corner, settled closer than the other
+            # waypoints: the square is flown (and measured) from there.
+            with self.lock:
+                self.square = SquareWindow()
+            self.fly_to(*MISSIONS["square"][0], tolerance=SquareWindow.AT_CORNER)
+            legs = MISSIONS["square"][1:]
         if self.mission == "path":
             self.fly_path(MISSIONS["path"])
         else:
-            for wp in MISSIONS[self.mission]:
+            for wp in legs:
                 self.fly_to(*wp)
                 self.hold(HOLD[self.mission])
         with self.lock:
@@ -206,8 +292,14 @@ class Mission(object):
         flight_time = self.now() - t_start
         if self.csv_path:
             self.write_csv()
-        line = "demo finished: %s, flight time %.1f s (sim), largest tracking error %.3f m, wall time %.1f s" % (
-            self.mission, flight_time, self.worst, time.monotonic() - self.started)
+        line = "demo finished: %s, flight time %.1f s (sim), largest tracking error %.3f m" % (
+            self.mission, flight_time, self.worst)
+        if self.square is not None:
+            if self.square.phase != "done":
+                raise SystemExit("demo_mission: the flight did not go round the square and back to its first corner")
+            line += ", largest distance from the square %.3f m across, %.3f m in height" % (
+                self.square.across, self.square.height)
+        line += ", wall time %.1f s" % (time.monotonic() - self.started)
         # Printed once, without a log prefix (a rospy.loginfo of it as well
         # printed it twice on the screen of a node with output="screen").
         print(line)

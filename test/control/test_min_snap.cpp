@@ -1,12 +1,15 @@
 // The minimum-snap planner: waypoints hit, continuity to snap at the knots,
 // the closed form of one rest-to-rest segment, the limits kept, the yaw
-// through its waypoints, and bad input refused by name.
+// through its waypoints, bad input refused by name, and a square's path
+// kept on its edges by points along them.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "quadrotor_sim/control/min_snap.hpp"
@@ -261,6 +264,55 @@ TEST(MinSnap, RefusesBadInputNamingWhatIsWrong) {
   EXPECT_THROW(traj.sample_segment(0, 1.6), std::invalid_argument);
   EXPECT_THROW(qs::Trajectory().sample(0.0), std::logic_error);
   EXPECT_EQ(qs::Trajectory().duration(), 0.0);
+}
+
+namespace {
+
+/// The largest horizontal distance from the edges of the 2 m square at
+/// 1.5 m, and from its height, of a path planned at 1 m/s and 1 m/s^2 from
+/// its first corner round and back through the corners, each edge with
+/// points at the fractions `along` of its length (the demo's path mission).
+std::pair<double, double> off_the_square(const std::vector<double>& along) {
+  const Vector3d c[5] = {{0, 0, 1.5}, {2, 0, 1.5}, {2, 2, 1.5}, {0, 2, 1.5}, {0, 0, 1.5}};
+  qs::MinSnapProblem p;
+  p.waypoints.push_back(at(0, 0, 1.5, 0.0));
+  for (int e = 0; e < 4; ++e) {
+    for (const double f : along) p.waypoints.push_back({c[e] + f * (c[e + 1] - c[e]), std::nullopt});
+    p.waypoints.push_back({c[e + 1], std::nullopt});
+  }
+  p.limits = qs::KinematicLimits{1.0, 1.0};
+  const qs::Trajectory traj = qs::plan_min_snap(p);
+  double across = 0.0, height = 0.0;
+  for (double t = 0.0; t <= traj.duration(); t += 0.005) {
+    const Vector3d x = traj.sample(t).position;
+    double d = 1e9;
+    for (int e = 0; e < 4; ++e) {
+      const Eigen::Vector2d a = c[e].head<2>(), b = c[e + 1].head<2>();
+      const double s = std::clamp((x.head<2>() - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+      d = std::min(d, (x.head<2>() - a - s * (b - a)).norm());
+    }
+    across = std::max(across, d);
+    height = std::max(height, std::abs(x.z() - 1.5));
+  }
+  return {across, height};
+}
+
+}  // namespace
+
+// Through a square's corners alone the path keeps its speed round them and
+// swings about 1 m outside; points along the edges (each edge's time from
+// its length) hold it to them: the demo's path mission.
+TEST(MinSnap, PointsAlongASquaresEdgesKeepThePathOnThem) {
+  const auto corners = off_the_square({});
+  const auto midpoints = off_the_square({0.5});
+  const auto along = off_the_square({0.1, 0.5, 0.9});
+  std::printf("off the 2 m square: %.3f m through the corners alone, %.3f m with the midpoints, %.3f m with "
+              "points at 0.1, 0.5, 0.9 of each edge\n",
+              corners.first, midpoints.first, along.first);
+  EXPECT_GT(corners.first, 0.5);
+  EXPECT_LT(midpoints.first, 0.15);
+  EXPECT_LT(along.first, 0.05);
+  for (const auto& off : {corners, midpoints, along}) EXPECT_LT(off.second, 1e-9);  // a flat square stays flat
 }
 
 TEST(MinSnap, ManyWaypointsStayWaypointsAndContinuous) {

@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """launch/demo.launch headless and unpaced: it flies its square (and, as
-the path mission, a minimum-snap path through the square's corners),
-lands, exits by itself with code 0 and its summary printed once, in
-seconds of wall time, without a node reported dead."""
+the path mission, a minimum-snap path along the square), lands, exits by
+itself with code 0 and its summary printed once, in seconds of wall time,
+without a node reported dead. The flown path stays within 0.2 m of the
+square's edges and of its 1.5 m height, and the summary's distances from
+the square are those of the recorded flight."""
 import math
 import os
 import re
@@ -43,6 +45,16 @@ class Demo(unittest.TestCase):
         print(said)
         self.assertLess(wall, 60.0, said)
         _, c = flight_log.read_csv(csv)
+        if mission in ("square", "path"):
+            m_square = re.search(r"largest distance from the square ([0-9.]+) m across, ([0-9.]+) m in height",
+                                 lines[0])
+            self.assertIsNotNone(m_square, lines[0])
+            across, height, rows = self.off_the_square(c)
+            # The summary's figures are the recorded flight's (to its 3 decimals).
+            self.assertAlmostEqual(float(m_square.group(1)), across, delta=0.0006, msg="%s; %d rows" % (said, rows))
+            self.assertAlmostEqual(float(m_square.group(2)), height, delta=0.0006, msg="%s; %d rows" % (said, rows))
+            print("%s: recorded %d rows round the square, %.4f m from its edges at most, %.4f m from its height" % (
+                mission, rows, across, height))
         # Every odometry of the flight is a row: the stamps step evenly, with
         # no gaps (a recorder that fell behind would drop rows).
         steps = sorted(set(round(b - a, 4) for a, b in zip(c["t"], c["t"][1:])))
@@ -55,6 +67,32 @@ class Demo(unittest.TestCase):
     def closest_to(self, c, x0, y0):
         return min(math.hypot(x - x0, y - y0) for x, y in zip(c["x"], c["y"]))
 
+    def off_the_square(self, c):
+        """The largest distance of the recorded flight from the 2 m square's
+        edges (horizontal) and from its 1.5 m height, over the rows from the
+        first within 2 cm of its first corner (0, 0, 1.5) to the first settled
+        there again (5 cm, under 0.1 m/s) after having been more than 0.5 m
+        away; and the number of those rows."""
+        phase, across, height, rows = "before", 0.0, 0.0, 0
+        for x, y, z, u, v, w in zip(*(c[k] for k in ("x", "y", "z", "u", "v", "w"))):
+            d = math.sqrt(x * x + y * y + (z - 1.5) ** 2)
+            if phase == "before":
+                if d >= 0.02:
+                    continue
+                phase = "on"
+            if 0.0 < x < 2.0 and 0.0 < y < 2.0:
+                edges = min(x, 2.0 - x, y, 2.0 - y)  # inside: to the nearest edge
+            else:
+                edges = math.hypot(max(0.0, -x, x - 2.0), max(0.0, -y, y - 2.0))  # outside: to the square
+            across, height, rows = max(across, edges), max(height, abs(z - 1.5)), rows + 1
+            if phase == "on" and d > 0.5:
+                phase = "away"
+            elif phase == "away" and d < 0.05 and math.sqrt(u * u + v * v + w * w) < 0.1:
+                phase = "done"
+                break
+        self.assertEqual(phase, "done", "the flight did not go round the square back to (0, 0, 1.5)")
+        return across, height, rows
+
     def test_demo_flies_lands_and_exits_with_a_summary(self):
         flight_time, error, said, c = self.run_demo("square")
         # Unpaced, the sim time the mission node takes to notice that a
@@ -64,16 +102,21 @@ class Demo(unittest.TestCase):
         self.assertLess(flight_time, 600.0, said)
         self.assertGreater(error, 0.0, said)
         self.assertLess(error, 0.3, said)
-        # The recorded flight: it visited the square's far corner.
+        # The recorded flight: it visited the square's far corner, and kept
+        # to its straight legs.
         far = self.closest_to(c, 2, 2)
         self.assertLess(far, 0.05, "%d rows; closest to (2, 2): %.3f m" % (len(c["x"]), far))
+        across, height, _ = self.off_the_square(c)
+        self.assertLess(across, 0.2, said)
+        self.assertLess(height, 0.2, said)
 
-    def test_the_path_mission_flies_a_planned_path_through_the_corners(self):
+    def test_the_path_mission_flies_a_planned_path_along_the_square(self):
         flight_time, error, said, c = self.run_demo("path")
-        # One minimum-snap path through the corners at the waypoint limits
+        # One minimum-snap path along the square at the waypoint limits
         # (1 m/s, 1 m/s^2): longer than the 8 m at full speed, and the
-        # drone keeps within 5 cm of the moving reference (it measures about
-        # 5 mm, each odometry paired with the reference of its stamp).
+        # drone keeps within 5 cm of the moving reference (each odometry
+        # paired with the reference of its stamp; the climb to the first
+        # corner counts too, from its straight leg).
         self.assertGreater(flight_time, 8.0, said)
         self.assertLess(flight_time, 600.0, said)
         self.assertGreater(error, 0.0, said)
@@ -81,6 +124,12 @@ class Demo(unittest.TestCase):
         for corner in ((2, 0), (2, 2), (0, 2)):
             d = self.closest_to(c, *corner)
             self.assertLess(d, 0.1, "%d rows; closest to %s: %.3f m" % (len(c["x"]), corner, d))
+        # A regression: through the corners alone the path swung 0.95 m
+        # outside the square and climbed to 1.69 m.
+        across, height, rows = self.off_the_square(c)
+        self.assertGreater(rows, 1000, said)
+        self.assertLess(across, 0.2, said)
+        self.assertLess(height, 0.2, said)
 
     # The demo's recorder pairs odometry and rotor speeds by stamp.
 
