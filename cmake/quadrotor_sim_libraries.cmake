@@ -93,6 +93,7 @@ set(QS_LIBRARY_TESTS
   test/core/test_collisions.cpp
   test/core/test_config_walk.cpp
   test/core/test_offline_runner.cpp
+  test/core/test_recorded_flights.cpp
   test/core/test_world.cpp
   test/core/test_shard.cpp
   test/core/test_wind.cpp
