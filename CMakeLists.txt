@@ -183,6 +183,10 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_nodes_gain_config test/nodes/test_gain_config.cpp)
   target_link_libraries(test_nodes_gain_config quadrotor_sim_controller_node GTest::gtest_main)
   qs_library_test_setup(test_nodes_gain_config)
+  # The refusal of a command in a frame the controller does not take.
+  catkin_add_gtest(test_nodes_frame_refusal test/nodes/test_frame_refusal.cpp)
+  target_link_libraries(test_nodes_frame_refusal ${catkin_LIBRARIES} GTest::gtest_main)
+  qs_library_test_setup(test_nodes_frame_refusal)
   # Where a /clock tick goes (nodes/clock_publisher.hpp).
   catkin_add_gtest(test_nodes_clock_listeners test/nodes/test_clock_listeners.cpp)
   target_link_libraries(test_nodes_clock_listeners ${catkin_LIBRARIES} GTest::gtest_main)

@@ -57,7 +57,7 @@ bool ControllerNode::answer(Input input, const Outcome& o) {
 
 bool ControllerNode::in_world_frame(const std::string& frame, Input input) {
   if (frame.empty() || frame == world_frame_) return true;
-  return answer(input, {false, "a command in frame '" + frame + "': it must be in '" + world_frame_ + "'"});
+  return answer(input, {false, frame_refusal("a command", frame, {world_frame_})});
 }
 
 void ControllerNode::on_pose(const geometry_msgs::PoseStamped::ConstPtr& msg, Input input) {
@@ -87,7 +87,8 @@ void ControllerNode::on_velocity(const geometry_msgs::TwistStamped::ConstPtr& ms
     const Eigen::Quaterniond& q = manager_->measurement().attitude;
     v = q * v;
     yaw_rate = (q * from_msg(msg->twist.angular)).z();
-  } else if (!in_world_frame(frame, kVelocity)) {
+  } else if (!frame.empty() && frame != world_frame_) {
+    answer(kVelocity, {false, frame_refusal("a velocity", frame, {world_frame_, heading_frame_, body_frame_})});
     return;
   }
   answer(kVelocity, manager_->velocity(v, yaw_rate, now()));

@@ -306,6 +306,15 @@ class Levels(unittest.TestCase):
             self.assertTrue(any(topics[name] in w and "rejected" in w for w in self.warnings), name)
         self.assertLess(distance(self.rec.odom[-1], (0, 0, 1.5)), 0.05)
 
+    def test_8_a_velocity_in_a_misspelt_frame_is_told_the_frames_it_may_have(self):
+        time.sleep(2.1)  # past the refusals' log throttle (2 s per topic)
+        v = TwistStamped()
+        v.header.frame_id = "wrld"
+        self.pubs["velocity"].publish(v)
+        said = ("/command/velocity: rejected a velocity in frame 'wrld': the frames accepted are 'world' (also an "
+                "empty frame_id), 'heading' and 'base_link'; did you mean 'world'?")
+        wait_until(lambda: any(w.startswith(said) for w in self.warnings), 10.0, "the refusal: " + said)
+
 
 if __name__ == "__main__":
     rostest.rosrun("quadrotor_sim", "levels", Levels)
