@@ -55,7 +55,7 @@ flight:
   touchdown_time: 0.5          # s on the ground before the rotors stop
   ground_height_margin: 0.02   # m above the ground that count as on it
   ground_speed_margin: 0.05    # m/s of vertical speed that count as still
-  odom_timeout: 0.5            # s (wall time) without odometry before commanding stops
+  odom_timeout: 0.5            # s (sim time) without odometry before commanding stops
   velocity_timeout: 0.5        # s without a velocity command before holding position
   acceleration_timeout: 0.5    # s without an acceleration command before holding position
   attitude_timeout: 0.5        # s without an attitude command before holding position

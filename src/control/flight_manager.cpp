@@ -146,10 +146,11 @@ Outcome FlightManager::measured(double t, const Eigen::Vector3d& position, const
   return out;
 }
 
-void FlightManager::check_odometry_age(double age) {
+void FlightManager::check_odometry_age(double age, const std::string& source) {
   if (state_ == FlightState::kWaitingForOdometry || !have_measurement_) return;
   if (age > params_.odom_timeout) {
-    say(Severity::kWarn, "no odometry for " + fixed(params_.odom_timeout) + " s: stopped commanding until it comes back");
+    say(Severity::kWarn, "no odometry" + (source.empty() ? std::string() : " on " + source) + " for " +
+                             fixed(params_.odom_timeout) + " s: stopped commanding until it comes back");
     state_before_loss_ = state_;
     state_ = FlightState::kWaitingForOdometry;
     have_measurement_ = false;

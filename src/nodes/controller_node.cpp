@@ -34,12 +34,15 @@ ControllerNode::ControllerNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
   for (const auto& d : ControllerConfig::__getParamDescriptions__()) params.allow({d->name});
   params.reject_unknown();
 
+  // What the manager says, prefixed with this controller's name (its namespace: which drone).
+  name_ = pnh.getNamespace();
+  const std::string who = name_;
   manager_ = std::make_unique<FlightManager>(airframe, gains, flight,
-                                             [](FlightManager::Severity s, const std::string& what) {
+                                             [who](FlightManager::Severity s, const std::string& what) {
                                                if (s == FlightManager::Severity::kWarn) {
-                                                 ROS_WARN("%s", what.c_str());
+                                                 ROS_WARN("%s: %s", who.c_str(), what.c_str());
                                                } else {
-                                                 ROS_INFO("%s", what.c_str());
+                                                 ROS_INFO("%s: %s", who.c_str(), what.c_str());
                                                }
                                              });
   if (!setpoints.empty()) manager_->set_schedule(load_setpoint_schedule(setpoints));
@@ -75,7 +78,7 @@ void ControllerNode::on_reconfigure(ControllerConfig& config, uint32_t) {
   try {
     validate_controller_params(p, "dynamic_reconfigure");
   } catch (const ControllerParamsError& e) {
-    ROS_WARN("rejected new gains: %s", e.what());
+    ROS_WARN("%s: rejected new gains: %s", name_.c_str(), e.what());
     config = config_from_params(cascade.params());
     return;
   }
@@ -89,7 +92,7 @@ void ControllerNode::on_odometry(const nav_msgs::Odometry::ConstPtr& msg) {
                                        from_msg(msg->twist.twist.angular));
   if (!answer(kOdometry, o)) return;
   odom_stamp_ = msg->header.stamp;
-  odom_wall_ = ros::WallTime::now();
+  odom_heard_ = ros::Time::now();
   // Lockstep: answer this odometry at once (quadrotor_sim/core/lockstep.hpp).
   if (lockstep_) control(msg->header.stamp);
 }
@@ -101,7 +104,11 @@ void ControllerNode::on_simulator_reset(const std_msgs::Header::ConstPtr&) {
 
 void ControllerNode::on_watchdog(const ros::WallTimerEvent&) {
   boost::recursive_mutex::scoped_lock lock(mutex_);
-  manager_->check_odometry_age((ros::WallTime::now() - odom_wall_).toSec());
+  // Sim time: a simulator that holds it (lockstep, paused, stopping) is no
+  // loss. Odometry heard before sim time began counts from its beginning.
+  const ros::Time now = ros::Time::now();
+  if (odom_heard_.isZero()) odom_heard_ = now;
+  manager_->check_odometry_age((now - odom_heard_).toSec(), odom_sub_.getTopic());
 }
 
 bool ControllerNode::on_takeoff(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {

@@ -159,8 +159,9 @@ TEST(FlightManager, LostOdometryStopsCommandingAndItsReturnResumesTheFlight) {
   f.fly(6.0);
   f.manager.check_odometry_age(0.4);
   EXPECT_EQ(f.manager.state(), FlightState::kTracking);
-  f.manager.check_odometry_age(0.6);
+  f.manager.check_odometry_age(0.6, "/uav2/odom");
   EXPECT_EQ(f.manager.state(), FlightState::kWaitingForOdometry);
+  EXPECT_TRUE(f.logged("warn: no odometry on /uav2/odom for 0.50 s: stopped commanding until it comes back"));
   EXPECT_FALSE(f.manager.update(f.world.time()));
   f.fly(0.01);  // odometry again
   EXPECT_EQ(f.manager.state(), FlightState::kTracking);

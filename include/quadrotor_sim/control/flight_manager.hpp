@@ -71,9 +71,11 @@ class FlightManager {
   /// finite or the orientation is not a unit quaternion.
   Outcome measured(double t, const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
                    const Eigen::Vector3d& body_velocity, const Eigen::Vector3d& body_rates);
-  /// The front end saw no odometry for `age` s (wall time): past the
-  /// odometry timeout it stops commanding until odometry comes back.
-  void check_odometry_age(double age);
+  /// The front end saw no odometry for `age` s of its time (sim time in
+  /// ROS, so that a simulator holding sim time is no loss) from `source`
+  /// (named in the warning): past the odometry timeout it stops commanding
+  /// until odometry comes back.
+  void check_odometry_age(double age, const std::string& source = "");
   /// The simulator went back to its initial state: so does the manager.
   void simulator_reset();
 

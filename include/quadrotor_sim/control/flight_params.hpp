@@ -18,7 +18,7 @@ struct FlightParams {
   double touchdown_time = 0.5;         ///< s on the ground before the rotors stop
   double ground_height_margin = 0.02;  ///< m above the ground that count as on it
   double ground_speed_margin = 0.05;   ///< m/s of vertical speed that count as still
-  double odom_timeout = 0.5;           ///< s (wall) without odometry before commanding stops
+  double odom_timeout = 0.5;           ///< s (sim time in ROS) without odometry before commanding stops
   double velocity_timeout = 0.5;       ///< s without a velocity command before holding position
   double acceleration_timeout = 0.5;   ///< s without an acceleration command before holding position
   double attitude_timeout = 0.5;       ///< s without an attitude command before holding position

@@ -84,7 +84,8 @@ class ControllerNode {
 
   std::unique_ptr<FlightManager> manager_;
   ros::Time odom_stamp_;
-  ros::WallTime odom_wall_;
+  ros::Time odom_heard_;  ///< when the last odometry came, on the ROS clock (sim time: held while the simulator waits)
+  std::string name_;  ///< the node's (or nodelet's) name, in its namespace: how its messages begin
   std::string world_frame_, body_frame_, heading_frame_;
   double rate_ = 250.0;
   bool lockstep_ = false;
