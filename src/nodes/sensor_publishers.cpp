@@ -52,7 +52,7 @@ SensorOverrides read_sensor_overrides(ParamReader& params) {
   const auto deprecated = [&](const char* name, const char* key) {
     const bool given = params.has(name);
     if (given) {
-      ROS_WARN("~%s is deprecated: use %s in the airframe file (sensors: section)", name, key);
+      ROS_WARN("%s is deprecated: use %s in the airframe file (sensors: section)", params.resolved(name).c_str(), key);
     }
     return given;
   };

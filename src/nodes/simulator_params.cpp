@@ -39,8 +39,9 @@ LoopConfig read_loop_config(ParamReader& params, WorldOptions& world, std::optio
                      : use_sim_time         ? TimeSource::kFollowClock
                                             : TimeSource::kWallClock;
   if (loop.lockstep && loop.time_source != TimeSource::kOwnClock) {
-    ROS_WARN("~lockstep needs the simulator to own sim time (~publish_clock true, its default when "
-             "/use_sim_time is true): running without lockstep");
+    ROS_WARN("%s needs the simulator to own sim time (~publish_clock true, its default when "
+             "/use_sim_time is true): running without lockstep",
+             params.resolved("lockstep").c_str());
     loop.lockstep = false;
   }
   return loop;

@@ -17,6 +17,7 @@ VehicleInterface::VehicleInterface(ros::NodeHandle nh, Vehicle& vehicle, int ind
       gate_(gate),
       sensors_(nh, vehicle, frames_.world, frames_.body) {
   status_.vehicle = vehicle_.options().name;
+  label_ = nh.getNamespace() != "/" ? nh.getNamespace() : ros::this_node::getName();
   // Relative names: a namespace gives a second vehicle.
   odom_pub_ = ListenedPublisher::advertise<nav_msgs::Odometry>(nh, "odom", 10);
   if (options.rotors_topics) rotors_odom_pub_ = ListenedPublisher::advertise<nav_msgs::Odometry>(nh, "odometry", 10);
@@ -55,8 +56,8 @@ void VehicleInterface::command(const std::vector<double>& speeds, const ros::Tim
   const char* topic = topic_name.c_str();
   // Two nodes commanding one vehicle replace each other's commands.
   if (sources_.heard(sender, topic_name, ros::WallTime::now().toSec()) > 1 && sources_log_.ready()) {
-    ROS_WARN("%s: rotor commands from %d nodes mix: %s; only one should command the vehicle",
-             name().empty() ? "vehicle" : name().c_str(), sources_.count(), sources_.describe().c_str());
+    ROS_WARN("%s: rotor commands from %d nodes mix: %s; only one should command the vehicle", label_.c_str(),
+             sources_.count(), sources_.describe().c_str());
   }
   const Verdict v = vehicle_.command(speeds);
   if (!v) {
@@ -70,6 +71,7 @@ void VehicleInterface::command(const std::vector<double>& speeds, const ros::Tim
     ROS_WARN("%s: %s (%lu commands so far)", topic, v.why.c_str(), vehicle_.counters().commands_clamped);
   }
   if (v.resumed) ROS_INFO("%s: commands again: rotors spinning up", topic);
+  last_command_sub_ = &sub;
   gate_.commanded(index_, static_cast<std::int64_t>(stamp.toNSec()));
 }
 
@@ -123,17 +125,45 @@ bool VehicleInterface::on_set_rotor_efficiency(SetRotorEfficiency::Request& req,
   return true;
 }
 
+bool VehicleInterface::commanders_left() const {
+  return vehicle_.counters().commands_received > 0 && command_sub_.getNumPublishers() == 0 &&
+         motor_speed_sub_.getNumPublishers() == 0;
+}
+
 void TimeoutLog::flush(const std::vector<std::unique_ptr<VehicleInterface>>& vehicles) {
   const int n = count_.exchange(0, std::memory_order_relaxed);
   if (n == 0) return;
-  // The threads added them in any order: name the lowest index.
-  const int first = *std::min_element(indices_.begin(), indices_.begin() + n);
-  const VehicleInterface& v = *vehicles[static_cast<std::size_t>(first)];
-  if (n == 1) {
-    ROS_WARN("%s: no command for %.2f s: spinning the rotors down", v.command_topic().c_str(), v.command_timeout());
-  } else {
-    ROS_WARN("%s and %d other vehicles' command topics: no command for %.2f s: spinning their rotors down",
-             v.command_topic().c_str(), n - 1, v.command_timeout());
+  // The threads added them in any order: name the lowest index. A vehicle
+  // whose commanders left (a controller stopped, the launch shutting down)
+  // is no timeout: said, not warned.
+  std::sort(indices_.begin(), indices_.begin() + n);
+  std::vector<int> silent, left;
+  for (int k = 0; k < n; ++k) {
+    const int i = indices_[static_cast<std::size_t>(k)];
+    (vehicles[static_cast<std::size_t>(i)]->commanders_left() ? left : silent).push_back(i);
+  }
+  if (!silent.empty()) {
+    const VehicleInterface& v = *vehicles[static_cast<std::size_t>(silent.front())];
+    if (silent.size() == 1) {
+      ROS_WARN("%s: no command for %.2f s: spinning the rotors down", v.command_topic().c_str(), v.command_timeout());
+    } else {
+      ROS_WARN("%s and %zu other vehicles' command topics: no command for %.2f s: spinning their rotors down",
+               v.command_topic().c_str(), silent.size() - 1, v.command_timeout());
+    }
+  }
+  left_unsaid_ += left.size();
+  if (!left.empty() && left_log_.ready()) {
+    const VehicleInterface& v = *vehicles[static_cast<std::size_t>(left.front())];
+    const std::size_t n_left = left_unsaid_;
+    left_unsaid_ = 0;
+    if (n_left == 1) {
+      ROS_INFO("%s: no command for %.2f s since its last publisher left: spinning the rotors down",
+               v.command_topic().c_str(), v.command_timeout());
+    } else {
+      ROS_INFO("%s and %zu other vehicles' command topics: no command for %.2f s since their last publishers "
+               "left: spinning their rotors down",
+               v.command_topic().c_str(), n_left - 1, v.command_timeout());
+    }
   }
 }
 
@@ -141,8 +171,7 @@ void VehicleInterface::report_step(TimeoutLog& timeouts) {
   const StepReport& r = vehicle_.last_step();
   if (r.timed_out) timeouts.add(index_);
   if (r.failed) {
-    ROS_ERROR("%s: the simulation failed (%s); resetting to the initial state",
-              name().empty() ? "vehicle" : name().c_str(), r.error.c_str());
+    ROS_ERROR("%s: the simulation failed (%s); resetting to the initial state", label_.c_str(), r.error.c_str());
     gate_.forget(index_);
   }
 }

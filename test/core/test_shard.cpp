@@ -5,7 +5,9 @@
 
 #include <functional>
 #include <memory>
+#include <vector>
 
+#include "quadrotor_sim/core/lockstep.hpp"
 #include "quadrotor_sim/core/shard.hpp"
 #include "quadrotor_sim/core/world.hpp"
 #include "test_util.hpp"
@@ -266,4 +268,32 @@ TEST(Shard, ParametersThatCannotWorkAreNamed) {
   c = config(0, 2);
   c.timeout = 0.0;
   EXPECT_NE(error(c).find("shard_timeout"), std::string::npos);
+}
+
+// The lockstep gate (core/lockstep.hpp): a vehicle whose commanders all left
+// is not waited for, until a command comes for it again.
+TEST(LockstepGate, AVehicleWhoseCommandersLeftIsNotWaitedForUntilItsNextCommand) {
+  namespace ls = qs::lockstep;
+  ls::Gate gate(3);
+  for (int i = 0; i < 3; ++i) gate.commanded(i, 100);
+  EXPECT_EQ(gate.decide(200, false), ls::Decision::kWait);
+  EXPECT_EQ(gate.unanswered(200), (std::vector<int>{0, 1, 2}));
+  gate.commanded(0, 200);
+  gate.commanded(2, 200);
+  EXPECT_EQ(gate.decide(200, true), ls::Decision::kGiveUp);
+  EXPECT_EQ(gate.unanswered(200), std::vector<int>{1});
+  gate.left(1);
+  EXPECT_EQ(gate.decide(200, false), ls::Decision::kGo);
+  EXPECT_TRUE(gate.unanswered(200).empty());
+  // Still not waited for at the next odometry; the others are.
+  gate.commanded(0, 300);
+  EXPECT_EQ(gate.unanswered(300), std::vector<int>{2});
+  gate.commanded(2, 300);
+  EXPECT_EQ(gate.decide(300, false), ls::Decision::kGo);
+  // Commanded again: waited for again.
+  gate.commanded(1, 300);
+  gate.commanded(0, 400);
+  gate.commanded(2, 400);
+  EXPECT_EQ(gate.decide(400, false), ls::Decision::kWait);
+  EXPECT_EQ(gate.unanswered(400), std::vector<int>{1});
 }

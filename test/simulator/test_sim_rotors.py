@@ -3,8 +3,10 @@
 ~rotors_topics): the four mav_msgs-compatible messages have mav_msgs' MD5
 sums; a publisher that declares the type mav_msgs/Actuators on
 command/motor_speed connects and commands the rotors, in RotorS's order and
-spins, answering the odometry on `odometry` (the same as `odom`); and a
-second node sending rotor commands is named in a warning."""
+spins, answering the odometry on `odometry` (the same as `odom`); a
+second node sending rotor commands is named in a warning; and when the
+controller leaves, lockstep does not wait for it and the spin-down names
+the topic its commands came on, without a warning."""
 import os
 import sys
 import threading
@@ -169,7 +171,8 @@ class SimRotors(unittest.TestCase):
         rogue = processes.start([sys.executable, "-c", ROGUE] + ["%.6f" % s for s in self.hover])
         try:
             def warned():
-                return any(m.name == "/simulator" and m.level == Log.WARN and "mix" in m.msg and
+                return any(m.name == "/simulator" and m.level == Log.WARN and
+                           m.msg.startswith("/simulator: rotor commands from 2 nodes mix") and
                            "/rogue_commander on /command/rotor_speeds" in m.msg and
                            rospy.get_name() + " on /command/motor_speed" in m.msg for m in list(self.logs))
             wait_until(warned, 30.0, "the warning naming both commanding nodes")
@@ -177,6 +180,22 @@ class SimRotors(unittest.TestCase):
             processes.stop(rogue)
         status = self.latest_status()
         self.assertEqual(status.commands_rejected, 0)
+
+    def test_5_a_controller_that_leaves_is_not_waited_for_and_its_topic_is_named(self):
+        self.rec.until(self.rec.odom, self.rec.odom[-1].header.stamp.to_sec() + 0.1)
+        n_logs = len(self.logs)
+        t_left = self.rec.odom[-1].header.stamp.to_sec()
+        self.ctrl.sub.unregister()
+        self.ctrl.pub.unregister()
+        # Unpaced and no longer held for it: 2 s of sim time in well under the
+        # 0.5 s of wall time that lockstep would otherwise wait per odometry.
+        self.rec.until(self.rec.odom, t_left + 2.0, timeout=20.0)
+        time.sleep(0.5)  # the log messages' own way here
+        logs = [m for m in list(self.logs)[n_logs:] if m.name == "/simulator"]
+        self.assertEqual([m.msg for m in logs if m.level >= Log.WARN], [])
+        said = [m.msg for m in logs if "spinning the rotors down" in m.msg]
+        self.assertEqual(said, ["/command/motor_speed: no command for 0.50 s since its last publisher left: "
+                                "spinning the rotors down"])
 
 
 if __name__ == "__main__":

@@ -20,6 +20,10 @@
 //   the command timeout (wall time) for an answer, then warns and goes on
 //   with the last command; the vehicle's own command timeout (sim time) then
 //   spins its rotors down if no command comes at all.
+// The leave rule: a vehicle whose commanders all left (no node publishes on
+//   its command topics any more: a controller stopped, or the launch is
+//   shutting down) is not waited for, and no warning is due; from its next
+//   command on it is waited for again.
 //
 // A swarm in K shards (simulator processes with ~shard_index s, ~shard_count
 // K, ~swarm_count N; core/shard.hpp keeps the books):
@@ -65,6 +69,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace quadrotor_sim::lockstep {
@@ -93,6 +98,8 @@ class Gate {
   void commanded(int i, std::int64_t stamp_ns) { stamps_[i] = stamp_ns == 0 ? 1 : stamp_ns; }
   /// Vehicle i went back to its start: it waits for a first command again.
   void forget(int i) { stamps_[i] = kNever; }
+  /// Vehicle i's commanders left: not waited for until its next command.
+  void left(int i) { stamps_[i] = kLeft; }
   bool ever_commanded(int i) const { return stamps_[i] != kNever; }
   /// Vehicle i has a command for odometry stamped `stamp_ns` (the stamp rule).
   bool answered(int i, std::int64_t stamp_ns) const { return ever_commanded(i) && stamps_[i] >= stamp_ns; }
@@ -107,9 +114,18 @@ class Gate {
     if (!past_deadline) return Decision::kWait;
     return any_never ? Decision::kResendFirst : Decision::kGiveUp;
   }
+  /// The vehicles without an answer to odometry stamped `stamp_ns`.
+  std::vector<int> unanswered(std::int64_t stamp_ns) const {
+    std::vector<int> out;
+    for (int i = 0; i < static_cast<int>(stamps_.size()); ++i) {
+      if (!answered(i, stamp_ns)) out.push_back(i);
+    }
+    return out;
+  }
 
  private:
   static constexpr std::int64_t kNever = -1;
+  static constexpr std::int64_t kLeft = std::numeric_limits<std::int64_t>::max();  // answers every stamp
   std::vector<std::int64_t> stamps_;
 };
 

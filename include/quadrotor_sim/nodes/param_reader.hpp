@@ -41,6 +41,8 @@ class ParamReader {
 
   /// "~name" as the node resolves it, for messages.
   std::string display(const std::string& name) const { return "~" + name; }
+  /// The full name ("/uav1/simulator/name"), for warnings: which node's.
+  std::string resolved(const std::string& name) const { return pnh_.resolveName(name); }
 
  private:
   bool get(const std::string& name, XmlRpc::XmlRpcValue& v);

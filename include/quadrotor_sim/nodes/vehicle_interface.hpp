@@ -61,9 +61,13 @@ class VehicleInterface {
   /// Logs what the last step did: a refused step here, the command timeout
   /// into `timeouts` (logged once for every vehicle that timed out with it).
   void report_step(TimeoutLog& timeouts);
-  /// The topic the vehicle's rotor-speed commands come on, and their timeout (s).
-  std::string command_topic() const { return command_sub_.getTopic(); }
+  /// The topic the vehicle's rotor-speed commands came on last
+  /// (command/rotor_speeds until one comes), and their timeout (s).
+  std::string command_topic() const { return last_command_sub_->getTopic(); }
   double command_timeout() const { return vehicle_.options().command_timeout; }
+  /// Commanded before, and no node publishes on its command topics any more
+  /// (its controller stopped): its silence is no timeout.
+  bool commanders_left() const;
   /// Whether the last step of `vehicle` left report_step() or
   /// publish_sensors() anything to do. It reads the Vehicle alone, which the
   /// step just had in cache: in a swarm most steps of most vehicles have
@@ -74,6 +78,8 @@ class VehicleInterface {
   }
 
   const std::string& name() const { return vehicle_.options().name; }
+  /// How its messages begin: its namespace ("/uav3"), or at the root the node's name.
+  const std::string& label() const { return label_; }
   const VehicleFrames& frames() const { return frames_; }
 
  private:
@@ -107,6 +113,8 @@ class VehicleInterface {
   CommandSources sources_;
   WallThrottle reject_log_, clamp_log_, input_log_, sources_log_;
   ros::Subscriber command_sub_, motor_speed_sub_, wind_sub_;
+  const ros::Subscriber* last_command_sub_ = &command_sub_;
+  std::string label_;
   SensorPublishers sensors_;
   ListenedPublisher odom_pub_, rotors_odom_pub_, rotor_pub_, status_pub_, reset_pub_, wind_actual_pub_;
   ros::ServiceServer reset_srv_, set_pose_srv_, wrench_srv_, efficiency_srv_;
@@ -115,7 +123,9 @@ class VehicleInterface {
 /// The vehicles whose command timeout began in one step, gathered on the
 /// threads that stepped them and logged after the step as one line: a swarm
 /// started without commands times out all at once, and a line per drone
-/// would flood the log.
+/// would flood the log. Those whose commanders left (a launch shutting down
+/// stops its controllers one by one) are no timeout: said at INFO, at most
+/// once per 2 s of wall time, counting those in between.
 class TimeoutLog {
  public:
   explicit TimeoutLog(int vehicles) : indices_(static_cast<std::size_t>(vehicles)) {}
@@ -127,6 +137,8 @@ class TimeoutLog {
  private:
   std::vector<int> indices_;
   std::atomic<int> count_{0};
+  WallThrottle left_log_{2.0};
+  std::size_t left_unsaid_ = 0;
 };
 
 }  // namespace quadrotor_sim
