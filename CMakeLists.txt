@@ -55,7 +55,7 @@ add_custom_command(OUTPUT ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_INCLUDE_DESTIN
 # yaml-cpp, the nodes' headers the ROS packages below.
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES quadrotor_sim_core quadrotor_sim_control quadrotor_sim_params quadrotor_sim_nodes
+  LIBRARIES quadrotor_sim_core quadrotor_sim_control quadrotor_sim_identification quadrotor_sim_params quadrotor_sim_nodes
     quadrotor_sim_controller_node
   CATKIN_DEPENDS dynamic_reconfigure geometry_msgs message_runtime nav_msgs nodelet roscpp roslib sensor_msgs std_msgs std_srvs tf2_msgs tf2_ros trajectory_msgs visualization_msgs
   DEPENDS EIGEN3 YAML_CPP
@@ -69,38 +69,38 @@ qs_add_library_targets()
 # ---------------------------------------------------------------------------
 # Nodes: thin ROS glue over the core.
 # Strict private parameters, shared by the nodes.
-add_library(quadrotor_sim_params src/nodes/param_reader.cpp)
+add_library(quadrotor_sim_params src/nodes/common/param_reader.cpp)
 target_include_directories(quadrotor_sim_params PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(quadrotor_sim_params quadrotor_sim_core ${catkin_LIBRARIES})
 
 add_library(quadrotor_sim_nodes
-  src/nodes/vehicle_interface.cpp
-  src/nodes/battery_publisher.cpp
-  src/nodes/sensor_publishers.cpp
-  src/nodes/simulator_node.cpp
-  src/nodes/simulator_params.cpp
-  src/nodes/shard_link.cpp
+  src/nodes/simulator/vehicle_interface.cpp
+  src/nodes/simulator/battery_publisher.cpp
+  src/nodes/simulator/sensor_publishers.cpp
+  src/nodes/simulator/simulator_node.cpp
+  src/nodes/simulator/simulator_params.cpp
+  src/nodes/simulator/shard_link.cpp
 )
 target_include_directories(quadrotor_sim_nodes PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(quadrotor_sim_nodes quadrotor_sim_core quadrotor_sim_params ${catkin_LIBRARIES})
 add_dependencies(quadrotor_sim_nodes ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 
-add_executable(simulator_node src/nodes/simulator_main.cpp)
+add_executable(simulator_node src/nodes/simulator/simulator_main.cpp)
 target_link_libraries(simulator_node quadrotor_sim_nodes)
 
-add_library(quadrotor_sim_controller_node src/nodes/controller_node.cpp src/nodes/controller_commands.cpp
-  src/nodes/gain_config.cpp)
+add_library(quadrotor_sim_controller_node src/nodes/controller/controller_node.cpp src/nodes/controller/controller_commands.cpp
+  src/nodes/controller/gain_config.cpp)
 target_include_directories(quadrotor_sim_controller_node PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(quadrotor_sim_controller_node quadrotor_sim_control quadrotor_sim_params ${catkin_LIBRARIES})
 add_dependencies(quadrotor_sim_controller_node ${PROJECT_NAME}_gencfg
   ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
-add_executable(controller_node src/nodes/controller_main.cpp)
+add_executable(controller_node src/nodes/controller/controller_main.cpp)
 target_link_libraries(controller_node quadrotor_sim_controller_node)
 
-add_library(quadrotor_sim_nodelets src/nodes/nodelets.cpp)
+add_library(quadrotor_sim_nodelets src/nodes/common/nodelets.cpp)
 target_link_libraries(quadrotor_sim_nodelets quadrotor_sim_nodes quadrotor_sim_controller_node ${catkin_LIBRARIES})
 
-add_executable(visualizer_node src/nodes/visualizer_node.cpp)
+add_executable(visualizer_node src/nodes/visualizer/visualizer_node.cpp)
 target_include_directories(visualizer_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(visualizer_node quadrotor_sim_core quadrotor_sim_params ${catkin_LIBRARIES})
 add_dependencies(visualizer_node ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
@@ -109,7 +109,7 @@ add_dependencies(visualizer_node ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EX
 add_executable(quadrotor_sim_identify src/tools/identify_main.cpp src/tools/bag_flight_log.cpp)
 target_compile_definitions(quadrotor_sim_identify PRIVATE QS_IDENTIFY_BAG)
 target_include_directories(quadrotor_sim_identify PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(quadrotor_sim_identify quadrotor_sim_core ${catkin_LIBRARIES})
+target_link_libraries(quadrotor_sim_identify quadrotor_sim_identification ${catkin_LIBRARIES})
 add_dependencies(quadrotor_sim_identify ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 
 # The World stepping M vehicles, commanded every step: the C++ side of the
@@ -141,7 +141,7 @@ add_dependencies(quadrotor_sim_bench_nodelets ${${PROJECT_NAME}_EXPORTED_TARGETS
 
 # ---------------------------------------------------------------------------
 # Install: everything runs from the install space as from devel.
-install(TARGETS quadrotor_sim_core quadrotor_sim_control quadrotor_sim_params quadrotor_sim_nodes
+install(TARGETS quadrotor_sim_core quadrotor_sim_control quadrotor_sim_identification quadrotor_sim_params quadrotor_sim_nodes
   quadrotor_sim_controller_node
   quadrotor_sim_nodelets quadrotor_sim_bench_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -195,19 +195,21 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   # The set-up scripts' package list brings every module and program used.
   add_rostest(test/packaging/dependencies.test)
+  # The manual: links, anchors and the layout (README.md, docs/).
+  add_rostest(test/packaging/docs.test)
   # The benchmark's drone-count search (bench/run_benchmarks.py).
   add_rostest(test/bench/drone_search.test)
   foreach(t basics lockstep timeout processes swarm swarm_timeout rotors wind sensors step_grid)
-    add_rostest(test/simulator/sim_${t}.test DEPENDENCIES simulator_node)
+    add_rostest(test/nodes/simulator/sim_${t}.test DEPENDENCIES simulator_node)
   endforeach()
-  add_rostest(test/simulator/sim_battery.test DEPENDENCIES simulator_node)
+  add_rostest(test/nodes/simulator/sim_battery.test DEPENDENCIES simulator_node)
   foreach(t shards shards_restart)
-    add_rostest(test/simulator/sim_${t}.test DEPENDENCIES simulator_node)
+    add_rostest(test/nodes/simulator/sim_${t}.test DEPENDENCIES simulator_node)
   endforeach()
-  add_rostest(test/simulator/sim_shards_identity.test DEPENDENCIES simulator_node quadrotor_sim_nodelets)
-  add_rostest(test/simulator/sim_own_time.test DEPENDENCIES quadrotor_sim_nodelets)
+  add_rostest(test/nodes/simulator/sim_shards_identity.test DEPENDENCIES simulator_node quadrotor_sim_nodelets)
+  add_rostest(test/nodes/simulator/sim_own_time.test DEPENDENCIES quadrotor_sim_nodelets)
   foreach(t flight takeoff_airframes demo gains levels levels_geometric odometry_loss)
-    add_rostest(test/controller/${t}.test DEPENDENCIES simulator_node controller_node)
+    add_rostest(test/nodes/controller/${t}.test DEPENDENCIES simulator_node controller_node)
   endforeach()
   add_rostest(test/rviz/rviz.test DEPENDENCIES simulator_node controller_node visualizer_node)
   add_rostest(test/faults/faults.test DEPENDENCIES simulator_node controller_node)

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "quadrotor_sim/core/airframe.hpp"
-#include "quadrotor_sim/core/world.hpp"
+#include "quadrotor_sim/core/dynamics/airframe.hpp"
+#include "quadrotor_sim/core/runtime/world.hpp"
 
 namespace qs = quadrotor_sim;
 

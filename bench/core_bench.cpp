@@ -1,7 +1,6 @@
-// quadrotor_sim_bench: how fast the vehicle runtime steps the default airframe,
-// against a hand-written fixed-size RK4 of the same model (bench/fixed_rk4.hpp)
-// and optionally a second airframe (the one with every aerodynamic term on),
-// in the same run, their runs alternating. Prints one figure per line,
+// quadrotor_sim_bench: how fast the vehicle runtime steps an airframe and
+// optionally a second one (the one with every aerodynamic term on), in the
+// same run, their runs alternating. Prints one figure per line,
 // `name value`. A benchmark, not a test.
 #include <algorithm>
 #include <chrono>
@@ -11,19 +10,16 @@
 #include <string>
 #include <vector>
 
-#include "fixed_rk4.hpp"
-#include "quadrotor_sim/core/airframe.hpp"
-#include "quadrotor_sim/core/world.hpp"
+#include "quadrotor_sim/core/dynamics/airframe.hpp"
+#include "quadrotor_sim/core/runtime/world.hpp"
 
 namespace qs = quadrotor_sim;
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr int kReferenceRotors = 4;  // the default airframe's
-using Reference = qs::bench::FixedRk4<kReferenceRotors>;
 
-/// The flight both are timed on: slightly unequal rotors around hover from
+/// The flight each airframe is timed on: slightly unequal rotors around hover from
 /// rest at 1 m, a climbing, turning flight (no ground contact after lift-off).
 qs::RotorVector bench_command(const qs::Airframe& airframe) {
   qs::RotorVector u = qs::Allocation(airframe).hover_speeds(airframe) * 1.02;
@@ -57,26 +53,6 @@ double core_steps_per_second(const qs::Airframe& airframe, long steps, double dt
   return steps / std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-/// The same flight with the fixed-size reference.
-double reference_steps_per_second(const qs::Airframe& airframe, long steps, double dt) {
-  Reference reference(airframe);
-  Reference::State x0;
-  x0.p = Eigen::Vector3d(0, 0, 1);
-  reference.reset(x0);
-  const Reference::Rotors u = bench_command(airframe).head<kReferenceRotors>();
-  const auto start = Clock::now();
-  for (long k = 0; k < steps; ++k) {
-    if (!reference.step(u, dt)) {
-      std::fprintf(stderr, "quadrotor_sim_bench: the reference gave a non-finite state\n");
-      return -1.0;
-    }
-  }
-  const double rate = steps / std::chrono::duration<double>(Clock::now() - start).count();
-  // Where it got to, so that no step can be left out.
-  if (!reference.state().p.allFinite()) return -1.0;
-  return rate;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -95,22 +71,9 @@ int main(int argc, char** argv) {
   }
   const long steps = argc > 2 ? std::stol(argv[2]) : 5000000;
   const double dt = 0.001;
-  // The reference models the default airframe only.
-  bool reference = true;
-  try {
-    Reference check(airframes[0]);
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "quadrotor_sim_bench: no fixed-size reference: %s\n", e.what());
-    reference = false;
-  }
-
-  // The runs, in the order they alternate: the core on each airframe, and
-  // the reference after the default airframe's run.
+  // The runs, in the order they alternate: the core on each airframe.
   std::vector<std::function<double()>> runs;
   for (const qs::Airframe& a : airframes) runs.push_back([&a, steps, dt] { return core_steps_per_second(a, steps, dt); });
-  if (reference) {
-    runs.insert(runs.begin() + 1, [&airframes, steps, dt] { return reference_steps_per_second(airframes[0], steps, dt); });
-  }
   // The runs alternate, so that all see the same drift of a shared machine.
   // Rates: best of the repeats. Ratios: the median over the repeats of the
   // ratio within one repeat (runs next to each other in time).
@@ -132,15 +95,9 @@ int main(int argc, char** argv) {
   };
   std::printf("rk4_steps_per_second %.0f\n", best(0));
   std::printf("simulated_seconds_per_wall_second %.0f\n", best(0) * dt);
-  std::size_t next = 1;
-  if (reference) {
-    std::printf("fixed_rk4_steps_per_second %.0f\n", best(next));
-    std::printf("core_vs_fixed_rk4_ratio %.3f\n", median_ratio(0, next));
-    ++next;
-  }
   if (airframes.size() > 1) {
-    std::printf("aero_rk4_steps_per_second %.0f\n", best(next));
-    std::printf("aero_speed_ratio %.3f\n", median_ratio(next, 0));
+    std::printf("aero_rk4_steps_per_second %.0f\n", best(1));
+    std::printf("aero_speed_ratio %.3f\n", median_ratio(1, 0));
   }
   return 0;
 }

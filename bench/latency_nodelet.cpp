@@ -14,8 +14,8 @@
 #include <string>
 
 #include "latency_probe.hpp"
-#include "quadrotor_sim/nodes/param_reader.hpp"
-#include "quadrotor_sim/nodes/simulator_node.hpp"
+#include "quadrotor_sim/nodes/common/param_reader.hpp"
+#include "quadrotor_sim/nodes/simulator/simulator_node.hpp"
 
 namespace quadrotor_sim::bench {
 

@@ -8,12 +8,9 @@ Starts its own roscore on a free port and stops everything it started.
 
   core_rk4_steps_per_second       quadrotor_sim_bench, the default airframe's frozen drag-free copy
                                   (test/config/airframes), dt 1 ms, sensors off
-  core_fixed_rk4_steps_per_second a hand-written fixed-size RK4 of the same model (bench/fixed_rk4.hpp),
-                                  alternating with the core in the same run
-  core_vs_fixed_rk4_ratio         the first over the second
   core_aero_rk4_steps_per_second  the same with every aerodynamic term on (hummingbird_x_aero),
                                   alternating with the default airframe in the same run
-  core_aero_speed_ratio           the second over the first
+  core_aero_speed_ratio           the aero figure over the first
   transport_round_trip_us         a bare RotorSpeeds -> Odometry ping-pong between two processes
   closed_loop_transport_limit     the lockstep loop's ceiling that round trip sets: one
                                   round trip per 4 ms control period
@@ -426,8 +423,6 @@ def main():
                              "2000000" if args.quick else "5000000",
                              os.path.join(airframes, "hummingbird_x_aero.yaml")])
             figure("core_rk4_steps_per_second", value(out, "rk4_steps_per_second"))
-            figure("core_fixed_rk4_steps_per_second", value(out, "fixed_rk4_steps_per_second"))
-            figure("core_vs_fixed_rk4_ratio", value(out, "core_vs_fixed_rk4_ratio"), "%.2f")
             figure("core_aero_rk4_steps_per_second", value(out, "aero_rk4_steps_per_second"))
             figure("core_aero_speed_ratio", value(out, "aero_speed_ratio"), "%.2f")
 

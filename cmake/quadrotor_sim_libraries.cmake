@@ -39,27 +39,37 @@ find_path(GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/LocalCartesian.hpp REQUIRED)
 
 # Core: the physics (Eigen and yaml-cpp only).
 set(QS_CORE_SOURCES
-  src/core/attitude.cpp
-  src/core/frames.cpp
-  src/core/battery.cpp
-  src/core/airframe.cpp
-  src/core/allocation.cpp
-  src/core/aerodynamics.cpp
-  src/core/model.cpp
-  src/core/sensor_config.cpp
-  src/core/imu.cpp
-  src/core/gps.cpp
-  src/core/sensors.cpp
-  src/core/sensor_suite.cpp
-  src/core/collisions.cpp
-  src/core/vehicle.cpp
-  src/core/vehicle_list.cpp
-  src/core/cadence.cpp
-  src/core/world.cpp
-  src/core/shard.cpp
-  src/core/wind.cpp
-  src/core/worker_pool.cpp
-  src/core/identification.cpp
+  src/core/dynamics/airframe.cpp
+  src/core/dynamics/allocation.cpp
+  src/core/dynamics/attitude.cpp
+  src/core/dynamics/collisions.cpp
+  src/core/dynamics/frames.cpp
+  src/core/dynamics/model.cpp
+  src/core/aero/aerodynamics.cpp
+  src/core/aero/wind.cpp
+  src/core/sensors/gps.cpp
+  src/core/sensors/imu.cpp
+  src/core/sensors/sensor_config.cpp
+  src/core/sensors/sensor_suite.cpp
+  src/core/sensors/magnetometer.cpp
+  src/core/sensors/barometer.cpp
+  src/core/sensors/rangefinder.cpp
+  src/core/sensors/noisy_odometry.cpp
+  src/core/runtime/battery.cpp
+  src/core/runtime/cadence.cpp
+  src/core/runtime/shard.cpp
+  src/core/runtime/vehicle.cpp
+  src/core/runtime/vehicle_list.cpp
+  src/core/runtime/worker_pool.cpp
+  src/core/runtime/world.cpp
+)
+
+# Identification of an airframe's figures from flight logs: a library of its
+# own on the core, for the identify tool.
+set(QS_IDENTIFICATION_SOURCES
+  src/identification/identification.cpp
+  src/identification/flight_log.cpp
+  src/identification/airframe_yaml.cpp
 )
 
 # Control law, beside the core and as free of ROS.
@@ -78,38 +88,38 @@ set(QS_CONTROL_SOURCES
 # the core) and GTest's main, and gets QS_AIRFRAME_DIR, QS_CONFIG_DIR,
 # QS_OFFLINE_RUNNER and QS_IDENTIFY (each build defines the target
 # quadrotor_sim_identify: the plain one reads CSV only, catkin's bags too); its target is named from its path:
-# test/core/test_model.cpp is test_core_model.
+# test/core/dynamics/test_model.cpp is test_dynamics_model.
 set(QS_LIBRARY_TESTS
-  test/core/test_attitude.cpp
-  test/core/test_airframe.cpp
-  test/core/test_allocation.cpp
-  test/core/test_model.cpp
-  test/core/test_aerodynamics.cpp
-  test/core/test_integrator.cpp
-  test/core/test_fixed_rk4.cpp
-  test/core/test_imu.cpp
-  test/core/test_sensors.cpp
-  test/core/test_sensor_config.cpp
-  test/core/test_collisions.cpp
-  test/core/test_config_walk.cpp
-  test/core/test_offline_runner.cpp
-  test/core/test_recorded_flights.cpp
-  test/core/test_world.cpp
-  test/core/test_shard.cpp
-  test/core/test_wind.cpp
-  test/core/test_worker_pool.cpp
-  test/core/test_pacing.cpp
-  test/core/test_battery.cpp
-  test/core/test_identification.cpp
-  test/core/test_identify_tool.cpp
+  test/core/config/test_config_walk.cpp
+  test/core/dynamics/test_airframe.cpp
+  test/core/dynamics/test_allocation.cpp
+  test/core/dynamics/test_attitude.cpp
+  test/core/dynamics/test_collisions.cpp
+  test/core/dynamics/test_integrator.cpp
+  test/core/dynamics/test_model.cpp
+  test/core/aero/test_aerodynamics.cpp
+  test/core/aero/test_wind.cpp
+  test/core/sensors/test_imu.cpp
+  test/core/sensors/test_sensor_config.cpp
+  test/core/sensors/test_sensors.cpp
+  test/core/runtime/test_battery.cpp
+  test/core/runtime/test_pacing.cpp
+  test/core/runtime/test_shard.cpp
+  test/core/runtime/test_worker_pool.cpp
+  test/core/runtime/test_world.cpp
   test/control/test_controller.cpp
-  test/control/test_stages.cpp
   test/control/test_flight_manager.cpp
   test/control/test_min_snap.cpp
+  test/control/test_stages.cpp
+  test/identification/test_identification.cpp
+  test/tools/test_identify_tool.cpp
+  test/tools/test_offline_runner.cpp
+  test/tools/test_recorded_flights.cpp
 )
 
 list(TRANSFORM QS_CORE_SOURCES PREPEND "${QS_ROOT}/")
 list(TRANSFORM QS_CONTROL_SOURCES PREPEND "${QS_ROOT}/")
+list(TRANSFORM QS_IDENTIFICATION_SOURCES PREPEND "${QS_ROOT}/")
 list(TRANSFORM QS_LIBRARY_TESTS PREPEND "${QS_ROOT}/")
 
 # The libraries quadrotor_sim_core and quadrotor_sim_control, the offline
@@ -122,7 +132,7 @@ macro(qs_add_library_targets)
     $<INSTALL_INTERFACE:include>
   )
   target_include_directories(quadrotor_sim_core SYSTEM PUBLIC ${GEOGRAPHICLIB_INCLUDE_DIR})
-  # The World's worker pool (core/worker_pool.hpp) runs on std::thread.
+  # The World's worker pool (core/runtime/worker_pool.hpp) runs on std::thread.
   find_package(Threads REQUIRED)
   target_link_libraries(quadrotor_sim_core PUBLIC Eigen3::Eigen yaml-cpp ${GEOGRAPHICLIB_LIBRARY} Threads::Threads)
   # A call between functions of one source file of a library goes direct
@@ -139,12 +149,15 @@ macro(qs_add_library_targets)
   target_link_libraries(quadrotor_sim_control PUBLIC quadrotor_sim_core)
   target_compile_options(quadrotor_sim_control PRIVATE ${QS_LIBRARY_FLAGS})
 
+  add_library(quadrotor_sim_identification ${QS_IDENTIFICATION_SOURCES})
+  target_link_libraries(quadrotor_sim_identification PUBLIC quadrotor_sim_core)
+  target_compile_options(quadrotor_sim_identification PRIVATE ${QS_LIBRARY_FLAGS})
+
   add_executable(quadrotor_sim_offline ${QS_ROOT}/src/tools/offline_runner_main.cpp
     ${QS_ROOT}/src/tools/sensor_csv.cpp)
   target_link_libraries(quadrotor_sim_offline quadrotor_sim_control)
 
-  # The core benchmark (prints figures; not a test), against its fixed-size
-  # reference bench/fixed_rk4.hpp.
+  # The core benchmark (prints figures; not a test).
   add_executable(quadrotor_sim_bench ${QS_ROOT}/bench/core_bench.cpp)
   target_link_libraries(quadrotor_sim_bench quadrotor_sim_core)
 endmacro()
@@ -182,7 +195,8 @@ endfunction()
 # What a gtest target of QS_LIBRARY_TESTS needs besides GTest, once it has
 # been created (by catkin_add_gtest or add_executable).
 function(qs_library_test_setup target)
-  target_link_libraries(${target} quadrotor_sim_control)
+  target_link_libraries(${target} quadrotor_sim_control quadrotor_sim_identification)
+  target_include_directories(${target} PRIVATE ${QS_ROOT}/test)  # test_util.hpp
   target_compile_definitions(${target} PRIVATE
     QS_AIRFRAME_DIR="${QS_ROOT}/config/airframes"
     QS_CONFIG_DIR="${QS_ROOT}/config"

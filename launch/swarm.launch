@@ -1,7 +1,7 @@
 <!-- N drones (uav1 ... uavN on a grid `spacing` m apart, each with the
      topics, services and frame a lone simulator has in its namespace) in
      `shards` simulator processes, each stepping its block of them, all on
-     one sim clock (the barrier: quadrotor_sim/core/lockstep.hpp), and their
+     one sim clock (the barrier: quadrotor_sim/core/runtime/lockstep.hpp), and their
      controllers as nodelets in one manager. controllers:=false starts the
      simulators alone.
      Shards on other hosts: machines:=HOST0,HOST1,... puts shard s on the

@@ -1,6 +1,6 @@
 # One shard's end of a step window, on the barrier topic (shard_barrier) of
 # a swarm split across simulator processes. The protocol:
-# quadrotor_sim/core/lockstep.hpp. Sent once per window, and again every
+# quadrotor_sim/core/runtime/lockstep.hpp. Sent once per window, and again every
 # 0.1 s of wall time while the shard waits (it is alive).
 std_msgs/Header header   # stamp: sim time at the window end, step * dt
 int32 shard              # the sender's index, 0 ... shards - 1

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Checks that core and control stay free of ROS, in a plain CMake build of
 them (cmake/libraries): two checks, each a test case of the JUnit file that
---junit writes.
+--junit writes, and a third that reads the sources alone.
 
 - includes: every file under include/quadrotor_sim/{core,control}, and every
   source the plain build compiles (src/core, src/control, the offline runner,
@@ -16,7 +16,9 @@ them (cmake/libraries): two checks, each a test case of the JUnit file that
 A file belongs to a ROS package when dpkg says a package built from a ROS
 source package (ros-*, ros2-*, or a homepage on ros.org or github.com/ros)
 installed it, or when it lies under /opt/ros.
-Exits 1 if either check fails."""
+- directions: a file of core includes only core, one of control only core
+  and control, one of identification only core and identification.
+Exits 1 if any check fails."""
 import argparse
 import glob
 import json
@@ -29,7 +31,7 @@ import xml.etree.ElementTree as ET
 from concurrent.futures import ThreadPoolExecutor
 
 REPO = os.path.realpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-LAYERS = ("core", "control")
+LAYERS = ("core", "control", "identification")
 JOBS = int(os.environ.get("QUADROTOR_SIM_JOBS", "2"))
 ROS_HOMEPAGE = re.compile(r"(^|[/.])ros\.org(/|$)|//github\.com/ros2?/")
 # Used only for a library ldd cannot find.
@@ -209,6 +211,29 @@ def check_links(build_dir, ros):
     return problems
 
 
+# Each layer may include only the layers below it (quadrotor_sim/<layer>/...).
+BELOW = {"core": {"core"}, "control": {"core", "control"}, "identification": {"core", "identification"}}
+INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]quadrotor_sim/([a-z_]+)/', re.M)
+
+
+def check_directions():
+    """Problems (strings): a file of a layer that includes a layer above it."""
+    problems, count = [], 0
+    for layer, allowed in sorted(BELOW.items()):
+        for top in (os.path.join(REPO, "include", "quadrotor_sim", layer), os.path.join(REPO, "src", layer)):
+            for path in sorted(glob.glob(os.path.join(top, "**", "*.[ch]*"), recursive=True)):
+                count += 1
+                with open(path, encoding="utf-8") as f:
+                    text = f.read()
+                for included in INCLUDE.findall(text):
+                    if included not in allowed:
+                        problems.append("%s (layer %s) includes quadrotor_sim/%s/, a layer above it" %
+                                        (shown(path), layer, included))
+    if count == 0:
+        problems.append("no file of core, control or identification found")
+    return problems
+
+
 def write_junit(path, results):
     suite = ET.Element("testsuite", name="layers", tests=str(len(results)),
                        failures=str(sum(1 for _, p in results if p)))
@@ -224,11 +249,12 @@ def write_junit(path, results):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("build_dir", help="a build folder of cmake/libraries, built")
-    parser.add_argument("--junit", help="write the two results here as JUnit XML")
+    parser.add_argument("--junit", help="write the results here as JUnit XML")
     args = parser.parse_args()
     ros = Ros()
     results = [("core_and_control_include_no_ros_header", check_includes(args.build_dir, ros)),
-               ("plain_build_links_no_ros_library", check_links(args.build_dir, ros))]
+               ("plain_build_links_no_ros_library", check_links(args.build_dir, ros)),
+               ("layers_include_only_layers_below", check_directions())]
     for name, problems in results:
         print("check_layers: %s: %s" % (name, "FAILED" if problems else "ok"))
         for line in problems:

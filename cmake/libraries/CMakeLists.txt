@@ -22,7 +22,7 @@ include(${CMAKE_CURRENT_LIST_DIR}/../quadrotor_sim_libraries.cmake)
 qs_add_library_targets()
 # The identification tool without ROS: CSV logs only (the catkin build adds bags).
 add_executable(quadrotor_sim_identify ${QS_ROOT}/src/tools/identify_main.cpp)
-target_link_libraries(quadrotor_sim_identify quadrotor_sim_core)
+target_link_libraries(quadrotor_sim_identify quadrotor_sim_identification)
 
 # quadrotor_sim.core, for scripts/check_layers.py to check (the catkin build
 # is the one that installs it in the Python package).

@@ -1,6 +1,6 @@
 #include "quadrotor_sim/control/cascade.hpp"
 
-#include "quadrotor_sim/core/aerodynamics.hpp"
+#include "quadrotor_sim/core/aero/aerodynamics.hpp"
 
 #include <cassert>
 #include <cmath>

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "quadrotor_sim/core/attitude.hpp"
-#include "quadrotor_sim/core/yaml_reader.hpp"
+#include "quadrotor_sim/core/dynamics/attitude.hpp"
+#include "quadrotor_sim/core/config/yaml_reader.hpp"
 
 namespace quadrotor_sim {
 namespace {

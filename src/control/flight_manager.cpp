@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "quadrotor_sim/core/attitude.hpp"
+#include "quadrotor_sim/core/dynamics/attitude.hpp"
 
 namespace quadrotor_sim {
 namespace {

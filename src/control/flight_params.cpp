@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "quadrotor_sim/control/controller_params.hpp"
-#include "quadrotor_sim/core/yaml_reader.hpp"
+#include "quadrotor_sim/core/config/yaml_reader.hpp"
 
 namespace quadrotor_sim {
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "quadrotor_sim/core/attitude.hpp"
+#include "quadrotor_sim/core/dynamics/attitude.hpp"
 
 namespace quadrotor_sim {
 

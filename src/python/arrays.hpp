@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "quadrotor_sim/core/airframe.hpp"
+#include "quadrotor_sim/core/dynamics/airframe.hpp"
 
 namespace quadrotor_sim::python {
 

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "arrays.hpp"
-#include "quadrotor_sim/core/world.hpp"
+#include "quadrotor_sim/core/runtime/world.hpp"
 
 namespace quadrotor_sim::python {
 

@@ -6,9 +6,9 @@
 #include <pybind11/pybind11.h>
 
 #include "bindings.hpp"
-#include "quadrotor_sim/core/airframe.hpp"
-#include "quadrotor_sim/core/allocation.hpp"
-#include "quadrotor_sim/core/world.hpp"
+#include "quadrotor_sim/core/dynamics/airframe.hpp"
+#include "quadrotor_sim/core/dynamics/allocation.hpp"
+#include "quadrotor_sim/core/runtime/world.hpp"
 
 namespace quadrotor_sim::python {
 

@@ -13,8 +13,8 @@
 
 #include "arrays.hpp"
 #include "bindings.hpp"
-#include "quadrotor_sim/core/airframe.hpp"
-#include "quadrotor_sim/core/world.hpp"
+#include "quadrotor_sim/core/dynamics/airframe.hpp"
+#include "quadrotor_sim/core/runtime/world.hpp"
 
 namespace quadrotor_sim::python {
 

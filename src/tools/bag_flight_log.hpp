@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "quadrotor_sim/core/identification.hpp"
+#include "quadrotor_sim/identification/identification.hpp"
 
 namespace quadrotor_sim {
 

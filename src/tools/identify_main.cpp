@@ -13,8 +13,8 @@
 #include <iostream>
 #include <string>
 
-#include "quadrotor_sim/core/airframe.hpp"
-#include "quadrotor_sim/core/identification.hpp"
+#include "quadrotor_sim/core/dynamics/airframe.hpp"
+#include "quadrotor_sim/identification/identification.hpp"
 #include "command_line.hpp"
 #ifdef QS_IDENTIFY_BAG
 #include "bag_flight_log.hpp"

@@ -19,9 +19,9 @@
 #include "quadrotor_sim/control/closed_loop.hpp"
 #include "quadrotor_sim/control/controller_params.hpp"
 #include "quadrotor_sim/control/flight_manager.hpp"
-#include "quadrotor_sim/core/airframe.hpp"
-#include "quadrotor_sim/core/attitude.hpp"
-#include "quadrotor_sim/core/world.hpp"
+#include "quadrotor_sim/core/dynamics/airframe.hpp"
+#include "quadrotor_sim/core/dynamics/attitude.hpp"
+#include "quadrotor_sim/core/runtime/world.hpp"
 #include "command_line.hpp"
 #include "sensor_csv.hpp"
 

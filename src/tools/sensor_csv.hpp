@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "quadrotor_sim/core/sensor_suite.hpp"
+#include "quadrotor_sim/core/sensors/sensor_suite.hpp"
 
 namespace quadrotor_sim::cli {
 

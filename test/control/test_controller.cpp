@@ -11,11 +11,11 @@
 
 #include "quadrotor_sim/control/controller_params.hpp"
 #include "quadrotor_sim/control/cascade.hpp"
-#include "quadrotor_sim/core/world.hpp"
-#include "quadrotor_sim/core/airframe.hpp"
-#include "quadrotor_sim/core/attitude.hpp"
-#include "quadrotor_sim/core/model.hpp"
-#include "../core/test_util.hpp"
+#include "quadrotor_sim/core/runtime/world.hpp"
+#include "quadrotor_sim/core/dynamics/airframe.hpp"
+#include "quadrotor_sim/core/dynamics/attitude.hpp"
+#include "quadrotor_sim/core/dynamics/model.hpp"
+#include "test_util.hpp"
 #include "control_test_util.hpp"
 
 namespace qs = quadrotor_sim;

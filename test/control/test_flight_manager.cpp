@@ -14,8 +14,8 @@
 
 #include "quadrotor_sim/control/closed_loop.hpp"
 #include "quadrotor_sim/control/flight_manager.hpp"
-#include "quadrotor_sim/core/vehicle_list.hpp"
-#include "../core/test_util.hpp"
+#include "quadrotor_sim/core/runtime/vehicle_list.hpp"
+#include "test_util.hpp"
 
 namespace qs = quadrotor_sim;
 using Eigen::Vector3d;

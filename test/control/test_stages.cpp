@@ -12,9 +12,9 @@
 #include "quadrotor_sim/control/cascade.hpp"
 #include "quadrotor_sim/control/geometric.hpp"
 #include "quadrotor_sim/control/stages.hpp"
-#include "quadrotor_sim/core/attitude.hpp"
-#include "quadrotor_sim/core/world.hpp"
-#include "../core/test_util.hpp"
+#include "quadrotor_sim/core/dynamics/attitude.hpp"
+#include "quadrotor_sim/core/runtime/world.hpp"
+#include "test_util.hpp"
 #include "control_test_util.hpp"
 
 namespace qs = quadrotor_sim;

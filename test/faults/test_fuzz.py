@@ -12,7 +12,7 @@ import unittest
 import rospy
 import rostest
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "simulator"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "nodes", "simulator"))
 from quadrotor_sim.processes import start, stop  # noqa: E402
 from sim_test_util import Recorder, wait_until  # noqa: E402
 

@@ -15,7 +15,7 @@ from std_srvs.srv import Empty
 
 from quadrotor_sim import processes
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "simulator"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "nodes", "simulator"))
 from sim_test_util import Recorder, wait_until  # noqa: E402
 
 DURATION = 15.0

@@ -3,7 +3,7 @@
 // published once any other process listens, and published from then on.
 #include <gtest/gtest.h>
 
-#include "quadrotor_sim/nodes/clock_publisher.hpp"
+#include "quadrotor_sim/nodes/simulator/clock_publisher.hpp"
 
 namespace qs = quadrotor_sim;
 using Route = qs::ClockListeners::Route;

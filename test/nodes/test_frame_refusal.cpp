@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "quadrotor_sim/nodes/node_util.hpp"
+#include "quadrotor_sim/nodes/common/node_util.hpp"
 
 namespace qs = quadrotor_sim;
 

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <string>
 
-#include "quadrotor_sim/core/attitude.hpp"
-#include "quadrotor_sim/nodes/gain_config.hpp"
+#include "quadrotor_sim/core/dynamics/attitude.hpp"
+#include "quadrotor_sim/nodes/controller/gain_config.hpp"
 
 namespace qs = quadrotor_sim;
 

@@ -22,7 +22,7 @@ from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry
 from std_srvs.srv import Empty
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "simulator"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "nodes", "simulator"))
 from sim_test_util import wait_until  # noqa: E402
 
 TOPICS = ["/command/rotor_speeds", "/rotor_speeds", "/odom", "/imu"]

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "quadrotor_sim/control/flight_manager.hpp"
-#include "quadrotor_sim/core/world.hpp"
+#include "quadrotor_sim/core/runtime/world.hpp"
 
 namespace quadrotor_sim {
 

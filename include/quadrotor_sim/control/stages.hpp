@@ -9,9 +9,9 @@
 #include <Eigen/Geometry>
 
 #include "quadrotor_sim/control/pid.hpp"
-#include "quadrotor_sim/core/airframe.hpp"
-#include "quadrotor_sim/core/allocation.hpp"
-#include "quadrotor_sim/core/model.hpp"
+#include "quadrotor_sim/core/dynamics/airframe.hpp"
+#include "quadrotor_sim/core/dynamics/allocation.hpp"
+#include "quadrotor_sim/core/dynamics/model.hpp"
 
 namespace quadrotor_sim {
 

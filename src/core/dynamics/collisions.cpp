@@ -1,0 +1,78 @@
+#include "quadrotor_sim/core/dynamics/collisions.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <numeric>
+
+namespace quadrotor_sim {
+
+std::vector<std::pair<int, int>> resolve_collisions(std::vector<CollisionBody>& bodies,
+                                                    const SphereCollisions& spheres) {
+  assert(spheres.radius > 0.0 && spheres.restitution >= 0.0 && spheres.restitution <= 1.0);
+  const double d_min = 2.0 * spheres.radius;
+  const int n = static_cast<int>(bodies.size());
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  // Stable: equal x (a grid's columns) keep the input order on every machine.
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return bodies[a].position.x() < bodies[b].position.x(); });
+  std::vector<std::pair<int, int>> touched;
+  for (int a = 0; a < n; ++a) {
+    for (int b = a + 1; b < n; ++b) {
+      CollisionBody& A = bodies[order[a]];
+      CollisionBody& B = bodies[order[b]];
+      if (B.position.x() - A.position.x() >= d_min) break;  // sorted by x
+      const Eigen::Vector3d delta = B.position - A.position;
+      const double d = delta.norm();
+      if (d >= d_min) continue;
+      touched.emplace_back(std::min(order[a], order[b]), std::max(order[a], order[b]));
+      // Line of centres (any direction if they coincide).
+      const Eigen::Vector3d nrm = d > 1e-12 ? Eigen::Vector3d(delta / d) : Eigen::Vector3d::UnitX();
+      const double m_A = A.mass, m_B = B.mass;
+      // Push apart to touching, the lighter one further.
+      const double overlap = d_min - d;
+      A.position -= nrm * overlap * m_B / (m_A + m_B);
+      B.position += nrm * overlap * m_A / (m_A + m_B);
+      A.moved = B.moved = true;
+      // Impact along the normal, in the world frame.
+      const double u_A = A.velocity.dot(nrm), u_B = B.velocity.dot(nrm);
+      if (u_A > u_B) {  // approaching
+        const double u_cm = (m_A * u_A + m_B * u_B) / (m_A + m_B);
+        const double e = spheres.restitution;
+        A.velocity += nrm * ((u_cm - e * (u_A - u_cm)) - u_A);
+        B.velocity += nrm * ((u_cm - e * (u_B - u_cm)) - u_B);
+        A.impacted = B.impacted = true;
+      }
+    }
+  }
+  return touched;
+}
+
+CollisionBody collision_body(const Simulator& vehicle) {
+  CollisionBody body;
+  body.position = vehicle.state().position;
+  body.velocity = vehicle.state().world_velocity();
+  body.mass = vehicle.model().airframe().mass;
+  return body;
+}
+
+void apply_collision(const CollisionBody& body, Simulator& vehicle) {
+  if (!body.moved && !body.impacted) return;
+  State x = vehicle.state();
+  x.position = body.position;
+  // The state's velocity is in the body frame.
+  if (body.impacted) x.velocity = x.attitude.conjugate() * body.velocity;
+  vehicle.reset(x, vehicle.time());
+}
+
+std::vector<std::pair<int, int>> resolve_collisions(std::vector<Simulator*>& vehicles,
+                                                    const SphereCollisions& spheres) {
+  std::vector<CollisionBody> bodies;
+  bodies.reserve(vehicles.size());
+  for (const Simulator* v : vehicles) bodies.push_back(collision_body(*v));
+  const std::vector<std::pair<int, int>> touched = resolve_collisions(bodies, spheres);
+  for (std::size_t i = 0; i < bodies.size(); ++i) apply_collision(bodies[i], *vehicles[i]);
+  return touched;
+}
+
+}  // namespace quadrotor_sim

@@ -1,0 +1,269 @@
+#include "quadrotor_sim/nodes/simulator/simulator_node.hpp"
+
+#include <ros/callback_queue.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "quadrotor_sim/core/runtime/vehicle_list.hpp"
+#include "quadrotor_sim/core/aero/wind.hpp"
+#include "quadrotor_sim/nodes/common/param_reader.hpp"
+
+namespace quadrotor_sim {
+
+ros::CallbackQueue* shared_callback_queue() {
+  static ros::CallbackQueue queue;
+  return &queue;
+}
+
+SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
+  ParamReader params(pnh);
+  if (params.boolean("shared_queue", false)) queue_ = shared_callback_queue();
+  nh.setCallbackQueue(queue_);
+  pnh.setCallbackQueue(queue_);
+
+  WorldOptions world = read_world_options(params);
+  std::optional<ShardConfig> shard;  // ~shard_count set: one shard of a swarm
+  loop_ = read_loop_config(params, world, shard);
+  pacer_ = Pacer(loop_.time_source == TimeSource::kWallClock ? 1.0 : loop_.real_time_factor);
+  try {
+    world_ = std::make_unique<World>(world);
+    clock_ticks_ = Cadence(std::min(loop_.clock_rate, 1.0 / world.dt), world.dt, "clock_rate");
+    if (shard && (clock_ticks_.period() == 0 || clock_ticks_.period() % shard->window_steps != 0)) {
+      throw ConfigError("clock_rate: a shard's sim time moves at window ends: odom_rate divided by a whole number");
+    }
+    if (shard) shard_ = std::make_unique<ShardLink>(nh, *shard, queue_, [this] { return running(); });
+  } catch (const ConfigError& e) {
+    throw std::runtime_error(std::string("parameter ~") + e.what());
+  }
+  build_vehicles(nh, params);
+  tf_.advertise(nh, static_cast<int>(vehicles_.size()));
+
+  // One clock, pause and unpause for a swarm in shards: shard 0's.
+  const bool one_clock = !shard_ || shard_->publishes_clock();
+  if (loop_.time_source == TimeSource::kOwnClock && one_clock) {
+    // Faster than real time, /clock goes at most ~clock_wall_rate a wall second.
+    const bool faster = loop_.real_time_factor == 0.0 || loop_.real_time_factor > 1.0;
+    clock_.advertise(nh, faster ? loop_.clock_wall_rate : 0.0);
+  }
+  paused_ = params.boolean("start_paused", false) && one_clock;
+  params.reject_unknown();
+  if (one_clock) pause_srv_ = nh.advertiseService("pause", &SimulatorNode::on_pause, this);
+  if (one_clock) unpause_srv_ = nh.advertiseService("unpause", &SimulatorNode::on_unpause, this);
+  if (paused_) ROS_INFO("paused: call %s to start", unpause_srv_.getService().c_str());
+  const std::string timing = loop_.describe();
+  const std::string what = vehicles_.size() == 1 ? vehicles_[0]->frames().body
+                                                 : std::to_string(vehicles_.size()) + " vehicles";
+  ROS_INFO("simulating %s: dt %g s, odom %g Hz, %s", what.c_str(), world.dt, world.odom_rate, timing.c_str());
+}
+
+void SimulatorNode::build_vehicles(ros::NodeHandle& nh, ParamReader& params) {
+  // What every vehicle shares unless its entry in ~vehicles says otherwise.
+  const std::string airframe_path = params.text("airframe", default_airframe_path());
+  const std::string world_frame = params.text("world_frame", "world");
+  const InterfaceOptions interface{params.integer("command_queue_size", 10, 1),
+                                   params.boolean("rotors_topics", false)};  // also `odometry`
+  VehicleOptions common;
+  common.command_timeout = loop_.command_timeout;
+  common.start_at_hover = params.boolean("start_at_hover", false);
+  common.sensors = read_sensor_overrides(params);
+  if (const auto wind = params.yaml("wind")) common.wind = parse_wind(YAML::Dump(*wind), "parameter ~wind");
+
+  const std::string ns = relative_namespace(nh);
+  const int swarm_count = params.integer("swarm_count", 0, 0);
+  const double swarm_spacing = params.positive("swarm_spacing", 1.5);
+  std::vector<VehicleEntry> entries;
+  bool listed = true;
+  if (const auto list = params.yaml("vehicles")) {
+    // Several vehicles in this one process: each gets the topics, services
+    // and frame (NS/base_link) a lone simulator would have in NS.
+    entries = parse_vehicle_list(*list, "~vehicles");  // throws ConfigError
+  } else if (swarm_count > 0) {
+    entries = swarm_grid(swarm_count, swarm_spacing);  // uav1 ... uavN
+    if (shard_) entries = shard_->own(entries);  // its block of them
+  } else {
+    listed = false;
+    VehicleEntry lone;
+    lone.ns = ns;
+    if (params.has("initial_position")) lone.initial_position = params.vector3("initial_position", {});
+    lone.initial_yaw = params.number("initial_yaw", 0.0);
+    entries.push_back(lone);
+  }
+  const std::string lone_body = params.text("body_frame", body_frame_in(ns));
+
+  const std::vector<Vehicle*> added = add_vehicles(*world_, entries, airframe_path, common, listed);
+  for (const std::string& why : unfelt_wind(added, common.wind)) ROS_WARN("parameter ~wind: %s", why.c_str());
+  std::vector<geometry_msgs::TransformStamped> sensor_frames;
+  gate_ = std::make_unique<lockstep::Gate>(static_cast<int>(added.size()));
+  timeouts_ = std::make_unique<TimeoutLog>(static_cast<int>(added.size()));
+  for (int i = 0; i < static_cast<int>(added.size()); ++i) {
+    const std::string& vns = entries[i].ns;
+    const VehicleFrames frames{world_frame, listed ? body_frame_in(vns) : lone_body};
+    const ros::NodeHandle vehicle_nh = listed ? ros::NodeHandle(nh, vns) : nh;
+    vehicles_.push_back(std::make_unique<VehicleInterface>(vehicle_nh, *added[i], i, frames, interface, *gate_));
+    batteries_.add(vehicle_nh, *added[i], world_->dt(), frames.body);
+    const auto sensor_tf = vehicles_.back()->sensor_transforms();
+    sensor_frames.insert(sensor_frames.end(), sensor_tf.begin(), sensor_tf.end());
+  }
+  static_tf_.sendTransform(sensor_frames);  // body -> sensor frames, once
+}
+
+void SimulatorNode::publish_odometry(const ros::Time& stamp) {
+  // Each vehicle's messages built and published on the World's threads
+  // (publishers are thread-safe), its transform written into the one TF
+  // message for every vehicle, all only if someone listens.
+  const bool tf = tf_.listened();
+  world_->for_each_vehicle([&](int begin, int end) {
+    for (int i = begin; i < end; ++i) vehicles_[i]->publish_odometry(stamp, tf ? &tf_.transform(i) : nullptr);
+  });
+  if (tf) tf_.publish_all();
+}
+
+ros::Time SimulatorNode::stamp_at(long steps) const {
+  // k dt, not a running sum: stamps stay exactly on the step grid.
+  return origin_ + ros::Duration(static_cast<double>(steps) * world_->dt());
+}
+
+void SimulatorNode::pace(long steps) {
+  const double ahead = pacer_.wait(steps, world_->dt(), ros::WallTime::now().toSec());
+  if (ahead > 0.0005) queue_->callAvailable(ros::WallDuration(ahead));
+}
+
+void SimulatorNode::wait_for_commands(const ros::Time& stamp) {
+  // The lockstep protocol: see quadrotor_sim/core/runtime/lockstep.hpp.
+  const std::int64_t stamp_ns = static_cast<std::int64_t>(stamp.toNSec());
+  const ros::WallTime polled_since = ros::WallTime::now();
+  ros::WallTime deadline = polled_since + ros::WallDuration(loop_.command_timeout);
+  // The leave rule: a vehicle whose commanders left is not waited for.
+  ros::WallTime roll_call = polled_since + ros::WallDuration(lockstep::kFirstRepeat);
+  const auto excuse_the_departed = [&] {
+    for (const int i : gate_->unanswered(stamp_ns)) {
+      if (!vehicles_[i]->commanders_left()) continue;
+      gate_->left(i);
+      ROS_DEBUG("lockstep: %s: no node publishes there any more: not waiting for it",
+                vehicles_[i]->command_topic().c_str());
+    }
+  };
+  while (running()) {
+    const ros::WallTime now = ros::WallTime::now();
+    if (now >= roll_call || now >= deadline) {
+      excuse_the_departed();
+      roll_call = now + ros::WallDuration(lockstep::kFirstRepeat);
+    }
+    switch (gate_->decide(stamp_ns, now >= deadline)) {
+      case lockstep::Decision::kGo:
+        return;
+      case lockstep::Decision::kGiveUp:
+        if (lockstep_log_.ready()) {
+          const std::vector<int> late = gate_->unanswered(stamp_ns);
+          const std::string others =
+              late.size() > 1 ? " and " + std::to_string(late.size() - 1) + " other vehicles' command topics" : "";
+          ROS_WARN("lockstep: no command stamped %.3f on %s%s within %.2f s (wall): going on with the last one",
+                   stamp.toSec(), vehicles_[late.front()]->command_topic().c_str(), others.c_str(),
+                   loop_.command_timeout);
+        }
+        return;
+      case lockstep::Decision::kResendFirst:
+        for (int i = 0; i < static_cast<int>(vehicles_.size()); ++i) {
+          if (gate_->ever_commanded(i)) continue;
+          vehicles_[i]->publish_odometry(stamp, &tf_.transform(i));
+          tf_.publish_one(i);
+        }
+        if (lockstep_log_.ready()) {
+          ROS_INFO("lockstep: waiting for a first rotor command (sim time held at %.3f s)", stamp.toSec());
+        }
+        deadline = now + ros::WallDuration(lockstep::kFirstRepeat);
+        break;
+      case lockstep::Decision::kWait:
+        break;
+    }
+    clock_.flush();
+    // Poll for a moment before sleeping on the queue: the answer usually
+    // comes within tens of microseconds, and waking a thread costs as much.
+    if ((ros::WallTime::now() - polled_since).toSec() < loop_.lockstep_poll) {
+      queue_->callAvailable();
+    } else {
+      queue_->callAvailable(ros::WallDuration(0.0005));
+    }
+  }
+}
+
+bool SimulatorNode::on_pause(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+  paused_ = true;
+  ROS_INFO("paused");
+  return true;
+}
+
+bool SimulatorNode::on_unpause(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+  paused_ = false;
+  ROS_INFO("running");
+  return true;
+}
+
+void SimulatorNode::run() {
+  ros::CallbackQueue* queue = queue_;
+  World& world = *world_;
+  if (loop_.time_source == TimeSource::kWallClock) {
+    origin_ = ros::Time::now();
+  } else if (loop_.time_source == TimeSource::kFollowClock) {
+    ROS_INFO("waiting for /clock");
+    while (running() && ros::Time::now().isZero()) queue->callAvailable(ros::WallDuration(0.01));
+    origin_ = ros::Time::now();
+  } else {
+    origin_ = ros::Time(0, 0);
+  }
+  if (shard_) shard_->join(world);  // every shard started, or the swarm's time
+  pacer_.restart(world.step_count(), ros::WallTime::now().toSec());
+  RealTimeMeter rtf;
+  rtf.start(world.step_count(), ros::WallTime::now().toSec());
+
+  while (running()) {
+    queue->callAvailable();
+    const long k = world.step_count();
+    if (paused_) {
+      // Hold sim time; pacing starts again from here.
+      queue->callAvailable(ros::WallDuration(0.01));
+      clock_.flush();
+      pacer_.restart(k, ros::WallTime::now().toSec());
+      continue;
+    }
+    // Following /clock: step k + 1 once the clock has reached its end, to
+    // within 1 us (a clock computed in floating point, as rospy's from_sec
+    // truncates, can fall a nanosecond below the step grid).
+    if (loop_.time_source == TimeSource::kFollowClock && stamp_at(k + 1) > ros::Time::now() + ros::Duration(0, 1000)) {
+      queue->callAvailable(ros::WallDuration(0.0005));
+      continue;
+    }
+    // Each vehicle's report and sensor messages on the thread that stepped it.
+    world.step([this, &world, dt = world.dt()](int i) {
+      if (!VehicleInterface::stepped_news(world.vehicle(i))) return;
+      vehicles_[i]->report_step(*timeouts_);
+      vehicles_[i]->publish_sensors(origin_, dt);
+    });
+    timeouts_->flush(vehicles_);
+    if (shard_ && world.odometry_due()) shard_->end_window(world);  // the barrier: see core/runtime/lockstep.hpp
+    for (const auto& [a, b] : world.collisions()) {
+      if (collision_log_.ready()) {
+        ROS_WARN("collision: %s and %s at t = %.3f s", vehicles_[a]->name().c_str(), vehicles_[b]->name().c_str(),
+                 world.time());
+      }
+    }
+    const ros::Time stamp = stamp_at(world.step_count());
+    if (clock_ticks_.due(world.step_count())) clock_.tick(stamp);
+    if (world.odometry_due()) {
+      publish_odometry(stamp);
+      if (loop_.lockstep) wait_for_commands(stamp);
+    }
+    batteries_.publish_due(world.step_count(), stamp);
+    if (world.status_due()) {
+      const double factor = rtf.update(world.step_count(), world.dt(), ros::WallTime::now().toSec());
+      for (auto& v : vehicles_) v->publish_status(stamp, world.time(), factor);
+    }
+    pace(world.step_count());
+  }
+  ROS_INFO("simulator stopped at t = %.3f s of sim time after %ld steps", world.time(), world.step_count());
+}
+
+}  // namespace quadrotor_sim

@@ -1,0 +1,118 @@
+// The allocation matrix from geometry: each rotor's torque signs, agreement
+// with the seeds' own matrices for their layouts, the inverse, hover.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "quadrotor_sim/core/dynamics/allocation.hpp"
+#include "quadrotor_sim/core/dynamics/model.hpp"
+#include "test_util.hpp"
+
+namespace qs = quadrotor_sim;
+using qs::test::shipped;
+
+TEST(Allocation, EachRotorAloneGivesTheTorqueItsPositionAndSpinImply) {
+  for (const char* name : qs::test::kShippedAirframes) {
+    const qs::Airframe a = shipped(name);
+    const qs::Model model(a, {qs::AttitudeModel::kQuaternion, true});
+    for (int i = 0; i < a.rotor_count(); ++i) {
+      // Spin rotor i alone and look at the body's angular acceleration.
+      qs::State x;
+      x.rotor_speeds = qs::RotorVector::Zero(a.rotor_count());
+      x.rotor_speeds(i) = 400.0;
+      qs::Input u;
+      u.rotor_speed_commands = x.rotor_speeds;
+      const Eigen::Vector3d omega_dot = model.derivative(x, u).body_rates;
+      const Eigen::Vector3d& r = a.rotors[i].position;
+      // A rotor on the left (+y) lifts the left side: roll about +x goes
+      // left side up, so positive. A rotor in front (+x) lifts the nose:
+      // negative pitch about +y (which points left). A ccw rotor (seen from
+      // above) pushes the body cw: negative yaw.
+      EXPECT_EQ(omega_dot.x() > 0, r.y() > 0) << name << " rotor " << i + 1;
+      EXPECT_EQ(omega_dot.y() < 0, r.x() > 0) << name << " rotor " << i + 1;
+      EXPECT_EQ(omega_dot.z() < 0, a.rotors[i].spin == qs::Spin::kCcw) << name << " rotor " << i + 1;
+      EXPECT_GT(std::abs(omega_dot.z()), 0.0);
+    }
+  }
+}
+
+TEST(Allocation, Seed001LayoutReproducesEquation13) {
+  // tau = [b l sin(a) (-O1^2 + O2^2 + O3^2 - O4^2),
+  //        b l cos(a) (-O1^2 - O2^2 + O3^2 + O4^2),
+  //        k (O1^2 - O2^2 + O3^2 - O4^2)]           (seed 001 eq. 13)
+  const qs::Airframe a = shipped("seed001");
+  const qs::Allocation alloc(a);
+  const double b = 2.980e-6, k = 1.140e-7, l = 0.225, alpha = M_PI / 4;
+  Eigen::Matrix4d expected;
+  expected << b, b, b, b,
+              -b * l * std::sin(alpha), b * l * std::sin(alpha), b * l * std::sin(alpha), -b * l * std::sin(alpha),
+              -b * l * std::cos(alpha), -b * l * std::cos(alpha), b * l * std::cos(alpha), b * l * std::cos(alpha),
+              k, -k, k, -k;
+  // The file stores l cos(alpha) to 4 digits (0.1591 m).
+  EXPECT_LT((alloc.matrix() - expected).cwiseAbs().maxCoeff(), b * 1e-4);
+}
+
+TEST(Allocation, Seed003LayoutReproducesItsMixingMatrix) {
+  // [F_T, tau_phi, tau_theta, tau_psi] = T [F1..F4], F_i = b_p O_i^2,
+  // tau_i = d_p O_i^2, A = d_p / b_p (seed 003).
+  const qs::Airframe a = shipped("seed003");
+  const qs::Allocation alloc(a);
+  const double b_p = a.thrust_coefficient, d_p = a.torque_coefficient;
+  const double c = 0.17 / std::sqrt(2.0), A = d_p / b_p;
+  Eigen::Matrix4d T;
+  T << 1, 1, 1, 1,
+       c, -c, -c, c,
+       -c, -c, c, c,
+       A, -A, A, -A;
+  EXPECT_LT((alloc.matrix() - T * b_p).cwiseAbs().maxCoeff(), b_p * 1e-4);
+}
+
+TEST(Allocation, HummingbirdPlusIsTheMatrixRotorSsControllersAssume) {
+  // RotorS's controllers build their allocation from hummingbird.yaml's
+  // rotor_configuration: rotor i at `angle` on an arm l, `direction` +1 ccw
+  // and -1 cw; rows roll sin(angle) l k_f, pitch -cos(angle) l k_f, yaw
+  // -direction k_f c_m (c_m = 0.016 m), thrust k_f. Ours: thrust, roll,
+  // pitch, yaw.
+  const qs::Airframe a = shipped("hummingbird_plus");
+  const qs::Allocation alloc(a);
+  const double kf = 8.54858e-6, cm = 0.016, l = 0.17;
+  const double angle[] = {0.0, M_PI / 2, M_PI, -M_PI / 2}, direction[] = {-1.0, 1.0, -1.0, 1.0};
+  Eigen::Matrix4d expected;
+  for (int i = 0; i < 4; ++i) {
+    expected.col(i) << kf, std::sin(angle[i]) * l * kf, -std::cos(angle[i]) * l * kf, -direction[i] * kf * cm;
+  }
+  EXPECT_LT((alloc.matrix() - expected).cwiseAbs().maxCoeff(), kf * 1e-9);
+  EXPECT_DOUBLE_EQ(a.mass, 0.716);  // RotorS's 0.68 kg body and four 0.009 kg rotors
+}
+
+TEST(Allocation, InverseIsARightInverseAndRoundTripsWrenches) {
+  for (const char* name : qs::test::kShippedAirframes) {
+    const qs::Allocation alloc(shipped(name));
+    const Eigen::Matrix4d I = alloc.matrix() * alloc.inverse();
+    EXPECT_LT((I - Eigen::Matrix4d::Identity()).norm(), 1e-9) << name;
+    qs::Wrench w;
+    w.thrust = 7.0;
+    w.torque = Eigen::Vector3d(0.05, -0.02, 0.01);
+    const qs::Wrench back = alloc.wrench(alloc.squared_speeds(w));
+    EXPECT_NEAR(back.thrust, 7.0, 1e-9);
+    EXPECT_LT((back.torque - w.torque).norm(), 1e-12);
+  }
+}
+
+TEST(Allocation, HoverSpeedsBalanceWeightWithNoTorque) {
+  for (const char* name : qs::test::kShippedAirframes) {
+    const qs::Airframe a = shipped(name);
+    const qs::Allocation alloc(a);
+    const qs::RotorVector Omega = alloc.hover_speeds(a);
+    const qs::Wrench w = alloc.wrench(Omega.array().square().matrix());
+    EXPECT_NEAR(w.thrust, a.mass * a.gravity, 1e-9) << name;
+    EXPECT_LT(w.torque.norm(), 1e-12) << name;
+    // Symmetric X layouts: the textbook sqrt(m g / (4 k_f)).
+    EXPECT_NEAR(Omega(0), std::sqrt(a.mass * a.gravity / (4 * a.thrust_coefficient)), 1e-6);
+  }
+  // The default airframe hovers near the middle of its speed range.
+  const qs::Airframe a = shipped("hummingbird_x");
+  const double middle = qs::Allocation(a).hover_speeds(a)(0) / a.max_speed;
+  EXPECT_GT(middle, 0.4);
+  EXPECT_LT(middle, 0.6);
+}

@@ -1,0 +1,67 @@
+// Sphere collisions between vehicles: separation, momentum, restitution.
+#include <gtest/gtest.h>
+
+#include "quadrotor_sim/core/dynamics/collisions.hpp"
+#include "test_util.hpp"
+
+namespace qs = quadrotor_sim;
+using Eigen::Vector3d;
+
+namespace {
+
+qs::Simulator flying(const qs::Airframe& a, const Vector3d& p, const Vector3d& v_world) {
+  qs::SimulatorOptions o;
+  o.ground = false;
+  qs::Simulator sim(a, o);
+  qs::State x = sim.rest_state(p, 0.3);
+  x.velocity = x.attitude.conjugate() * v_world;
+  sim.reset(x);
+  return sim;
+}
+
+Vector3d v_world(const qs::Simulator& s) { return s.state().world_velocity(); }
+
+}  // namespace
+
+TEST(Collisions, HeadOnImpactKeepsMomentumAndLosesTheRestitutionShare) {
+  for (const auto& [name_a, name_b] : {std::pair<const char*, const char*>{"hummingbird_x", "hummingbird_x"},
+                                       {"hummingbird_x", "seed001"}}) {
+    const qs::Airframe a = qs::test::shipped(name_a), b = qs::test::shipped(name_b);
+    qs::Simulator A = flying(a, Vector3d(0, 0, 5), Vector3d(1, 0, 0));
+    qs::Simulator B = flying(b, Vector3d(0.6, 0.0, 5.0), Vector3d(-1, 0, 0));
+    std::vector<qs::Simulator*> both = {&A, &B};
+    const qs::SphereCollisions spheres{0.25, 0.5};
+    const double p_before = a.mass * v_world(A).x() + b.mass * v_world(B).x();
+    int hits = 0;
+    for (int k = 0; k < 200; ++k) {
+      // Free fall is the same for both: only the collision changes x.
+      A.step(qs::test::constant_rotors(a, 0.0), 0.001);
+      B.step(qs::test::constant_rotors(b, 0.0), 0.001);
+      hits += static_cast<int>(qs::resolve_collisions(both, spheres).size());
+      ASSERT_GE((B.state().position - A.state().position).norm(), 0.5 - 1e-12);
+    }
+    EXPECT_EQ(hits, 1) << name_a << " " << name_b;
+    const double p_after = a.mass * v_world(A).x() + b.mass * v_world(B).x();
+    EXPECT_NEAR(p_after, p_before, 1e-12);
+    // Relative normal speed: 2 m/s in, e * 2 = 1 m/s out, reversed.
+    EXPECT_NEAR(v_world(B).x() - v_world(A).x(), 1.0, 1e-12);
+    // Vertical motion untouched by a horizontal impact.
+    EXPECT_NEAR(v_world(A).z(), v_world(B).z(), 1e-12);
+  }
+}
+
+TEST(Collisions, VehiclesApartDoNotTouch) {
+  const qs::Airframe a = qs::test::shipped("hummingbird_x");
+  std::vector<qs::Simulator> sims;
+  for (int i = 0; i < 10; ++i) sims.push_back(flying(a, Vector3d(0.6 * i, 0.6 * (i % 2), 2), Vector3d::Zero()));
+  std::vector<qs::Simulator*> all;
+  for (auto& s : sims) all.push_back(&s);
+  EXPECT_TRUE(qs::resolve_collisions(all, {0.25, 0.5}).empty());
+  // Overlapping at rest: pushed apart, nothing set moving.
+  sims[3].reset(sims[3].rest_state(sims[2].state().position + Vector3d(0.1, 0, 0)));
+  const auto pairs = qs::resolve_collisions(all, {0.25, 0.5});
+  ASSERT_EQ(pairs.size(), 1u);
+  EXPECT_EQ(pairs[0], std::make_pair(2, 3));
+  EXPECT_NEAR((sims[3].state().position - sims[2].state().position).norm(), 0.5, 1e-12);
+  EXPECT_LT(sims[3].state().velocity.norm(), 1e-12);
+}

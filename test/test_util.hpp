@@ -1,0 +1,69 @@
+// Helpers shared by the core tests.
+#pragma once
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "quadrotor_sim/core/dynamics/airframe.hpp"
+#include "quadrotor_sim/core/dynamics/model.hpp"
+
+namespace quadrotor_sim::test {
+
+/// A shipped airframe file by name (config/airframes/NAME.yaml).
+inline Airframe shipped(const std::string& name) {
+  return load_airframe(std::string(QS_AIRFRAME_DIR) + "/" + name + ".yaml");
+}
+
+/// A frozen airframe kept with the tests (test/config/airframes/NAME.yaml):
+/// hummingbird_x_drag_free is the default airframe with no aerodynamic term.
+inline Airframe frozen(const std::string& name) {
+  return load_airframe(std::string(QS_TEST_AIRFRAME_DIR) + "/" + name + ".yaml");
+}
+
+inline const char* const kShippedAirframes[] = {"hummingbird_x", "hummingbird_plus", "seed001", "seed003"};
+
+/// Runs the simulator for `duration` seconds with constant input.
+inline void run_for(Simulator& sim, const Input& u, double duration, double h) {
+  const long steps = std::lround(duration / h);
+  for (long k = 0; k < steps; ++k) ASSERT_EQ(sim.step(u, h), StepStatus::kOk) << sim.last_error();
+}
+
+/// Input with every rotor commanded to `Omega`.
+inline Input constant_rotors(const Airframe& a, double Omega) {
+  Input u;
+  u.rotor_speed_commands = RotorVector::Constant(a.rotor_count(), Omega);
+  return u;
+}
+
+/// What a program run by run_program did.
+struct ProgramResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+/// Runs `program args` through the shell, its stderr through `err_file` (a
+/// file of this test process alone: ctest runs the cases in parallel).
+inline ProgramResult run_program(const std::string& program, const std::string& args, const std::string& err_file) {
+  const std::string cmd = program + " " + args + " 2>" + err_file;
+  ProgramResult r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_file);
+  std::stringstream s;
+  s << err.rdbuf();
+  r.err = s.str();
+  return r;
+}
+
+}  // namespace quadrotor_sim::test
