@@ -144,6 +144,8 @@ macro(qs_add_library_targets)
   # the same order (rk4_sum and four scaled_sum passes) stay equal.
   set(QS_LIBRARY_FLAGS -fno-semantic-interposition -ffp-contract=off)
   target_compile_options(quadrotor_sim_core PRIVATE ${QS_LIBRARY_FLAGS})
+  # The core's private headers (the stepping code's sums and arrays).
+  target_include_directories(quadrotor_sim_core PRIVATE ${QS_ROOT}/src)
 
   add_library(quadrotor_sim_control ${QS_CONTROL_SOURCES})
   target_link_libraries(quadrotor_sim_control PUBLIC quadrotor_sim_core)
@@ -196,7 +198,8 @@ endfunction()
 # been created (by catkin_add_gtest or add_executable).
 function(qs_library_test_setup target)
   target_link_libraries(${target} quadrotor_sim_control quadrotor_sim_identification)
-  target_include_directories(${target} PRIVATE ${QS_ROOT}/test)  # test_util.hpp
+  # test_util.hpp; the private headers under src/ that tests check
+  target_include_directories(${target} PRIVATE ${QS_ROOT}/test ${QS_ROOT}/src)
   target_compile_definitions(${target} PRIVATE
     QS_AIRFRAME_DIR="${QS_ROOT}/config/airframes"
     QS_CONFIG_DIR="${QS_ROOT}/config"

@@ -6,6 +6,7 @@
 
 #include "quadrotor_sim/core/dynamics/allocation.hpp"
 #include "quadrotor_sim/core/config/yaml_reader.hpp"
+#include "core/aero/aero_wrench.hpp"
 
 namespace quadrotor_sim {
 

@@ -7,6 +7,8 @@
 #include <type_traits>
 
 #include "quadrotor_sim/core/dynamics/integrator.hpp"
+#include "core/dynamics/state_sums.hpp"
+#include "core/aero/aero_wrench.hpp"
 
 namespace quadrotor_sim {
 

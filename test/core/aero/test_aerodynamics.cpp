@@ -13,6 +13,7 @@
 #include "quadrotor_sim/core/dynamics/model.hpp"
 #include "quadrotor_sim/core/config/yaml_reader.hpp"
 #include "test_util.hpp"
+#include "core/aero/aero_wrench.hpp"  // private, under src/
 
 namespace qs = quadrotor_sim;
 using Eigen::Matrix3d;

@@ -7,6 +7,7 @@
 #include "quadrotor_sim/core/dynamics/integrator.hpp"
 #include "quadrotor_sim/core/dynamics/model.hpp"
 #include "test_util.hpp"
+#include "core/dynamics/state_sums.hpp"  // private, under src/
 
 namespace qs = quadrotor_sim;
 using Eigen::Vector3d;

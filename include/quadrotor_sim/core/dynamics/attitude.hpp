@@ -75,7 +75,7 @@ Eigen::Vector3d body_rate_from_euler_rate(const Euler& e,
 /// Quaternion kinematics q_dot = 1/2 q (x) (0, omega) (seed 001 eq. 7).
 /// Returned as a (non-unit) quaternion holding the four derivatives.
 /// Always inlined: each RK4 stage of the model evaluates it.
-[[gnu::always_inline]] inline Eigen::Quaterniond quaternion_derivative(const Eigen::Quaterniond& q,
+inline Eigen::Quaterniond quaternion_derivative(const Eigen::Quaterniond& q,
                                                                        const Eigen::Vector3d& omega) {
   const double q0 = q.w(), q1 = q.x(), q2 = q.y(), q3 = q.z();
   const double P = omega.x(), Q = omega.y(), R = omega.z();
@@ -92,7 +92,7 @@ Eigen::Vector3d body_rate_from_euler_rate(const Euler& e,
 /// row of its rotation matrix R(q / |q|), whose entries are quadratic in q
 /// over |q|^2: seed 001's R(q) for the unit quaternion), and |q|^2 in n: no
 /// division and no square root, for a stage's non-unit quaternion.
-[[gnu::always_inline]] inline Eigen::Vector3d scaled_up_axis(const Eigen::Quaterniond& q, double& n) {
+inline Eigen::Vector3d scaled_up_axis(const Eigen::Quaterniond& q, double& n) {
   const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
   n = w * w + x * x + y * y + z * z;
   return Eigen::Vector3d(2.0 * (x * z - w * y), 2.0 * (y * z + w * x), (w * w + z * z) - (x * x + y * y));
