@@ -77,7 +77,7 @@ struct ClosedLoop {
 
   qs::World world;
   qs::Vehicle& vehicle;
-  qs::Simulator& sim;  ///< the vehicle's physics, for its state and model
+  const qs::Simulator& sim;  ///< the vehicle's physics, for its state and model
   qs::Cascade ctrl;
 };
 

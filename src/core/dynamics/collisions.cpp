@@ -62,17 +62,7 @@ void apply_collision(const CollisionBody& body, Simulator& vehicle) {
   x.position = body.position;
   // The state's velocity is in the body frame.
   if (body.impacted) x.velocity = x.attitude.conjugate() * body.velocity;
-  vehicle.reset(x, vehicle.time());
-}
-
-std::vector<std::pair<int, int>> resolve_collisions(std::vector<Simulator*>& vehicles,
-                                                    const SphereCollisions& spheres) {
-  std::vector<CollisionBody> bodies;
-  bodies.reserve(vehicles.size());
-  for (const Simulator* v : vehicles) bodies.push_back(collision_body(*v));
-  const std::vector<std::pair<int, int>> touched = resolve_collisions(bodies, spheres);
-  for (std::size_t i = 0; i < bodies.size(); ++i) apply_collision(bodies[i], *vehicles[i]);
-  return touched;
+  vehicle.set_state(x);
 }
 
 }  // namespace quadrotor_sim

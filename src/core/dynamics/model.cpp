@@ -253,6 +253,12 @@ State Simulator::rest_state(const Eigen::Vector3d& position, double psi) const {
 }
 
 void Simulator::reset(const State& state, double t) {
+  set_state(state);
+  t0_ = t;
+  steps_ = 0;
+}
+
+void Simulator::set_state(const State& state) {
   const int n = model_.airframe().rotor_count();
   state_ = state;
   if (state_.rotor_speeds.size() == 0) state_.rotor_speeds = RotorVector::Zero(n);
@@ -265,8 +271,6 @@ void Simulator::reset(const State& state, double t) {
     const Euler e = euler_from_quaternion(state_.attitude);
     state_.euler = Eigen::Vector3d(e.phi, e.theta, e.psi);
   }
-  t0_ = t;
-  steps_ = 0;
   on_ground_ = ground_ && state_.position.z() <= model_.airframe().ground_height;
   if (on_ground_) apply_ground_contact(state_);
   last_error_.clear();

@@ -90,7 +90,7 @@ ShardReport ShardBarrier::report(long step, const World& world) const {
   r.window_steps = config_.window_steps;
   r.first = block_.first;
   r.waits_for = waited_;
-  for (int i = 0; i < world.size(); ++i) r.bodies.push_back(collision_body(world.vehicle(i).simulator()));
+  for (int i = 0; i < world.size(); ++i) r.bodies.push_back(world.vehicle(i).collision_body());
   return r;
 }
 
@@ -153,7 +153,7 @@ std::vector<std::pair<int, int>> ShardBarrier::collide(long step, World& world) 
       const ShardBlock b = shard_block(s, config_.count, config_.swarm);
       if (s == config_.index) {
         own_at = static_cast<int>(bodies.size());
-        for (int i = 0; i < world.size(); ++i) bodies.push_back(collision_body(world.vehicle(i).simulator()));
+        for (int i = 0; i < world.size(); ++i) bodies.push_back(world.vehicle(i).collision_body());
       } else if (w != reports_.end() && w->second.count(s)) {
         const std::vector<CollisionBody>& theirs = w->second.at(s).bodies;
         bodies.insert(bodies.end(), theirs.begin(), theirs.end());
@@ -168,7 +168,7 @@ std::vector<std::pair<int, int>> ShardBarrier::collide(long step, World& world) 
       if (block_.has(gb)) world.vehicle(gb - block_.first).count_collision();
       if (block_.has(std::min(ga, gb))) owned.emplace_back(std::min(ga, gb), std::max(ga, gb));
     }
-    for (int i = 0; i < world.size(); ++i) apply_collision(bodies[own_at + i], world.vehicle(i).simulator());
+    for (int i = 0; i < world.size(); ++i) world.vehicle(i).apply_collision(bodies[own_at + i]);
     pairs_ += static_cast<long>(owned.size());
   }
   reports_.erase(reports_.begin(), reports_.upper_bound(step));

@@ -35,7 +35,6 @@ Vehicle& World::add_vehicle(const Airframe& airframe, VehicleOptions options) {
   Vehicle& vehicle = vehicles_.back();
   vehicle.configure_sensors(sensors, schedule);
   stepped_.push_back(&vehicle);
-  simulators_.push_back(&vehicle.simulator());
   if (schedule.on(Sensor::kImu)) ++imu_vehicles_;
   return vehicle;
 }
@@ -84,7 +83,10 @@ void World::step_with(const After& after) {
   if (!touched_.empty()) touched_.clear();
   if (collide) {
     // Between vehicles, after all of them: one thread, a fixed order.
-    touched_ = resolve_collisions(simulators_, options_.spheres);
+    bodies_.clear();
+    for (const Vehicle* v : stepped_) bodies_.push_back(v->collision_body());
+    touched_ = resolve_collisions(bodies_, options_.spheres);
+    for (std::size_t i = 0; i < bodies_.size(); ++i) stepped_[i]->apply_collision(bodies_[i]);
     for (const auto& [a, b] : touched_) {
       vehicles[a]->count_collision();
       vehicles[b]->count_collision();

@@ -1,6 +1,9 @@
 // Sphere collisions between vehicles: separation, momentum, restitution.
 #include <gtest/gtest.h>
 
+#include <utility>
+#include <vector>
+
 #include "quadrotor_sim/core/dynamics/collisions.hpp"
 #include "test_util.hpp"
 
@@ -21,6 +24,15 @@ qs::Simulator flying(const qs::Airframe& a, const Vector3d& p, const Vector3d& v
 
 Vector3d v_world(const qs::Simulator& s) { return s.state().world_velocity(); }
 
+/// The bodies of the simulators resolved, and written back into them.
+std::vector<std::pair<int, int>> resolve(const std::vector<qs::Simulator*>& sims, const qs::SphereCollisions& spheres) {
+  std::vector<qs::CollisionBody> bodies;
+  for (const qs::Simulator* s : sims) bodies.push_back(qs::collision_body(*s));
+  const auto touched = qs::resolve_collisions(bodies, spheres);
+  for (std::size_t i = 0; i < sims.size(); ++i) qs::apply_collision(bodies[i], *sims[i]);
+  return touched;
+}
+
 }  // namespace
 
 TEST(Collisions, HeadOnImpactKeepsMomentumAndLosesTheRestitutionShare) {
@@ -37,8 +49,11 @@ TEST(Collisions, HeadOnImpactKeepsMomentumAndLosesTheRestitutionShare) {
       // Free fall is the same for both: only the collision changes x.
       A.step(qs::test::constant_rotors(a, 0.0), 0.001);
       B.step(qs::test::constant_rotors(b, 0.0), 0.001);
-      hits += static_cast<int>(qs::resolve_collisions(both, spheres).size());
+      hits += static_cast<int>(resolve(both, spheres).size());
       ASSERT_GE((B.state().position - A.state().position).norm(), 0.5 - 1e-12);
+      // A contact moves the body, not its clock: still k dt, not a sum.
+      ASSERT_EQ(A.time(), static_cast<double>(k + 1) * 0.001) << k;
+      ASSERT_EQ(B.time(), static_cast<double>(k + 1) * 0.001) << k;
     }
     EXPECT_EQ(hits, 1) << name_a << " " << name_b;
     const double p_after = a.mass * v_world(A).x() + b.mass * v_world(B).x();
@@ -56,10 +71,10 @@ TEST(Collisions, VehiclesApartDoNotTouch) {
   for (int i = 0; i < 10; ++i) sims.push_back(flying(a, Vector3d(0.6 * i, 0.6 * (i % 2), 2), Vector3d::Zero()));
   std::vector<qs::Simulator*> all;
   for (auto& s : sims) all.push_back(&s);
-  EXPECT_TRUE(qs::resolve_collisions(all, {0.25, 0.5}).empty());
+  EXPECT_TRUE(resolve(all, {0.25, 0.5}).empty());
   // Overlapping at rest: pushed apart, nothing set moving.
   sims[3].reset(sims[3].rest_state(sims[2].state().position + Vector3d(0.1, 0, 0)));
-  const auto pairs = qs::resolve_collisions(all, {0.25, 0.5});
+  const auto pairs = resolve(all, {0.25, 0.5});
   ASSERT_EQ(pairs.size(), 1u);
   EXPECT_EQ(pairs[0], std::make_pair(2, 3));
   EXPECT_NEAR((sims[3].state().position - sims[2].state().position).norm(), 0.5, 1e-12);

@@ -35,12 +35,9 @@ struct CollisionBody {
 std::vector<std::pair<int, int>> resolve_collisions(std::vector<CollisionBody>& bodies,
                                                     const SphereCollisions& spheres);
 
-/// A vehicle as a body, and a resolved body written back into its state.
+/// A vehicle as a body, and a resolved body written back into its state
+/// (Simulator::set_state: its clock goes on).
 CollisionBody collision_body(const Simulator& vehicle);
 void apply_collision(const CollisionBody& body, Simulator& vehicle);
-
-/// The same on the vehicles' states, after a step.
-std::vector<std::pair<int, int>> resolve_collisions(std::vector<Simulator*>& vehicles,
-                                                    const SphereCollisions& spheres);
 
 }  // namespace quadrotor_sim

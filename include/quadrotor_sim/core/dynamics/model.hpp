@@ -195,6 +195,8 @@ class Simulator {
   /// Puts the body in the given state (rotor speeds clamped; zero rotor
   /// speeds if left empty); time restarts at t.
   void reset(const State& state, double t = 0.0);
+  /// The same, the time going on as it was (a contact that moved the body).
+  void set_state(const State& state);
 
   /// Advances by h seconds with the input held constant.
   StepStatus step(const Input& input, double h);

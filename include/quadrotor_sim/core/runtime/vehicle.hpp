@@ -17,6 +17,7 @@
 #include "quadrotor_sim/core/dynamics/model.hpp"
 #include "quadrotor_sim/core/sensors/sensor_suite.hpp"
 #include "quadrotor_sim/core/aero/wind.hpp"
+#include "quadrotor_sim/core/dynamics/collisions.hpp"
 
 namespace quadrotor_sim {
 
@@ -137,9 +138,14 @@ class Vehicle {
   /// (then nothing limits the rotors but their own range).
   const Battery* battery() const { return battery_ ? &*battery_ : nullptr; }
 
-  /// For what acts between vehicles (the World's collisions).
-  Simulator& simulator() { return sim_; }
   const Simulator& simulator() const { return sim_; }
+
+  /// What acts between vehicles (the World's and a shard's collisions): the
+  /// vehicle as a sphere's body, and the outcome of a contact written back
+  /// (moved, and if it impacted given the body's velocity; the clock goes
+  /// on), counted.
+  CollisionBody collision_body() const { return quadrotor_sim::collision_body(sim_); }
+  void apply_collision(const CollisionBody& body) { quadrotor_sim::apply_collision(body, sim_); }
   void count_collision() { ++counters_.collisions; }
 
  private:

@@ -103,7 +103,7 @@ class World {
   std::deque<Vehicle> vehicles_;  // a deque: references stay valid as vehicles are added
   std::vector<Vehicle*> stepped_;  ///< vehicles_ in order, indexed without the deque's arithmetic
   int imu_vehicles_ = 0;          ///< vehicles with an IMU on
-  std::vector<Simulator*> simulators_;
+  std::vector<CollisionBody> bodies_;  ///< the vehicles as bodies, for the collisions
   std::vector<std::pair<int, int>> touched_;
   std::vector<char> imu_fresh_;  ///< per vehicle, written by its own thread
   std::unique_ptr<WorkerPool> pool_;
