@@ -162,6 +162,7 @@ install(DIRECTORY config launch rviz
 )
 catkin_install_python(PROGRAMS
   scripts/demo_mission.py
+  scripts/multi_rviz.py
   scripts/plot_flight.py
   scripts/reproduce_seed001.py
   scripts/hover_env.py

@@ -1,9 +1,9 @@
 <!-- Several drones, each in its own namespace (uav1, uav2, ...) with its own
      simulator, controller and drawing, frames uav1/base_link, ..., started
      1.5 m apart along x. uav1's simulator owns /clock, the others follow it.
-     One rviz shows them all; its "2D Nav Goal" tools send uav1, uav2, uav3
-     to their own goals (/uavN/goal). The launch file includes itself once
-     per drone. -->
+     One rviz shows them all, with a 2D Nav Goal tool for each drone, in
+     order (/uavN/goal): scripts/multi_rviz.py writes its configuration for
+     `count` at launch time. The launch file includes itself once per drone. -->
 <launch>
   <arg name="count" default="3"/>
   <arg name="rviz" default="true"/>
@@ -34,6 +34,7 @@
     <arg name="output" value="$(arg output)"/>
   </include>
 
-  <node if="$(eval arg('rviz') and arg('index') == 1)" pkg="rviz" type="rviz" name="rviz"
-        args="-d $(find quadrotor_sim)/rviz/multi.rviz" output="log"/>
+  <!-- One goal tool for each drone: multi_rviz.py writes the configuration and starts rviz. -->
+  <node if="$(eval arg('rviz') and arg('index') == 1)" pkg="quadrotor_sim" type="multi_rviz.py" name="rviz"
+        args="$(arg count)" output="log"/>
 </launch>

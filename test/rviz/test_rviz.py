@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """quadrotor.rviz in rviz under Xvfb (software OpenGL), with the simulator
 and controller flying: rviz starts, stays up, logs no error, and its
-screenshot is not blank (the 3D view shows grid, drone and trail)."""
+screenshot is not blank (the 3D view shows grid, drone and trail). And
+multi.launch's configuration, written for its drone count, has a goal tool
+for each drone."""
 import os
 import random
 import re
@@ -13,6 +15,7 @@ import unittest
 
 import rospkg
 import rospy
+import yaml
 import rostest
 from nav_msgs.msg import Odometry
 
@@ -61,6 +64,18 @@ class Rviz(unittest.TestCase):
         self.log.flush()
         errors = [l for l in open(self.log_path) if re.search(r"\[ERROR\]|\[FATAL\]", l)]
         self.assertEqual(errors, [])
+
+    def test_multi_launch_gets_a_goal_tool_for_every_drone(self):
+        out = os.path.join(self.dir, "multi_7.rviz")
+        subprocess.run(["rosrun", "quadrotor_sim", "multi_rviz.py", "7", "--write", out], check=True)
+        with open(out) as f:
+            config = yaml.safe_load(f)
+        goals = [t["Topic"] for t in config["Visualization Manager"]["Tools"] if t["Class"] == "rviz/SetGoal"]
+        self.assertEqual(goals, ["/uav%d/goal" % k for k in range(1, 8)])
+        panel = [p for p in config["Panels"] if p["Class"] == "rviz/Tool Properties"][0]
+        self.assertEqual(len(panel["Expanded"]), 7)
+        # The view on the middle of the row (1.5 m apart along x).
+        self.assertAlmostEqual(config["Visualization Manager"]["Views"]["Current"]["Focal Point"]["X"], 4.5)
 
     def test_screenshot_is_not_blank(self):
         colours = int(magick("identify", "-format", "%k", self.shot))
