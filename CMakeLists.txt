@@ -219,6 +219,9 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(tests fuzz_commands)
   add_rostest(test/faults/fuzz.test DEPENDENCIES simulator_node fuzz_commands)
   add_rostest(test/nodes/strict_params.test DEPENDENCIES simulator_node controller_node)
+  # The launch files: every argument passed on (docs/launch_args.md), and run.
+  add_rostest(test/launch/launch_args.test)
+  add_rostest(test/launch/launch_runs.test DEPENDENCIES simulator_node controller_node)
   add_rostest(test/tools/identify_bag.test
     DEPENDENCIES simulator_node controller_node quadrotor_sim_identify)
   add_rostest(test/integration/offline_equals_lockstep.test

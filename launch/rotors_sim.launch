@@ -2,18 +2,58 @@
      RotorS flies it (a '+', 0.716 kg), `command/motor_speed`
      (mav_msgs/Actuators on the wire) in, `odometry` out. Start RotorS's
      lee_position_controller_node (with its own parameter files) beside it;
-     docs/rotors.md says how. -->
+     docs/rotors.md says how. simulator.launch with these defaults: the same
+     arguments (docs/launch_args.md). -->
 <launch>
-  <arg name="lockstep" default="false"/>
-  <arg name="real_time_factor" default="1.0"/>
-  <arg name="paused" default="false"/>
+  <arg name="ns" default=""/>
+  <arg name="use_sim_time" default="true"/>
   <arg name="output" default="screen"/>
-  <include file="$(find quadrotor_sim)/launch/simulator.launch">
-    <arg name="airframe" value="$(find quadrotor_sim)/config/airframes/hummingbird_plus.yaml"/>
-    <arg name="rotors_topics" value="true"/>
-    <arg name="lockstep" value="$(arg lockstep)"/>
-    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
-    <arg name="paused" value="$(arg paused)"/>
-    <arg name="output" value="$(arg output)"/>
-  </include>
+
+  <!-- The simulator's parameters. -->
+  <!-- RotorS's Hummingbird as RotorS flies it -->
+  <arg name="airframe" default="$(find quadrotor_sim)/config/airframes/hummingbird_plus.yaml"/>
+  <arg name="x" default="0.0"/>
+  <arg name="y" default="0.0"/>
+  <arg name="z" default="0.0"/>
+  <arg name="yaw" default="0.0"/>
+  <!-- 1: real time; 0: as fast as possible (with use_sim_time) -->
+  <arg name="real_time_factor" default="1.0"/>
+  <arg name="lockstep" default="false"/>
+  <!-- own sim time and publish /clock (default: with sim time) -->
+  <arg name="publish_clock" default="$(arg use_sim_time)"/>
+  <!-- true: wait for the `unpause` service before sim time starts -->
+  <arg name="paused" default="false"/>
+  <arg name="lockstep_poll" default=""/>
+  <arg name="dt" default=""/>
+  <arg name="odom_rate" default=""/>
+  <!-- Hz; empty: the airframe's sensors.imu.rate; 0: no IMU -->
+  <arg name="imu_rate" default=""/>
+  <arg name="status_rate" default=""/>
+  <arg name="clock_rate" default=""/>
+  <arg name="clock_wall_rate" default=""/>
+  <arg name="command_timeout" default=""/>
+  <arg name="command_queue_size" default=""/>
+  <arg name="start_at_hover" default=""/>
+  <!-- false: no sensors at all -->
+  <arg name="sensors" default=""/>
+  <!-- false: every sensor exact (no noise, no bias) -->
+  <arg name="sensors_noise" default=""/>
+  <arg name="sensors_seed" default=""/>
+  <!-- YAML text as ~wind takes it, such as "{mean: [5, 0, 0]}" -->
+  <arg name="wind" default=""/>
+  <arg name="world_frame" default=""/>
+  <arg name="body_frame" default=""/>
+  <!-- true: odometry also on RotorS's `odometry` -->
+  <arg name="rotors_topics" default="true"/>
+  <arg name="threads" default=""/>
+  <arg name="collisions" default=""/>
+  <arg name="collision_radius" default=""/>
+  <arg name="collision_restitution" default=""/>
+  <!-- YAML text: several vehicles in this one simulator, [{ns: uav1}, ...] -->
+  <arg name="vehicles" default=""/>
+  <!-- a swarm of this many (uav1 ... uavN) in this one simulator -->
+  <arg name="count" default=""/>
+  <arg name="spacing" default=""/>
+
+  <include file="$(find quadrotor_sim)/launch/simulator.launch" pass_all_args="true"/>
 </launch>

@@ -1,56 +1,107 @@
 <!-- The simulator, the controller, the drone's drawing and rviz: the drone
      takes off when this starts. rviz's 2D Nav Goal (/move_base_simple/goal)
-     flies it to that x, y and heading. rviz:=false for headless machines. -->
+     flies it to that x, y and heading. rviz:=false for headless machines.
+     Every parameter of the three nodes is an argument
+     (docs/launch_args.md); an empty one leaves the node's own default. -->
 <launch>
-  <arg name="airframe" default="$(find quadrotor_sim)/config/airframes/hummingbird_x.yaml"/>
-  <arg name="controller_config" default="$(find quadrotor_sim)/config/controller.yaml"/>
   <arg name="ns" default=""/>
+  <arg name="use_sim_time" default="true"/>
+  <arg name="rviz" default="true"/>
+  <arg name="rviz_config" default="$(find quadrotor_sim)/rviz/quadrotor.rviz"/>
+  <!-- draw the drone (visualizer_node); false for benchmarks -->
+  <arg name="visualizer" default="true"/>
+  <!-- where the controller's goals come from -->
+  <arg name="goal_topic" default="/move_base_simple/goal"/>
+  <arg name="output" default="screen"/>
+
+  <!-- Shared by the nodes. -->
+  <arg name="airframe" default="$(find quadrotor_sim)/config/airframes/hummingbird_x.yaml"/>
+  <arg name="lockstep" default="false"/>
+  <arg name="world_frame" default=""/>
+  <arg name="body_frame" default=""/>
+
+  <!-- The simulator's parameters. -->
   <arg name="x" default="0.0"/>
   <arg name="y" default="0.0"/>
   <arg name="z" default="0.0"/>
   <arg name="yaw" default="0.0"/>
-  <arg name="use_sim_time" default="true"/>
+  <!-- 1: real time; 0: as fast as possible (with use_sim_time) -->
   <arg name="real_time_factor" default="1.0"/>
-  <arg name="lockstep" default="false"/>
-  <arg name="auto_takeoff" default="true"/>
-  <arg name="takeoff_height" default="1.0"/>
-  <arg name="control_rate" default="250.0"/>
-  <arg name="paused" default="false"/>
-  <arg name="rviz" default="true"/>
-  <!-- draw the drone (visualizer_node); false for benchmarks -->
-  <arg name="visualizer" default="true"/>
-  <!-- for several drones: which drone owns /clock, where its goals come from -->
+  <!-- own sim time and publish /clock (default: with sim time) -->
   <arg name="publish_clock" default="$(arg use_sim_time)"/>
-  <arg name="goal_topic" default="/move_base_simple/goal"/>
-  <arg name="trail_marker" default="false"/>
-  <arg name="rviz_config" default="$(find quadrotor_sim)/rviz/quadrotor.rviz"/>
-  <arg name="output" default="screen"/>
-
+  <!-- true: wait for the `unpause` service before sim time starts -->
+  <arg name="paused" default="false"/>
   <!-- In lockstep the controller answers each odometry: odometry at the control rate. -->
-  <include file="$(find quadrotor_sim)/launch/simulator.launch">
-    <arg name="airframe" value="$(arg airframe)"/>
-    <arg name="ns" value="$(arg ns)"/>
-    <arg name="x" value="$(arg x)"/>
-    <arg name="y" value="$(arg y)"/>
-    <arg name="z" value="$(arg z)"/>
-    <arg name="yaw" value="$(arg yaw)"/>
-    <arg name="use_sim_time" value="$(arg use_sim_time)"/>
-    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
-    <arg name="lockstep" value="$(arg lockstep)"/>
-    <arg name="odom_rate" value="$(eval arg('control_rate') if arg('lockstep') else 100.0)"/>
-    <arg name="paused" value="$(arg paused)"/>
-    <arg name="publish_clock" value="$(arg publish_clock)"/>
-    <arg name="output" value="$(arg output)"/>
+  <arg name="control_rate" default="250.0"/>
+  <arg name="odom_rate" default="$(eval arg('control_rate') if arg('lockstep') else '')"/>
+  <arg name="lockstep_poll" default=""/>
+  <arg name="dt" default=""/>
+  <!-- Hz; empty: the airframe's sensors.imu.rate; 0: no IMU -->
+  <arg name="imu_rate" default=""/>
+  <arg name="status_rate" default=""/>
+  <arg name="clock_rate" default=""/>
+  <arg name="clock_wall_rate" default=""/>
+  <arg name="command_timeout" default=""/>
+  <arg name="command_queue_size" default=""/>
+  <arg name="start_at_hover" default=""/>
+  <!-- false: no sensors at all -->
+  <arg name="sensors" default=""/>
+  <!-- false: every sensor exact (no noise, no bias) -->
+  <arg name="sensors_noise" default=""/>
+  <arg name="sensors_seed" default=""/>
+  <!-- YAML text as ~wind takes it, such as "{mean: [5, 0, 0]}" -->
+  <arg name="wind" default=""/>
+  <!-- true: odometry also on RotorS's `odometry` -->
+  <arg name="rotors_topics" default=""/>
+  <arg name="threads" default=""/>
+  <arg name="collisions" default=""/>
+  <arg name="collision_radius" default=""/>
+  <arg name="collision_restitution" default=""/>
+
+  <!-- The controller's parameters. -->
+  <arg name="controller_config" default="$(find quadrotor_sim)/config/controller.yaml"/>
+  <arg name="controller_status_rate" default=""/>
+  <arg name="heading_frame" default=""/>
+  <arg name="setpoints" default=""/>
+  <arg name="auto_takeoff" default=""/>
+  <!-- m above the start; empty: the controller file's (1.0) -->
+  <arg name="takeoff_height" default=""/>
+  <arg name="takeoff_tolerance" default=""/>
+  <arg name="takeoff_timeout" default=""/>
+  <arg name="land_speed" default=""/>
+  <arg name="landing_depth" default=""/>
+  <arg name="touchdown_time" default=""/>
+  <arg name="ground_height_margin" default=""/>
+  <arg name="ground_speed_margin" default=""/>
+  <arg name="odom_timeout" default=""/>
+  <arg name="velocity_timeout" default=""/>
+  <arg name="acceleration_timeout" default=""/>
+  <arg name="attitude_timeout" default=""/>
+  <arg name="rates_timeout" default=""/>
+  <arg name="trajectory_timeout" default=""/>
+  <arg name="waypoint_speed" default=""/>
+  <arg name="waypoint_acceleration" default=""/>
+
+  <!-- The visualizer's parameters. -->
+  <arg name="trail_marker" default="false"/>
+  <arg name="trail_length" default=""/>
+  <arg name="blade_slowdown" default=""/>
+
+  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
+  <include file="$(find quadrotor_sim)/launch/include/simulator_node.launch.xml" pass_all_args="true">
+    <!-- one drone with its controller: several in one simulator, swarm.launch -->
+    <arg name="vehicles" value=""/>
+    <arg name="count" value=""/>
+    <arg name="spacing" value=""/>
+    <arg name="shards" value=""/>
+    <arg name="shard" value=""/>
+    <arg name="shard_timeout" value=""/>
+    <arg name="shared_queue" value=""/>
+  </include>
+  <include file="$(find quadrotor_sim)/launch/include/controller_node.launch.xml" pass_all_args="true">
+    <arg name="shared_queue" value=""/>
   </include>
 
-  <group if="$(eval ns != '')">
-    <group ns="$(arg ns)">
-      <include file="$(find quadrotor_sim)/launch/include/controller_node.launch.xml" pass_all_args="true"/>
-    </group>
-  </group>
-  <group unless="$(eval ns != '')">
-    <include file="$(find quadrotor_sim)/launch/include/controller_node.launch.xml" pass_all_args="true"/>
-  </group>
-
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)" output="log"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)" output="log"
+        clear_params="true"/>
 </launch>

@@ -1,0 +1,256 @@
+#!/usr/bin/env python3
+"""The launch files against docs/launch_args.md and against the parameters
+the nodes read (found in their sources, src/nodes/):
+
+- every parameter a node reads has a row in the docs' table, and no row
+  names a parameter no node reads;
+- each file declares exactly the arguments the docs list for it;
+- each of them is passed on: given a value, it changes what roslaunch
+  would start (for a node's argument: the parameter it sets, on every
+  instance of that node), so none is dropped silently;
+- with the defaults, every parameter set on a node is one it reads, and
+  every node starts with clear_params.
+
+roslaunch loads the files here without starting anything (no master)."""
+import glob
+import os
+import re
+import unittest
+import xml.dom.minidom
+
+import rospkg
+import rostest
+import roslaunch.config
+import roslaunch.xmlloader
+
+REPO = rospkg.RosPack().get_path("quadrotor_sim")
+KINDS = ("simulator", "controller", "visualizer")
+# Which sources read each node's parameters (the nodelets read shared_queue).
+SOURCES = {
+    "simulator": ["simulator_node.cpp", "simulator_params.cpp", "shard_link.cpp", "sensor_publishers.cpp"],
+    "controller": ["controller_node.cpp", "controller_commands.cpp", "nodelets.cpp"],
+    "visualizer": ["visualizer_node.cpp"],
+}
+READ = re.compile(r'\.(text|number|positive|non_negative|integer|boolean|vector3|yaml|has)\(\s*"([^"]+)"')
+ALLOW = re.compile(r'\.allow\(\{([^}]*)\}\)')
+# An argument that acts only with another one.
+COMPANIONS = {"env_loader": ["machines:=hostA,hostB"]}
+PROBES = {"boolean": ["true", "false"], "integer": ["3", "4"], "text": ["probe"], "yaml": ["{probe: 1}"],
+          "vector3": ["0.37"], "number": ["0.37", "0.73"], "positive": ["0.37", "0.73"],
+          "non_negative": ["0.37", "0.73"]}
+
+
+def node_parameters():
+    """{kind: {parameter: how it is read}} from the sources."""
+    found = {}
+    for kind, files in SOURCES.items():
+        params = found.setdefault(kind, {})
+        for name in files:
+            text = open(os.path.join(REPO, "src", "nodes", name)).read()
+            for how, param in READ.findall(text):
+                if how != "has" or param not in params:
+                    params[param] = how
+            for group in ALLOW.findall(text):
+                for param in re.findall(r'"([^"]+)"', group):
+                    params.setdefault(param, "boolean")
+            if "kFlightNumbers" in text:
+                table = open(os.path.join(REPO, "src", "control", "flight_params.cpp")).read()
+                for param in re.findall(r'\{"(\w+)", "[^"]*", &FlightParams::', table):
+                    params[param] = "positive"
+    return found
+
+
+def tables(path):
+    """{section title: [row cells]} of every table in the docs."""
+    out, section = {}, None
+    for line in open(path):
+        if line.startswith("## "):
+            section = line[3:].strip()
+        elif line.startswith("|") and section and not re.match(r"^\|\s*-", line):
+            cells = [c.strip() for c in line.strip().strip("|").split("|")]
+            out.setdefault(section, []).append(cells)
+    return {k: v[1:] for k, v in out.items()}  # without the header row
+
+
+def names(cell):
+    return re.findall(r"`([^`]+)`", cell)
+
+
+def docs():
+    t = tables(os.path.join(REPO, "docs", "launch_args.md"))
+    node_args = {}    # arg -> [(kind, parameter)]
+    no_arg = set()    # (kind, parameter) that no argument sets
+    for arg_cell, sets, _default, meaning in t["The nodes' arguments"]:
+        args = names(arg_cell)
+        for entry in sets.split(", "):
+            kind, param = entry.split(" ~")
+            assert kind in KINDS, entry
+            for a in args or [None]:
+                p = a if param == "(its name)" else param
+                if a is None:
+                    no_arg.add((kind, p))
+                else:
+                    node_args.setdefault(a, []).append((kind, p))
+    internal = {a for row in t["The nodes' arguments"] + t["Their own arguments"]
+                for a in names(row[0]) if row[-1].startswith("internal")}
+    files = {}
+    for f, sim_but, ctrl_but, vis_but, own in t["Each file's arguments"]:
+        buts = {}
+        for kind, cell in zip(KINDS, (sim_but, ctrl_but, vis_but)):
+            buts[kind] = None if cell == "not started" else set(names(cell))
+        files[names(f)[0]] = (buts, set(names(own)))
+    own_args = {names(row[0])[0] for row in t["Their own arguments"]}
+    return node_args, no_arg, internal, files, own_args
+
+
+def declared(path):
+    """The file's <arg> declarations: {name: raw default (None: none)}."""
+    root = xml.dom.minidom.parse(path).documentElement
+    return {e.getAttribute("name"): e.getAttribute("default") if e.hasAttribute("default") else None
+            for e in root.childNodes if e.nodeType == e.ELEMENT_NODE and e.tagName == "arg"}
+
+
+def load(path, args):
+    config = roslaunch.config.ROSLaunchConfig()
+    roslaunch.xmlloader.XmlLoader().load(path, config, argv=list(args), verbose=False)
+    return config
+
+
+def kind_of(node):
+    for kind, plugin in (("simulator", "Simulator"), ("controller", "Controller"), ("visualizer", None)):
+        if node.package == "quadrotor_sim" and node.type == kind + "_node":
+            return kind
+        if plugin and node.type == "nodelet" and node.args.startswith("load quadrotor_sim/" + plugin + " "):
+            return kind
+    return None
+
+
+def instances(config, kind):
+    return [n.namespace + n.name + "/" for n in config.nodes if kind_of(n) == kind]
+
+
+def fingerprint(config):
+    nodes = sorted((n.namespace, n.name, n.package, n.type, n.args, tuple(tuple(r) for r in n.remap_args),
+                    n.machine_name or "", str(n.required), str(n.output)) for n in config.nodes)
+    return {"params": {k: v.value for k, v in config.params.items()}, "nodes": nodes,
+            "machines": sorted((m.name, m.address, m.env_loader) for m in config.machines.values()),
+            "clear": sorted(config.clear_params)}
+
+
+class LaunchArgs(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.params = node_parameters()
+        cls.node_args, cls.no_arg, cls.internal, cls.files, cls.own_args = docs()
+        cls.launch_files = sorted(os.path.basename(p) for p in glob.glob(os.path.join(REPO, "launch", "*.launch")))
+
+    def path(self, name):
+        return os.path.join(REPO, "launch", name)
+
+    def test_every_source_that_reads_parameters_is_known(self):
+        for path in glob.glob(os.path.join(REPO, "src", "nodes", "*.cpp")):
+            name = os.path.basename(path)
+            if name == "param_reader.cpp" or not READ.search(open(path).read()):
+                continue
+            self.assertTrue(any(name in files for files in SOURCES.values()),
+                            "%s reads parameters: add it to SOURCES" % name)
+
+    def test_every_node_parameter_has_a_row_and_every_row_a_parameter(self):
+        documented = {(k, p) for sets in self.node_args.values() for k, p in sets} | self.no_arg
+        for kind in KINDS:
+            read = set(self.params[kind])
+            rows = {p for k, p in documented if k == kind}
+            self.assertEqual(sorted(read - rows), [], "%s parameters without a row in docs/launch_args.md" % kind)
+            self.assertEqual(sorted(rows - read), [], "rows for parameters the %s does not read" % kind)
+
+    def test_the_docs_list_every_file(self):
+        self.assertEqual(sorted(self.files), self.launch_files)
+
+    def expected(self, name):
+        buts, own = self.files[name]
+        out = set(own)
+        for arg, sets in self.node_args.items():
+            for kind, _ in sets:
+                if buts[kind] is not None and arg not in buts[kind]:
+                    out.add(arg)
+        return out
+
+    def test_each_file_declares_the_arguments_the_docs_list(self):
+        for name in self.launch_files:
+            got = set(declared(self.path(name)))
+            want = self.expected(name)
+            self.assertEqual(sorted(got - want), [], "%s declares arguments the docs do not list" % name)
+            self.assertEqual(sorted(want - got), [], "%s lacks arguments the docs list" % name)
+            self.assertTrue(set(self.files[name][1]) <= self.own_args, name)
+
+    def test_the_nodes_each_file_starts_are_those_the_docs_say(self):
+        for name in self.launch_files:
+            config = load(self.path(name), [])
+            buts, _ = self.files[name]
+            for kind in KINDS:
+                self.assertEqual(bool(instances(config, kind)), buts[kind] is not None, "%s: %s" % (name, kind))
+
+    def test_with_the_defaults_every_node_gets_only_what_it_reads_and_clears_its_parameters(self):
+        for name in self.launch_files:
+            config = load(self.path(name), [])
+            for node in config.nodes:
+                ns = node.namespace + node.name + "/"
+                self.assertIn(ns, config.clear_params, "%s: %s starts without clear_params" % (name, ns))
+            for kind in KINDS:
+                for ns in instances(config, kind):
+                    for key in config.params:
+                        if key.startswith(ns):
+                            self.assertIn(key[len(ns):], self.params[kind], "%s: %s" % (name, key))
+
+    def candidates(self, name, arg, raw):
+        out = []
+        if raw is not None and raw.lower() in ("true", "false"):
+            out.append("false" if raw.lower() == "true" else "true")
+        if raw is not None and re.fullmatch(r"-?\d+", raw):
+            out.append(str(int(raw) + 1))
+        elif raw is not None and re.fullmatch(r"-?\d+\.\d*", raw):
+            out.append(repr(float(raw) + 0.37))
+        if raw in ("screen", "log"):
+            out.append("log" if raw == "screen" else "screen")
+        for kind, param in self.node_args.get(arg, []):
+            out += PROBES.get(self.params[kind].get(param), [])
+        out += ["0.37", "true", "false", "probe", "/probe"]
+        return [v for i, v in enumerate(out) if v not in out[:i]]
+
+    def test_every_argument_is_passed_on(self):
+        for name in self.launch_files:
+            path = self.path(name)
+            buts, _ = self.files[name]
+            for arg, raw in sorted(declared(path).items()):
+                if arg in self.internal:
+                    continue
+                with self.subTest(file=name, arg=arg):
+                    base_args = COMPANIONS.get(arg, [])
+                    base = load(path, base_args)
+                    before = fingerprint(base)
+                    # What it is documented to set, on the nodes this file gives it to.
+                    sets = [(k, p) for k, p in self.node_args.get(arg, [])
+                            if buts[k] is not None and arg not in buts[k]]
+                    tried = []
+                    for value in self.candidates(name, arg, raw):
+                        try:
+                            after = load(path, base_args + ["%s:=%s" % (arg, value)])
+                        except Exception as e:  # a value this file cannot take: try the next
+                            tried.append("%s (%s)" % (value, str(e).splitlines()[-1][:80]))
+                            continue
+                        if fingerprint(after) == before:
+                            tried.append("%s (no change)" % value)
+                            continue
+                        missed = [ns + p for k, p in sets for ns in instances(base, k)
+                                  if ns + p not in after.params or
+                                  (ns + p in base.params and base.params[ns + p].value == after.params[ns + p].value)]
+                        if missed:
+                            tried.append("%s (not set: %s)" % (value, missed[:3]))
+                            continue
+                        break
+                    else:
+                        self.fail("%s: %s is dropped: %s" % (name, arg, "; ".join(tried)))
+
+
+if __name__ == "__main__":
+    rostest.rosrun("quadrotor_sim", "launch_args", LaunchArgs)
