@@ -222,6 +222,8 @@ if(CATKIN_ENABLE_TESTING)
   # The launch files: every argument passed on (docs/launch_args.md), and run.
   add_rostest(test/launch/launch_args.test)
   add_rostest(test/launch/launch_runs.test DEPENDENCIES simulator_node controller_node)
+  add_rostest(test/launch/quiet_logs.test DEPENDENCIES simulator_node controller_node visualizer_node
+    quadrotor_sim_nodelets)
   add_rostest(test/tools/identify_bag.test
     DEPENDENCIES simulator_node controller_node quadrotor_sim_identify)
   add_rostest(test/integration/offline_equals_lockstep.test
