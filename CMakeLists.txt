@@ -162,6 +162,7 @@ install(DIRECTORY config launch rviz
 )
 catkin_install_python(PROGRAMS
   scripts/demo_mission.py
+  scripts/multi_rviz.py
   scripts/plot_flight.py
   scripts/reproduce_seed001.py
   scripts/hover_env.py
@@ -222,6 +223,11 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/nodes/strict_params.test DEPENDENCIES simulator_node controller_node)
   # The main job's offline step (scripts/run_main.sh).
   add_rostest(test/tools/main_job.test DEPENDENCIES quadrotor_sim_offline)
+  # The launch files: every argument passed on (docs/launch_args.md), and run.
+  add_rostest(test/launch/launch_args.test)
+  add_rostest(test/launch/launch_runs.test DEPENDENCIES simulator_node controller_node)
+  add_rostest(test/launch/quiet_logs.test DEPENDENCIES simulator_node controller_node visualizer_node
+    quadrotor_sim_nodelets)
   add_rostest(test/tools/identify_bag.test
     DEPENDENCIES simulator_node controller_node quadrotor_sim_identify)
   add_rostest(test/integration/offline_equals_lockstep.test
