@@ -46,7 +46,8 @@ def node_parameters():
     for kind, files in SOURCES.items():
         params = found.setdefault(kind, {})
         for name in files:
-            text = open(os.path.join(REPO, "src", "nodes", name)).read()
+            path, = glob.glob(os.path.join(REPO, "src", "nodes", "**", name), recursive=True)
+            text = open(path).read()
             for how, param in READ.findall(text):
                 if how != "has" or param not in params:
                     params[param] = how
@@ -148,7 +149,9 @@ class LaunchArgs(unittest.TestCase):
         return os.path.join(REPO, "launch", name)
 
     def test_every_source_that_reads_parameters_is_known(self):
-        for path in glob.glob(os.path.join(REPO, "src", "nodes", "*.cpp")):
+        sources = glob.glob(os.path.join(REPO, "src", "nodes", "**", "*.cpp"), recursive=True)
+        self.assertGreater(len(sources), 10)
+        for path in sources:
             name = os.path.basename(path)
             if name == "param_reader.cpp" or not READ.search(open(path).read()):
                 continue
