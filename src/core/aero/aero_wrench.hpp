@@ -27,8 +27,10 @@ template <int N, bool Planar, bool AllTerms>
                                                               const Eigen::Vector3d& v_a, const Eigen::Vector3d& omega,
                                                               double z, const double* Omega_in,
                                                               const double* eta_in) const {
-  // The same terms as add_rotor() for every rotor, as arrays over the
-  // rotors (w_i = eta_i Omega_i); a test holds the two equal to 1e-12.
+  // Each term for every rotor at once, as arrays over the rotors
+  // (w_i = eta_i Omega_i), at hub i's air speed v_i = v_a + omega x r_i and
+  // height z_i = z + e_up . r_i; a test holds the sum of the rotors taken
+  // one at a time to the closed forms, and all of them to that sum.
   using Rotors = Eigen::Array<double, N, 1, 0, N == Eigen::Dynamic ? kMaxRotors : N, 1>;
   const bool rotor_drag = AllTerms || rotor_drag_, thrust_terms = AllTerms || thrust_terms_,
              flapping = AllTerms || flapping_, parasitic = AllTerms || parasitic_, ground = AllTerms || ground_;
@@ -62,11 +64,16 @@ template <int N, bool Planar, bool AllTerms>
   // (what the thrust terms and the flapping read).
   const Rotors v_x = Planar ? Rotors(v_a.x() - r * r_y) : Rotors(v_a.x() + q * r_z - r * r_y);
   const Rotors v_y = Planar ? Rotors(v_a.y() + r * r_x) : Rotors(v_a.y() + r * r_x - p * r_z);
-  // F_i, the force at hub i (body frame), as add_rotor() writes it.
+  // F_i, the force at hub i (body frame).
   Rotors F_z;
   if (thrust_terms) {
-    // Translational lift and ground effect on rotor i:
-    // T_i = eta_i ((k_f Omega_i^2 + k_h (v_i,x^2 + v_i,y^2)) ratio_i - k_f Omega_i^2).
+    // Translational lift: T_i = k_f Omega_i^2 + k_h (v_i,x^2 + v_i,y^2)
+    // along e_z (Mahony, Kumar and Corke 2012, "Multirotor aerial vehicles",
+    // IEEE RAM, the induced-velocity drop in forward flight; coefficient
+    // form as in RotorPy, Folk et al. 2023), and ground effect: T_i scaled
+    // by the Cheeseman-Bennett ratio. Only what is added to k_f Omega_i^2
+    // (the allocation's thrust) is kept:
+    // dT_i = eta_i ((k_f Omega_i^2 + k_h (v_i,x^2 + v_i,y^2)) ratio_i - k_f Omega_i^2).
     const Rotors T_0 = k_f_ * Omega * Omega;
     const Rotors T_lift = k_h_ * (v_x * v_x + v_y * v_y);
     F_z = eta * ((T_0 + T_lift) * ratio - T_0);
@@ -78,7 +85,10 @@ template <int N, bool Planar, bool AllTerms>
   // end: tau_x = sum_i M_x,i, tau_y = -sum_i M_y,i.
   Rotors M_x, M_y;
   if (rotor_drag) {
-    // Rotor drag, H_i = -w_i diag(k_d, k_d, k_z) v_i at hub i.
+    // Rotor drag (blade H-force and induced drag): H_i = -w_i diag(k_d,
+    // k_d, k_z) v_i at hub i (Kai et al. 2017, "Nonlinear feedback control
+    // of quadrotors exploiting first-order drag effects"; Svacha et al. 2017;
+    // Faessler et al. 2018; RotorPy's rotor drag and induced inflow).
     const Rotors v_z = v_a.z() + p * r_y - q * r_x;
     const Rotors F_x = -(w * (k_rotor_.x() * v_x));
     const Rotors F_y = -(w * (k_rotor_.y() * v_y));
@@ -97,7 +107,13 @@ template <int N, bool Planar, bool AllTerms>
   }
   F.z() = F_z.sum();
   if (flapping) {
-    // Blade flapping, sum_i k_flap w_i (v_i x e_z) = k_flap sum_i w_i (v_i,y, -v_i,x, 0).
+    // Blade flapping: the disc tilts away from the hub's air speed (the
+    // advancing blade flaps up, 90 deg later the front of the disc is high)
+    // and the hub's stiffness passes the tilt to the body as the moment
+    // k_flap w_i (v_i x e_z) = k_flap w_i (v_i,y, -v_i,x, 0) (Mahony, Kumar
+    // and Corke 2012; RotorPy writes -k_flap Omega (v x e_z), which with e_z
+    // up would pitch the nose into the wind). Forward air speed (+x) gives a
+    // nose-up moment (-y).
     const Rotors k = k_flap_ * w;
     M_x += k * v_y;
     M_y += k * v_x;

@@ -87,50 +87,6 @@ AeroModel::AeroModel(const Airframe& a, bool ground_plane) {
 // One rotor's terms, added to F and tau (body frame), with their sources:
 // rotor() gives them for one rotor, and wrench() computes the same for all
 // rotors at once as arrays over them (a test holds the two equal).
-inline void AeroModel::add_rotor(const Eigen::Vector3d& r_i, const Eigen::Vector3d& v_i, double Omega_i,
-                                 double z_i, double eta_i, Eigen::Vector3d& F, Eigen::Vector3d& tau) const {
-  Eigen::Vector3d F_i = Eigen::Vector3d::Zero();
-  if (thrust_terms_) {
-    // Translational lift: T_i = k_f Omega_i^2 + k_h (v_i,x^2 + v_i,y^2)
-    // along e_z (Mahony, Kumar and Corke 2012, "Multirotor aerial vehicles",
-    // IEEE RAM, the induced-velocity drop in forward flight; coefficient
-    // form as in RotorPy, Folk et al. 2023), and ground effect: T_i scaled
-    // by the Cheeseman-Bennett ratio. Here only what is added to k_f Omega_i^2.
-    const double T_0 = k_f_ * Omega_i * Omega_i;
-    const double T_lift = k_h_ * (v_i.x() * v_i.x() + v_i.y() * v_i.y());
-    const double ratio = ground_ ? ground_effect_ratio(z_i) : 1.0;
-    F_i.z() = eta_i * ((T_0 + T_lift) * ratio - T_0);
-  }
-  if (rotor_drag_) {
-    // Rotor drag (blade H-force and induced drag): H_i = -Omega_i diag(k_d,
-    // k_d, k_z) v_i at the hub (Kai et al. 2017 "Nonlinear feedback control
-    // of quadrotors exploiting first-order drag effects"; Svacha et al. 2017;
-    // Faessler et al. 2018; RotorPy's rotor drag and induced inflow).
-    F_i -= (eta_i * Omega_i) * k_rotor_.cwiseProduct(v_i);
-  }
-  F += F_i;
-  // Force at the hub r_i: torque r_i x F_i about the centre of mass.
-  tau += r_i.cross(F_i);
-  if (flapping_) {
-    // Blade flapping: the disc tilts away from the hub's air speed (the
-    // advancing blade flaps up, 90 deg later the front of the disc is high)
-    // and the hub's stiffness passes the tilt to the body as the moment
-    // k_flap Omega_i (v_i x e_z) (Mahony, Kumar and Corke 2012; RotorPy
-    // writes -k_flap Omega (v x e_z), which with e_z up would pitch the nose
-    // into the wind). Forward air speed (+x) gives a nose-up moment (-y).
-    const double k = eta_i * k_flap_ * Omega_i;
-    tau.x() += k * v_i.y();
-    tau.y() -= k * v_i.x();
-  }
-}
-
-BodyWrench AeroModel::rotor(int i, const Eigen::Vector3d& v_i, double Omega_i, double z_i,
-                            double eta_i) const {
-  BodyWrench w;
-  add_rotor(r_[i], v_i, Omega_i, z_i, eta_i, w.force, w.torque);
-  return w;
-}
-
 BodyWrench AeroModel::wrench(const Eigen::Matrix3d& R, const Eigen::Vector3d& v_a,
                              const Eigen::Vector3d& omega, double z, const RotorVector& Omega,
                              const RotorVector& eta) const {

@@ -59,6 +59,22 @@ qs::SimulatorOptions free_flight() {
   return o;
 }
 
+/// What rotor i alone adds at hub air speed v_i, height z_i and efficiency
+/// eta_i: the whole wrench with every other rotor stopped (they add nothing),
+/// the body level and still (every hub at v_i) and the parasitic drag, which
+/// belongs to the body, taken out.
+qs::BodyWrench one_rotor(const qs::AeroModel& aero, const qs::Airframe& a, int i, const Vector3d& v_i, double Omega_i,
+                         double z_i, double eta_i) {
+  const int n = a.rotor_count();
+  qs::RotorVector Omega = qs::RotorVector::Zero(n), eta = qs::RotorVector::Zero(n);
+  Omega(i) = Omega_i;
+  eta(i) = eta_i;
+  qs::BodyWrench w =
+      aero.wrench(Matrix3d::Identity(), v_i, Vector3d::Zero(), z_i - a.rotors[i].position.z(), Omega, eta);
+  w.force += v_i.norm() * a.aerodynamics.parasitic_drag.cwiseProduct(v_i);
+  return w;
+}
+
 }  // namespace
 
 TEST(Aerodynamics, OneRotorAtAHubAirSpeedGivesTheClosedFormForceAndTorque) {
@@ -76,20 +92,20 @@ TEST(Aerodynamics, OneRotorAtAHubAirSpeedGivesTheClosedFormForceAndTorque) {
   const double dT = ((T_0 + k_h * (3.0 * 3.0 + 2.0 * 2.0)) * ratio - T_0);
   const Vector3d F = eta * Vector3d(-Omega * k_d * 3.0, -Omega * k_d * -2.0, -Omega * k_z * 1.0 + dT);
   const Vector3d tau = cross(r, F) + eta * k_flap * Omega * Vector3d(-2.0, -3.0, 0.0);
-  const qs::BodyWrench w = aero.rotor(1, v_i, Omega, z, eta);
+  const qs::BodyWrench w = one_rotor(aero, a, 1, v_i, Omega, z, eta);
   expect_near(w.force, F, 1e-12, "force");
   expect_near(w.torque, tau, 1e-12, "torque");
   // Signs: the H-force opposes the air speed; forward air speed lifts the
   // disc's front, a nose-up moment (-y).
   EXPECT_LT(w.force.x(), 0.0);
   EXPECT_GT(w.force.y(), 0.0);
-  const qs::BodyWrench flap = qs::AeroModel(with_aero(false, false, true, false, false), false)
-                                  .rotor(1, Vector3d(5.0, 0.0, 0.0), Omega, z, 1.0);
+  const qs::Airframe flapping = with_aero(false, false, true, false, false);
+  const qs::BodyWrench flap = one_rotor(qs::AeroModel(flapping, false), flapping, 1, Vector3d(5.0, 0.0, 0.0), Omega, z, 1.0);
   EXPECT_NEAR(flap.torque.y(), -k_flap * Omega * 5.0, 1e-18);
   EXPECT_LT(flap.torque.y(), 0.0);
   // A rotor at rest in still air adds nothing.
-  const qs::BodyWrench none = qs::AeroModel(with_aero(true, true, true, true, false), false)
-                                  .rotor(1, Vector3d::Zero(), Omega, z, 1.0);
+  const qs::Airframe most = with_aero(true, true, true, true, false);
+  const qs::BodyWrench none = one_rotor(qs::AeroModel(most, false), most, 1, Vector3d::Zero(), Omega, z, 1.0);
   EXPECT_EQ(none.force, Vector3d::Zero());
   EXPECT_EQ(none.torque, Vector3d::Zero());
 }
@@ -413,8 +429,10 @@ qs::BodyWrench fixed_count_wrench(const qs::AeroModel& aero, int n, const Matrix
 }
 
 // The whole-vehicle wrench works on arrays over the rotors, with the terms
-// in r_i,z left out when every hub is in the x-y plane; it must equal each
-// rotor's terms (rotor(), written rotor by rotor) plus the parasitic drag,
+// in r_i,z left out when every hub is in the x-y plane; it must equal the
+// rotors taken one at a time, each at its own hub air speed v_a + omega x
+// r_i and height z + e_up . r_i (one_rotor, held to the closed forms above),
+// plus the parasitic drag,
 // at any state, for every set of terms on, for hubs in the plane and off
 // it, for four and six rotors, with the rotor count known at compile time
 // and not (that one given the up axis scaled by 1, 1.3 and 1.6).
@@ -453,7 +471,7 @@ TEST(Aerodynamics, TheSummedWrenchEqualsTheRotorsOneByOne) {
           for (int i = 0; i < n; ++i) {
             const Vector3d r_i = a.rotors[i].position;
             const Vector3d v_i = v_a + omega.cross(r_i);
-            const qs::BodyWrench w = aero.rotor(i, v_i, Omega(i), z + R.row(2).dot(r_i), eta(i));
+            const qs::BodyWrench w = one_rotor(aero, a, i, v_i, Omega(i), z + R.row(2).dot(r_i), eta(i));
             want.force += w.force;
             want.torque += w.torque;
           }

@@ -70,13 +70,6 @@ class AeroModel {
     return z2 / (z2 - R_squared_over_16_);
   }
 
-  /// What rotor i adds to its thrust k_f Omega_i^2 along e_z, at hub air
-  /// speed v_i (body, m/s), speed Omega_i (rad/s), hub height z_i above the
-  /// ground (m, used by the ground effect only) and efficiency eta_i: the
-  /// force at the hub and its torque about the centre of mass, the flapping
-  /// moment included.
-  BodyWrench rotor(int i, const Eigen::Vector3d& v_i, double Omega_i, double z_i, double eta_i) const;
-
   /// Every term at once: the rotors' at body air speed v_a, rates omega and
   /// rotation R (body -> world) with the centre of mass at height z above
   /// the ground, and the parasitic drag.
@@ -94,8 +87,6 @@ class AeroModel {
                     const Eigen::Vector3d& omega, double z, const double* Omega, const double* eta) const;
 
  private:
-  void add_rotor(const Eigen::Vector3d& r_i, const Eigen::Vector3d& v_i, double Omega_i, double z_i,
-                 double eta_i, Eigen::Vector3d& F, Eigen::Vector3d& tau) const;
   /// wrench<N>() with Planar: every hub in the body's x-y plane (r_i,z = 0),
   /// the terms in r_i,z left out; with AllTerms: every term on, known at
   /// compile time, so that no term's flag is tested.
