@@ -60,13 +60,12 @@ class LaunchRuns(unittest.TestCase):
     def test_2_dt_is_passed_on(self):
         ticks = []
         sub = rospy.Subscriber("/clock", Clock, lambda m: ticks.append(m.clock.to_nsec()), queue_size=10000)
-        # imu_rate:=100: the airframe's 200 Hz IMU must divide the physics rate.
-        proc = self.launch("dt:=0.002", "imu_rate:=100", "visualizer:=false")
+        # The airframe's 200 Hz IMU does not divide 500 Hz: on the step grid.
+        proc = self.launch("dt:=0.002", "visualizer:=false")
         out = Output(proc)
         try:
             wait_until(lambda: len(ticks) > 400, 60.0, "400 /clock messages")
             self.assertEqual(rospy.get_param("/simulator/dt"), 0.002)
-            self.assertEqual(rospy.get_param("/simulator/imu_rate"), 100)
         finally:
             sub.unregister()
             processes.stop(proc)
