@@ -1,5 +1,5 @@
 # A swarm of two in two shards, one drone each, hovering with the hover
-# command held (test/simulator/sim_shards.test).
+# command held (test/nodes/simulator/sim_shards.test).
 swarm_count: 2
 swarm_spacing: 3.0
 shard_count: 2

@@ -18,6 +18,11 @@ import rostest
 from quadrotor_sim import processes
 
 NOISE = re.compile(r"\[ ?WARN\]|\[ERROR\]|\[FATAL\]|Traceback|has died")
+# Not this package's: nodelet's own loader, stopped by the same Ctrl-C as its
+# manager, sometimes finds the manager gone when it asks it to unload (a race
+# of ROS 1's nodelet loader and roslaunch's parallel shutdown, seen in one run
+# of a loaded machine with 20 controller nodelets).
+NODELET_UNLOAD_RACE = re.compile(r"\[FATAL\].*Failed to unload nodelet '[^']*` from manager `/controllers'")
 FLYING = "at the take-off height"
 
 
@@ -54,7 +59,8 @@ class Run(object):
         self._thread.join(5.0)
 
     def noise(self):
-        return [line for line in self.text.splitlines() if NOISE.search(line)]
+        return [line for line in self.text.splitlines()
+                if NOISE.search(line) and not NODELET_UNLOAD_RACE.search(line)]
 
 
 class QuietLogs(unittest.TestCase):

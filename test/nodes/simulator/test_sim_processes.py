@@ -126,7 +126,7 @@ class SimProcesses(unittest.TestCase):
         with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:
             f.write("mass: -1\ninertia: [1, 1, 1]\n")
             bad = f.name
-        script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "long_run.py")
+        script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "scripts", "long_run.py")
         env = dict(os.environ)
         start = time.monotonic()
         proc = processes.start([script, "--hours", "0.01", "--airframe", bad], stdout=subprocess.PIPE,
