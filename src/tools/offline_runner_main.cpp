@@ -21,6 +21,7 @@
 #include "quadrotor_sim/control/flight_manager.hpp"
 #include "quadrotor_sim/core/dynamics/airframe.hpp"
 #include "quadrotor_sim/core/dynamics/attitude.hpp"
+#include "quadrotor_sim/core/runtime/vehicle_list.hpp"
 #include "quadrotor_sim/core/runtime/world.hpp"
 #include "command_line.hpp"
 #include "sensor_csv.hpp"
@@ -295,8 +296,8 @@ int run(const Options& o) {
   // controller answers every odometry, and the timeout is the simulator node's.
   if (!closed_loop) vehicle_options.command_timeout = 1e300;
   qs::Vehicle& vehicle = world.add_vehicle(airframe, vehicle_options);
-  if (!vehicle_options.wind.calm() && !qs::feels_wind(airframe)) {
-    std::cerr << "quadrotor_sim_offline: warning: --wind: " << qs::wind_not_felt(airframe) << '\n';
+  for (const std::string& why : qs::unfelt_wind({&vehicle}, vehicle_options.wind)) {
+    std::cerr << "quadrotor_sim_offline: warning: --wind: " << why << '\n';
   }
 
   std::unique_ptr<qs::FlightManager> manager;

@@ -18,21 +18,20 @@ constexpr double kOnTheGrid = 1e-9;
 Cadence::Cadence(double rate, double dt, const std::string& key, const std::string& where) : rate_(rate) {
   std::ostringstream why;
   why << where;
-  const std::string& name = key;
   if (!(std::isfinite(dt) && dt > 0.0)) {
-    why << name << ": the physics step dt must be > 0 s, got " << dt;
+    why << key << ": the physics step dt must be > 0 s, got " << dt;
     throw ConfigError(why.str());
   }
   if (!std::isfinite(rate) || rate < 0.0) {
-    why << name << ": must be >= 0 Hz (0: off), got " << rate;
+    why << key << ": must be >= 0 Hz (0: off), got " << rate;
     throw ConfigError(why.str());
   }
   if (rate == 0.0) return;
   per_step_ = rate * dt;
   if (per_step_ > 1.0 + kOnTheGrid) {
     // Outputs are given on steps: at most one a step.
-    why << name << ": " << rate << " Hz is above the physics rate " << 1.0 / dt << " Hz (dt " << dt
-        << " s): lower " << name << " to at most " << 1.0 / dt << " Hz, or make dt at most " << 1.0 / rate
+    why << key << ": " << rate << " Hz is above the physics rate " << 1.0 / dt << " Hz (dt " << dt
+        << " s): lower " << key << " to at most " << 1.0 / dt << " Hz, or make dt at most " << 1.0 / rate
         << " s";
     throw ConfigError(why.str());
   }
