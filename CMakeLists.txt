@@ -188,6 +188,15 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_nodes_frame_refusal test/nodes/test_frame_refusal.cpp)
   target_link_libraries(test_nodes_frame_refusal ${catkin_LIBRARIES} GTest::gtest_main)
   qs_library_test_setup(test_nodes_frame_refusal)
+  # The status message against the vehicle's table of counters.
+  catkin_add_gtest(test_nodes_status_counters test/nodes/test_status_counters.cpp)
+  add_dependencies(test_nodes_status_counters ${PROJECT_NAME}_generate_messages_cpp)
+  target_link_libraries(test_nodes_status_counters quadrotor_sim_core ${catkin_LIBRARIES} GTest::gtest_main)
+  qs_library_test_setup(test_nodes_status_counters)
+  # The manual's parameter tables against the option tables.
+  catkin_add_gtest(test_nodes_option_tables test/nodes/test_option_tables.cpp)
+  target_link_libraries(test_nodes_option_tables quadrotor_sim_nodes ${catkin_LIBRARIES} GTest::gtest_main)
+  qs_library_test_setup(test_nodes_option_tables)
   # Where a /clock tick goes (nodes/clock_publisher.hpp).
   catkin_add_gtest(test_nodes_clock_listeners test/nodes/test_clock_listeners.cpp)
   target_link_libraries(test_nodes_clock_listeners ${catkin_LIBRARIES} GTest::gtest_main)

@@ -39,6 +39,7 @@ find_path(GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/LocalCartesian.hpp REQUIRED)
 
 # Core: the physics (Eigen and yaml-cpp only).
 set(QS_CORE_SOURCES
+  src/core/config/options.cpp
   src/core/dynamics/airframe.cpp
   src/core/dynamics/allocation.cpp
   src/core/dynamics/attitude.cpp
@@ -59,6 +60,7 @@ set(QS_CORE_SOURCES
   src/core/runtime/cadence.cpp
   src/core/runtime/shard.cpp
   src/core/runtime/vehicle.cpp
+  src/core/runtime/vehicle_parts.cpp
   src/core/runtime/vehicle_list.cpp
   src/core/runtime/worker_pool.cpp
   src/core/runtime/world.cpp

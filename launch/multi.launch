@@ -42,6 +42,10 @@
   <arg name="command_timeout" default=""/>
   <arg name="command_queue_size" default=""/>
   <arg name="start_at_hover" default=""/>
+  <!-- false: keep the last good state after a refused step, rather than restart -->
+  <arg name="restart_on_failure" default=""/>
+  <!-- false: no ground plane (free flight below it) -->
+  <arg name="ground" default=""/>
   <!-- false: no sensors at all -->
   <arg name="sensors" default=""/>
   <!-- false: every sensor exact (no noise, no bias) -->

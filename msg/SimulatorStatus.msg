@@ -8,7 +8,7 @@ uint64 commands_received    # rotor-speed commands accepted
 uint64 commands_rejected    # rejected whole: wrong length, NaN or Inf
 uint64 commands_clamped     # accepted with speeds limited to [min_speed, max_speed]
 uint64 command_timeouts     # times the rotors were spun down for want of commands
-uint64 inputs_rejected      # wind messages, set_pose and apply_wrench requests refused
+uint64 inputs_rejected      # wind, pose, wrench and efficiency requests refused
 uint64 non_finite_resets    # times a non-finite state forced a reset
 uint64 collisions           # contacts with other vehicles (~collisions/enabled)
 bool rotors_timed_out       # true while spun down for want of commands

@@ -34,6 +34,8 @@
   <arg name="command_timeout"/>
   <arg name="command_queue_size"/>
   <arg name="start_at_hover"/>
+  <arg name="restart_on_failure"/>
+  <arg name="ground"/>
   <arg name="sensors"/>
   <arg name="sensors_noise"/>
   <arg name="sensors_seed"/>
@@ -84,6 +86,8 @@
     <param if="$(eval command_timeout != '')" name="command_timeout" value="$(arg command_timeout)"/>
     <param if="$(eval command_queue_size != '')" name="command_queue_size" value="$(arg command_queue_size)"/>
     <param if="$(eval start_at_hover != '')" name="start_at_hover" value="$(arg start_at_hover)"/>
+    <param if="$(eval restart_on_failure != '')" name="restart_on_failure" value="$(arg restart_on_failure)"/>
+    <param if="$(eval ground != '')" name="ground" value="$(arg ground)"/>
     <param if="$(eval sensors != '')" name="sensors" value="$(arg sensors)"/>
     <param if="$(eval sensors_noise != '')" name="sensors_noise" value="$(arg sensors_noise)"/>
     <param if="$(eval sensors_seed != '')" name="sensors_seed" value="$(arg sensors_seed)"/>

@@ -20,7 +20,7 @@ std::string fixed(double x, int digits = 2) {
   return buf;
 }
 
-Outcome refused(std::string why) { return {false, std::move(why)}; }
+Verdict refused(std::string why) { return Verdict::refused(std::move(why)); }
 
 }  // namespace
 
@@ -119,18 +119,18 @@ bool FlightManager::on_ground() const {
          std::abs(measurement_.velocity.z()) < params_.ground_speed_margin;
 }
 
-Outcome FlightManager::measured(double t, const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
+Verdict FlightManager::measured(double t, const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
                                 const Eigen::Vector3d& body_velocity, const Eigen::Vector3d& body_rates) {
   if (!position.allFinite() || !orientation.coeffs().allFinite() || !is_unit(orientation) ||
       !body_velocity.allFinite() || !body_rates.allFinite() || !std::isfinite(t)) {
     return refused("odometry that is not finite or not unit");
   }
-  Outcome out;
+  Verdict out;
   if (have_measurement_ && t < measurement_.t) {
     // Time went backwards: the simulator was restarted.
-    out.message = "odometry time went back (" + fixed(measurement_.t, 3) + " s -> " + fixed(t, 3) +
+    out.why = "odometry time went back (" + fixed(measurement_.t, 3) + " s -> " + fixed(t, 3) +
                   " s): starting over";
-    say(Severity::kWarn, out.message);
+    say(Severity::kWarn, out.why);
     have_control_time_ = false;
     cascade_.reset();
   }
@@ -210,11 +210,12 @@ void FlightManager::commanded(Command kind, Level level, double t) {
   ever_took_off_ = true;
 }
 
-double FlightManager::limit_thrust(double thrust, Outcome& out) {
+double FlightManager::limit_thrust(double thrust, Verdict& out) {
   const double T = std::clamp(thrust, 0.0, max_thrust_);
   if (T != thrust) {
     ++thrust_limited_;
-    out.message = "thrust " + fixed(thrust) + " N limited to [0, " + fixed(max_thrust_) + "] N, what the rotors give";
+    out.clamped = true;
+    out.why = "thrust " + fixed(thrust) + " N limited to [0, " + fixed(max_thrust_) + "] N, what the rotors give";
   }
   return T;
 }
@@ -240,19 +241,19 @@ double FlightManager::timeout() const {
   return 0.0;
 }
 
-Outcome FlightManager::acceleration(const Eigen::Vector3d& a_world, double t) {
+Verdict FlightManager::acceleration(const Eigen::Vector3d& a_world, double t) {
   if (!a_world.allFinite() || !std::isfinite(t)) return refused("an acceleration that is not finite");
   commanded(Command::kAcceleration, Level::kAcceleration, t);
   reference_.acceleration = a_world;
   return {};
 }
 
-Outcome FlightManager::attitude(const Eigen::Quaterniond& q, double thrust, double t) {
+Verdict FlightManager::attitude(const Eigen::Quaterniond& q, double thrust, double t) {
   if (!q.coeffs().allFinite() || !std::isfinite(thrust) || !std::isfinite(t)) {
     return refused("an attitude or thrust that is not finite");
   }
   if (!is_unit(q)) return refused("an attitude that is not a unit quaternion (norm " + fixed(q.norm(), 3) + ")");
-  Outcome out;
+  Verdict out;
   const double T = limit_thrust(thrust, out);
   commanded(Command::kAttitude, Level::kAttitude, t);
   reference_.attitude = q.normalized();
@@ -260,12 +261,12 @@ Outcome FlightManager::attitude(const Eigen::Quaterniond& q, double thrust, doub
   return out;
 }
 
-Outcome FlightManager::roll_pitch_yawrate(double roll, double pitch, double yaw_rate, double thrust, double t) {
+Verdict FlightManager::roll_pitch_yawrate(double roll, double pitch, double yaw_rate, double thrust, double t) {
   if (!std::isfinite(roll) || !std::isfinite(pitch) || !std::isfinite(yaw_rate) || !std::isfinite(thrust) ||
       !std::isfinite(t)) {
     return refused("a roll, pitch, yaw rate or thrust that is not finite");
   }
-  Outcome out;
+  Verdict out;
   const double T = limit_thrust(thrust, out);
   commanded(Command::kRollPitchYawrate, Level::kAttitude, t);
   roll_ = roll;
@@ -276,11 +277,11 @@ Outcome FlightManager::roll_pitch_yawrate(double roll, double pitch, double yaw_
   return out;
 }
 
-Outcome FlightManager::rates(const Eigen::Vector3d& body_rates, double thrust, double t) {
+Verdict FlightManager::rates(const Eigen::Vector3d& body_rates, double thrust, double t) {
   if (!body_rates.allFinite() || !std::isfinite(thrust) || !std::isfinite(t)) {
     return refused("body rates or a thrust that are not finite");
   }
-  Outcome out;
+  Verdict out;
   const double T = limit_thrust(thrust, out);
   commanded(Command::kRates, Level::kRates, t);
   reference_.body_rates = body_rates;
@@ -288,7 +289,7 @@ Outcome FlightManager::rates(const Eigen::Vector3d& body_rates, double thrust, d
   return out;
 }
 
-Outcome FlightManager::waypoints(const std::vector<Waypoint>& waypoints, double t) {
+Verdict FlightManager::waypoints(const std::vector<Waypoint>& waypoints, double t) {
   if (!have_measurement_) return refused("waypoints before any odometry");
   if (waypoints.empty()) return refused("an empty path");
   MinSnapProblem problem;
@@ -310,37 +311,37 @@ Outcome FlightManager::waypoints(const std::vector<Waypoint>& waypoints, double 
     if (!points.empty() && !(t + s.t > points.back().t)) continue;
     points.push_back({t + s.t, s.position, s.velocity, s.acceleration, s.yaw});
   }
-  Outcome out = trajectory(TimedTrajectory(std::move(points)));
-  if (out.ok) out.message = "a path through " + std::to_string(waypoints.size()) + " waypoints in " +
+  Verdict out = trajectory(TimedTrajectory(std::move(points)));
+  if (out.accepted) out.why = "a path through " + std::to_string(waypoints.size()) + " waypoints in " +
                             fixed(planned.duration(), 1) + " s";
   return out;
 }
 
-Outcome FlightManager::trajectory(TimedTrajectory trajectory) {
+Verdict FlightManager::trajectory(TimedTrajectory trajectory) {
   if (trajectory.empty()) return refused("an empty trajectory");
   trajectory_ = std::move(trajectory);
   commanded(Command::kTrajectory, Level::kPosition, trajectory_.end_time());
   return {};
 }
 
-Outcome FlightManager::pose(const Eigen::Vector3d& position, double yaw) {
+Verdict FlightManager::pose(const Eigen::Vector3d& position, double yaw) {
   if (!position.allFinite() || !std::isfinite(yaw)) return refused("a pose that is not finite");
   fly_to(position, yaw);
   return {};
 }
 
-Outcome FlightManager::goal(double x, double y, double yaw) {
+Verdict FlightManager::goal(double x, double y, double yaw) {
   if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(yaw)) return refused("a goal that is not finite");
   double z = reference_.position.z();
   if (!flying() || reference_.level != Level::kPosition) {
     z = std::max(measurement_.position.z(), cascade_.airframe().ground_height + params_.takeoff_height);
   }
   fly_to(Eigen::Vector3d(x, y, z), yaw);
-  return {true, "goal: (" + fixed(x) + ", " + fixed(y) + ") at " + fixed(z) + " m, heading " +
-                    fixed(yaw / kRadPerDeg, 0) + " deg"};
+  return Verdict::noted("goal: (" + fixed(x) + ", " + fixed(y) + ") at " + fixed(z) + " m, heading " +
+                    fixed(yaw / kRadPerDeg, 0) + " deg");
 }
 
-Outcome FlightManager::velocity(const Eigen::Vector3d& v_world, double yaw_rate, double t) {
+Verdict FlightManager::velocity(const Eigen::Vector3d& v_world, double yaw_rate, double t) {
   if (!v_world.allFinite() || !std::isfinite(yaw_rate) || !std::isfinite(t)) {
     return refused("a velocity command that is not finite");
   }
@@ -350,14 +351,14 @@ Outcome FlightManager::velocity(const Eigen::Vector3d& v_world, double yaw_rate,
   return {};
 }
 
-Outcome FlightManager::takeoff() {
+Verdict FlightManager::takeoff() {
   if (!have_measurement_) return refused("no odometry yet");
   if (flying() && !on_ground()) return refused("already flying");
   take_off();
-  return {true, "taking off to " + std::to_string(reference_.position.z()) + " m"};
+  return Verdict::noted("taking off to " + std::to_string(reference_.position.z()) + " m");
 }
 
-Outcome FlightManager::land() {
+Verdict FlightManager::land() {
   if (!flying()) return refused(std::string("not flying (") + flight_state_name(state_) + ")");
   const double yaw = reference_.yaw;
   reference_ = Reference();
@@ -368,7 +369,7 @@ Outcome FlightManager::land() {
   landed_clock_started_ = false;
   say(Severity::kInfo, "landing at (" + fixed(measurement_.position.x()) + ", " +
                            fixed(measurement_.position.y()) + ")");
-  return {true, "landing"};
+  return Verdict::noted("landing");
 }
 
 std::optional<RotorVector> FlightManager::update(double t) {

@@ -13,6 +13,7 @@
 
 #include "arrays.hpp"
 #include "bindings.hpp"
+#include "options_binding.hpp"
 #include "quadrotor_sim/core/dynamics/airframe.hpp"
 #include "quadrotor_sim/core/runtime/world.hpp"
 
@@ -23,6 +24,9 @@ const Columns kStateColumns = {"x", "y", "z", "qw", "qx", "qy", "qz", "u", "v", 
 namespace {
 
 const Columns kPositionColumns = {"x", "y", "z"};
+/// The vehicle options add_vehicles takes as arrays (positions, yaws) or
+/// by a method of its own (set_wind).
+const std::set<std::string> kPositionedElsewhere = {"initial_position", "initial_yaw", "wind"};
 const Columns kVectorColumns = {"x", "y", "z"};
 
 /// Position, attitude (qw, qx, qy, qz), velocity and rates as 13 numbers of a row.
@@ -253,51 +257,41 @@ void PyWorld::reset() {
 void bind_world(py::module_& m) {
   m.attr("STATE_COLUMNS") = as_tuple(kStateColumns);
   m.attr("SENSOR_COLUMNS") = columns_by_name(sensor_rows());
+  m.attr("WORLD_OPTIONS") = option_rows(world_option_table());
+  // Docstrings from the tables (kept for the module's lifetime).
+  static const std::string world_doc =
+      "World(dt, odom_rate, imu_rate, status_rate, collisions, threads, collision_radius, collision_restitution), "
+      "each optional, as keywords or in this order. Rates (Hz) at most 1/dt (ConfigError otherwise), sampled on "
+      "the step grid:" +
+      keyword_doc(world_option_table(), {});
+  static const std::string add_doc =
+      "add_vehicles(airframe, positions, yaws=None, start_at_hover, command_timeout, restart_on_failure, ground, "
+      "sensors, noise, seed). Adds a vehicle per row of positions (K x 3, world ENU, m), with yaws (K,) in rad; "
+      "returns their indices. The options, as keywords or in this order:" +
+      keyword_doc(vehicle_option_table(), kPositionedElsewhere);
+  m.attr("VEHICLE_OPTIONS") = option_rows(vehicle_option_table());
 
   py::class_<PyWorld>(m, "World", R"(M vehicles on one step clock t = k dt, stepped by the core's World.
 
 Every batch is an array with a row per vehicle (or one row for all); it is
 checked whole (shape, finite numbers) before any vehicle sees it: a bad one
 raises ValueError and changes nothing.)")
-      .def(py::init([](double dt, double odom_rate, double imu_rate, double status_rate, bool collisions,
-                       int threads) {
+      .def(py::init([](const py::args& args, const py::kwargs& kwargs) {
              WorldOptions o;
-             o.dt = dt;
-             o.odom_rate = odom_rate;
-             o.imu_rate = imu_rate;
-             o.status_rate = status_rate;
-             o.collisions = collisions;
-             if (threads < 1) throw py::value_error("World: threads must be >= 1, got " + std::to_string(threads));
-             o.threads = threads;
+             apply_keywords(world_option_table(), {}, args, kwargs, o, "World");
              return std::make_unique<PyWorld>(o);
            }),
-           py::arg("dt") = 0.001, py::arg("odom_rate") = 0.0, py::arg("imu_rate") = -1.0,
-           py::arg("status_rate") = 0.0, py::arg("collisions") = false, py::arg("threads") = 1,
-           "dt: physics step (s). Rates (Hz) at most 1/dt (ConfigError otherwise), sampled on the step grid; imu_rate < 0: each "
-           "airframe's own, 0: none. collisions: sphere collisions between vehicles. threads: stepping threads.")
+           world_doc.c_str())
       .def(
           "add_vehicles",
           [](PyWorld& w, const Airframe& airframe, const InArray& positions, const std::optional<InArray>& yaws,
-             bool start_at_hover, double command_timeout, bool restart_on_failure, bool ground, bool sensors,
-             std::optional<bool> noise, std::optional<std::uint32_t> seed) {
+             const py::args& args, const py::kwargs& kwargs) {
             VehicleOptions o;
-            o.start_at_hover = start_at_hover;
-            o.command_timeout = command_timeout;
-            o.restart_on_failure = restart_on_failure;
-            o.simulator.ground = ground;
-            SensorOverrides s;
-            s.enabled = sensors;
-            s.noise = noise;
-            s.seed = seed;
-            if (!(command_timeout > 0.0)) throw py::value_error("add_vehicles: command_timeout must be > 0 s");
-            return w.add_vehicles(airframe, positions, yaws, o, s);
+            apply_keywords(vehicle_option_table(), kPositionedElsewhere, args, kwargs, o, "add_vehicles");
+            return w.add_vehicles(airframe, positions, yaws, o, o.sensors);
           },
-          py::arg("airframe"), py::arg("positions"), py::arg("yaws") = py::none(), py::arg("start_at_hover") = false,
-          py::arg("command_timeout") = 0.5, py::arg("restart_on_failure") = true, py::arg("ground") = true,
-          py::arg("sensors") = true, py::arg("noise") = py::none(), py::arg("seed") = py::none(),
-          "Adds a vehicle per row of positions (K x 3, world ENU, m), with yaws (K,) in rad; returns their "
-          "indices. command_timeout: s without a command before the rotors stop. sensors False: none sampled; "
-          "noise False: exact readings; seed: the sensors' seed (vehicle i draws seed + i).")
+          py::arg("airframe"), py::arg("positions"), py::arg("yaws") = py::none(),
+          add_doc.c_str())
       .def("command_rotor_speeds", &PyWorld::command_rotor_speeds, py::arg("speeds"),
            "Rotor speeds (M x n, rad/s), limited to each airframe's range, held until the next command or the "
            "command timeout.")

@@ -83,14 +83,14 @@ qs::RotorVector to_rotor_vector(const std::vector<double>& v, int n, const std::
 struct Options {
   std::string airframe;
   double duration = -1.0;
-  double dt = 0.001;
+  double dt = qs::WorldOptions().dt;  // the defaults are the World's and the vehicle's
   std::optional<std::vector<double>> rotor_speeds;
   std::optional<std::vector<double>> rotor_speeds_squared;
   std::string rotor_speeds_schedule;
   std::string controller;
   std::string wind;
   std::string setpoints;
-  double odom_rate = 100.0;
+  double odom_rate = qs::WorldOptions().odom_rate;
   Eigen::Vector3d initial_position = Eigen::Vector3d::Zero();
   bool has_initial_position = false;
   Eigen::Vector3d initial_rpy = Eigen::Vector3d::Zero();
@@ -99,7 +99,7 @@ struct Options {
   std::optional<std::vector<double>> initial_rotor_speeds;
   bool attitude_only = false;
   qs::AttitudeModel attitude_model = qs::AttitudeModel::kQuaternion;
-  bool ground = true;
+  bool ground = qs::VehicleOptions().simulator.ground;
   long every = 1;
   std::string sensors;
   std::string output;

@@ -114,17 +114,17 @@ TEST(FlightManager, WithoutAutoTakeoffItIdlesUntilAskedThenLandsAndStops) {
   qs::FlightParams p = qs::load_flight_params(config_file());
   p.auto_takeoff = false;
   Flight f(p);
-  EXPECT_FALSE(f.manager.takeoff().ok);  // no odometry yet
+  EXPECT_FALSE(f.manager.takeoff().accepted);  // no odometry yet
   f.fly(1.0);
   EXPECT_EQ(f.manager.state(), FlightState::kIdle);
   EXPECT_EQ(*f.manager.update(f.world.time()), f.manager.cascade().idle_speeds());
   EXPECT_EQ(f.vehicle.state().position.z(), 0.0);
-  EXPECT_FALSE(f.manager.land().ok);  // not flying
-  ASSERT_TRUE(f.manager.takeoff().ok);
+  EXPECT_FALSE(f.manager.land().accepted);  // not flying
+  ASSERT_TRUE(f.manager.takeoff().accepted);
   f.fly(6.0);
   EXPECT_EQ(f.manager.state(), FlightState::kTracking);
-  EXPECT_EQ(f.manager.takeoff().message, "already flying");
-  ASSERT_TRUE(f.manager.land().ok);
+  EXPECT_EQ(f.manager.takeoff().why, "already flying");
+  ASSERT_TRUE(f.manager.land().accepted);
   EXPECT_EQ(f.manager.state(), FlightState::kLanding);
   // 1 m at 0.5 m/s: 2 s of descent, then 0.5 s still on the ground.
   const double t0 = f.world.time();
@@ -136,15 +136,15 @@ TEST(FlightManager, WithoutAutoTakeoffItIdlesUntilAskedThenLandsAndStops) {
   EXPECT_EQ(*f.manager.update(f.world.time()), f.manager.cascade().idle_speeds());
   f.fly(1.0);
   EXPECT_LT(f.vehicle.state().position.z(), 0.01);
-  EXPECT_TRUE(f.manager.takeoff().ok);  // and again
+  EXPECT_TRUE(f.manager.takeoff().accepted);  // and again
 }
 
 TEST(FlightManager, AVelocityCommandTimesOutIntoAPositionHold) {
   Flight f;
   f.fly(6.0);
   ASSERT_EQ(f.manager.state(), FlightState::kTracking);
-  ASSERT_TRUE(f.manager.velocity(Vector3d(1, 0, 0), 0.0, f.world.time()).ok);
-  EXPECT_FALSE(f.manager.velocity(Vector3d(std::nan(""), 0, 0), 0.0, f.world.time()).ok);
+  ASSERT_TRUE(f.manager.velocity(Vector3d(1, 0, 0), 0.0, f.world.time()).accepted);
+  EXPECT_FALSE(f.manager.velocity(Vector3d(std::nan(""), 0, 0), 0.0, f.world.time()).accepted);
   f.fly(0.4);
   EXPECT_EQ(f.manager.reference().level, qs::Level::kVelocity);
   EXPECT_STREQ(f.manager.level_flown(), "velocity");
@@ -176,9 +176,9 @@ TEST(FlightManager, LostOdometryStopsCommandingAndItsReturnResumesTheFlight) {
 TEST(FlightManager, OdometryThatIsNotFiniteOrNotUnitIsRefused) {
   Flight f;
   EXPECT_FALSE(f.manager.measured(0.0, Vector3d(std::nan(""), 0, 0), Eigen::Quaterniond::Identity(),
-                                  Vector3d::Zero(), Vector3d::Zero()).ok);
+                                  Vector3d::Zero(), Vector3d::Zero()).accepted);
   EXPECT_FALSE(f.manager.measured(0.0, Vector3d::Zero(), Eigen::Quaterniond(2, 0, 0, 0), Vector3d::Zero(),
-                                  Vector3d::Zero()).ok);
+                                  Vector3d::Zero()).accepted);
   EXPECT_EQ(f.manager.state(), FlightState::kWaitingForOdometry);
 }
 
@@ -192,7 +192,7 @@ TEST(FlightManager, ASimulatorResetForgetsTheFlightAndTimeGoingBackStartsOver) {
   EXPECT_EQ(f.manager.state(), FlightState::kTakingOff);  // auto take-off again
   // Odometry from before the last one: a restarted simulator.
   EXPECT_TRUE(f.manager.measured(0.0, Vector3d::Zero(), Eigen::Quaterniond::Identity(), Vector3d::Zero(),
-                                 Vector3d::Zero()).message.find("starting over") != std::string::npos);
+                                 Vector3d::Zero()).why.find("starting over") != std::string::npos);
 }
 
 TEST(FlightManager, ASetpointScheduleAppliesEachRowAtItsTime) {
@@ -252,7 +252,7 @@ TEST(FlightManager, ABodyRateCommandSpinsTheVehicleThenTimesOutIntoAHold) {
   const double t0 = f.world.time();
   // Yaw at 1 rad/s, refreshed at 100 Hz for 2 s.
   while (f.world.time() < t0 + 2.0) {
-    ASSERT_TRUE(f.manager.rates(Vector3d(0, 0, 1.0), mg, f.world.time()).ok);
+    ASSERT_TRUE(f.manager.rates(Vector3d(0, 0, 1.0), mg, f.world.time()).accepted);
     f.fly(0.01);
   }
   EXPECT_EQ(f.manager.level(), qs::Level::kRates);
@@ -273,15 +273,16 @@ TEST(FlightManager, AnAttitudeCommandSettlesWithinTwoDegrees) {
   const Eigen::Quaterniond q_d(Eigen::AngleAxisd(0.2, Vector3d::UnitX()));
   const double t0 = f.world.time();
   while (f.world.time() < t0 + 1.5) {
-    ASSERT_TRUE(f.manager.attitude(q_d, mg / std::cos(0.2), f.world.time()).ok);
+    ASSERT_TRUE(f.manager.attitude(q_d, mg / std::cos(0.2), f.world.time()).accepted);
     f.fly(0.01);
   }
   const double angle = Eigen::AngleAxisd(q_d.conjugate() * f.vehicle.state().attitude).angle();
   EXPECT_LT(angle, 2.0 * M_PI / 180.0);
-  EXPECT_FALSE(f.manager.attitude(Eigen::Quaterniond(0, 0, 0, 0), mg, f.world.time()).ok);
-  const qs::Outcome huge = f.manager.attitude(q_d, 1000.0, f.world.time());
-  EXPECT_TRUE(huge.ok);
-  EXPECT_NE(huge.message.find("limited"), std::string::npos);
+  EXPECT_FALSE(f.manager.attitude(Eigen::Quaterniond(0, 0, 0, 0), mg, f.world.time()).accepted);
+  const qs::Verdict huge = f.manager.attitude(q_d, 1000.0, f.world.time());
+  EXPECT_TRUE(huge.accepted);
+  EXPECT_TRUE(huge.clamped);
+  EXPECT_NE(huge.why.find("limited"), std::string::npos);
   EXPECT_EQ(f.manager.thrust_limited(), 1u);
   EXPECT_LE(f.manager.reference().thrust, 4 * 8.54858e-6 * 838.0 * 838.0 + 1e-9);
 }
@@ -292,7 +293,7 @@ TEST(FlightManager, AnAccelerationCommandIntegratesToTheVelocity) {
   const double t0 = f.world.time();
   double vx_start = 0.0;
   while (f.world.time() < t0 + 2.0) {
-    ASSERT_TRUE(f.manager.acceleration(Vector3d(1.0, 0, 0), f.world.time()).ok);
+    ASSERT_TRUE(f.manager.acceleration(Vector3d(1.0, 0, 0), f.world.time()).accepted);
     f.fly(0.01);
     // Once the body has tilted to it (0.5 s), the velocity grows at 1 m/s^2.
     if (std::abs(f.world.time() - (t0 + 0.5)) < 0.005) vx_start = f.vehicle.state().world_velocity().x();
@@ -326,8 +327,8 @@ TEST(FlightManager, ATrajectoryIsFlownWithFeedForwardAndHeldAfterItsEnd) {
   Flight g;
   g.fly(6.0);
   EXPECT_STREQ(f.manager.level_flown(), "position");  // the take-off
-  ASSERT_TRUE(f.manager.trajectory(qs::TimedTrajectory(points)).ok);
-  ASSERT_TRUE(g.manager.trajectory(qs::TimedTrajectory(bare)).ok);
+  ASSERT_TRUE(f.manager.trajectory(qs::TimedTrajectory(points)).accepted);
+  ASSERT_TRUE(g.manager.trajectory(qs::TimedTrajectory(bare)).accepted);
   // A regression: the status named the position level it enters at.
   EXPECT_STREQ(f.manager.level_flown(), "trajectory");
   double worst = 0.0, worst_bare = 0.0;
@@ -400,8 +401,8 @@ TEST(FlightManager, WaypointsAreFlownAlongAMinimumSnapPathWithinTheLimits) {
   Flight f;
   f.fly(6.0);
   const std::vector<qs::Waypoint> path = {{Vector3d(2, 0, 1.5), std::nullopt}, {Vector3d(2, 2, 1.0), 1.0}};
-  const qs::Outcome o = f.manager.waypoints(path, f.world.time());
-  ASSERT_TRUE(o.ok) << o.message;
+  const qs::Verdict o = f.manager.waypoints(path, f.world.time());
+  ASSERT_TRUE(o.accepted) << o.why;
   ASSERT_NE(f.manager.active_trajectory(), nullptr);
   EXPECT_STREQ(f.manager.level_flown(), "trajectory");
   const qs::TimedTrajectory planned = *f.manager.active_trajectory();
@@ -412,8 +413,8 @@ TEST(FlightManager, WaypointsAreFlownAlongAMinimumSnapPathWithinTheLimits) {
   f.fly(planned.end_time() - f.world.time() + 3.0);
   EXPECT_LT((f.vehicle.state().position - Vector3d(2, 2, 1.0)).norm(), 0.02);
   EXPECT_NEAR(qs::euler_from_quaternion(f.vehicle.state().attitude).psi, 1.0, 0.02);
-  EXPECT_FALSE(f.manager.waypoints({}, f.world.time()).ok);
-  EXPECT_FALSE(f.manager.waypoints({{Vector3d(std::nan(""), 0, 0), std::nullopt}}, f.world.time()).ok);
+  EXPECT_FALSE(f.manager.waypoints({}, f.world.time()).accepted);
+  EXPECT_FALSE(f.manager.waypoints({{Vector3d(std::nan(""), 0, 0), std::nullopt}}, f.world.time()).accepted);
 }
 
 namespace {
@@ -441,7 +442,7 @@ double figure_eight_rms(bool geometric, bool feed_forward) {
     }
     points.push_back(p);
   }
-  EXPECT_TRUE(f.manager.trajectory(qs::TimedTrajectory(points)).ok);
+  EXPECT_TRUE(f.manager.trajectory(qs::TimedTrajectory(points)).accepted);
   double sum = 0.0;
   int n = 0;
   f.fly_until(t0 + 20.0, [&] {

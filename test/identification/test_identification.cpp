@@ -81,7 +81,7 @@ qs::FlightLog record_flight(const LogNoise& noise, unsigned seed, int legs) {
     const double t = world.time();
     if (t >= takeoff && world.step_count() % 10 == 0) {
       if (world.step_count() % 1000 == 0) leg = random_leg(rng, vehicle.state().position.z());
-      EXPECT_TRUE(manager.velocity(leg.v, leg.yaw_rate, t).ok);
+      EXPECT_TRUE(manager.velocity(leg.v, leg.yaw_rate, t).accepted);
     }
     qs::step_closed_loop(world, {&manager});
     if (!world.odometry_due()) continue;

@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """The launch files against docs/launch_args.md and against the parameters
-the nodes read (found in their sources, src/nodes/):
+the nodes read (found in their sources, src/nodes/, and for the simulator
+in its option tables, which docs/nodes.md renders and test_nodes_option_tables
+holds equal to the code):
 
 - every parameter a node reads has a row in the docs' table, and no row
   names a parameter no node reads;
@@ -9,7 +11,9 @@ the nodes read (found in their sources, src/nodes/):
   would start (for a node's argument: the parameter it sets, on every
   instance of that node), so none is dropped silently;
 - with the defaults, every parameter set on a node is one it reads, and
-  every node starts with clear_params.
+  every node starts with clear_params;
+- a launch file's default for a simulator parameter is empty (the node's
+  own) or the table's default.
 
 roslaunch loads the files here without starting anything (no master)."""
 import glob
@@ -40,9 +44,30 @@ PROBES = {"boolean": ["true", "false"], "integer": ["3", "4"], "text": ["probe"]
           "non_negative": ["0.37", "0.73"]}
 
 
+# An option table's types as the probes name them.
+TABLE_TYPES = {"number": "number", "integer": "integer", "boolean": "boolean", "string": "text",
+               "[x, y, z]": "vector3", "YAML": "yaml"}
+
+
+def option_rows():
+    """The simulator's option tables as docs/nodes.md renders them:
+    [{name, keyword, type, default}] of every <!-- options: ... --> section."""
+    rows, inside = [], False
+    for line in open(os.path.join(REPO, "docs", "nodes.md")):
+        if line.startswith("<!-- options: "):
+            inside = True
+        elif line.startswith("<!-- /options"):
+            inside = False
+        elif inside and line.startswith("| `~"):
+            cells = [c.strip() for c in line.strip().strip("|").split("|")]
+            rows.append({"name": cells[0].strip("`~"), "keyword": cells[1].strip("`") or cells[0].strip("`~"),
+                         "type": cells[2], "default": cells[3]})
+    return rows
+
+
 def node_parameters():
-    """{kind: {parameter: how it is read}} from the sources."""
-    found = {}
+    """{kind: {parameter: how it is read}} from the sources and the tables."""
+    found = {"simulator": {r["name"]: TABLE_TYPES[r["type"]] for r in option_rows()}}
     for kind, files in SOURCES.items():
         params = found.setdefault(kind, {})
         for name in files:
@@ -219,6 +244,35 @@ class LaunchArgs(unittest.TestCase):
             out += PROBES.get(self.params[kind].get(param), [])
         out += ["0.37", "true", "false", "probe", "/probe"]
         return [v for i, v in enumerate(out) if v not in out[:i]]
+
+    def test_a_simulator_default_in_a_launch_file_is_the_tables(self):
+        rows = {r["name"]: r for r in option_rows()}
+        self.assertGreater(len(rows), 30)
+        include = os.path.join(REPO, "launch", "include", "simulator_node.launch.xml")
+        root = xml.dom.minidom.parse(include).documentElement
+        # The include's <param name="P" value="$(arg A)">: which argument sets which parameter.
+        param_of = {}
+        for e in root.getElementsByTagName("param"):
+            m = re.fullmatch(r"\$\(arg (\w+)\)", e.getAttribute("value"))
+            if m:
+                param_of[m.group(1)] = e.getAttribute("name")
+        self.assertIn("command_timeout", param_of)
+        checked = 0
+        for name in self.launch_files:
+            for arg, raw in declared(self.path(name)).items():
+                param = param_of.get(arg)
+                if param not in rows or not raw or "$(" in raw:
+                    continue
+                default = rows[param]["default"]
+                with self.subTest(file=name, arg=arg):
+                    self.assertTrue(default.startswith("`"), "%s: %s has no value default in the table" % (name, arg))
+                    want = default.strip("`")
+                    if rows[param]["type"] == "number":
+                        self.assertEqual(float(raw), float(want), "%s: %s" % (name, arg))
+                    else:
+                        self.assertEqual(raw, want, "%s: %s" % (name, arg))
+                    checked += 1
+        self.assertGreater(checked, 5)
 
     def test_every_argument_is_passed_on(self):
         for name in self.launch_files:

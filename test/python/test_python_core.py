@@ -287,5 +287,53 @@ class BadInput(unittest.TestCase):
             self.assertIn(f.name, str(e.exception))
 
 
+class Options(unittest.TestCase):
+    """World(...) and add_vehicles(...) take the rows of the core's option
+    tables (WORLD_OPTIONS, VEHICLE_OPTIONS): their keywords, defaults, types
+    and ranges, one check for every front end."""
+
+    def test_the_keywords_and_defaults_are_the_tables(self):
+        keywords = [r["keyword"] for r in core.WORLD_OPTIONS]
+        self.assertEqual(keywords[:6], ["dt", "odom_rate", "imu_rate", "status_rate", "collisions", "threads"])
+        defaults = {r["keyword"]: r["default"] for r in core.WORLD_OPTIONS}
+        self.assertEqual(float(defaults["dt"]), 0.001)
+        self.assertEqual(float(defaults["odom_rate"]), 100.0)  # the simulator node's, written once
+        self.assertEqual(core.World().dt, 0.001)
+        self.assertIn("collision_radius=0.25 (m)", core.World.__init__.__doc__)
+        vehicle = {r["keyword"]: r for r in core.VEHICLE_OPTIONS}
+        self.assertEqual(float(vehicle["command_timeout"]["default"]), 0.5)
+        self.assertEqual(vehicle["command_timeout"]["range"], "> 0")
+
+    def test_positions_keywords_and_types(self):
+        self.assertEqual(core.World(0.002).dt, 0.002)  # dt first, as before
+        self.assertEqual(core.World(dt=0.004, odom_rate=50, threads=2).dt, 0.004)  # an int is a number
+        with self.assertRaisesRegex(core.ConfigError, "World: no option 'odom_rat'; did you mean 'odom_rate'"):
+            core.World(odom_rat=50.0)
+        with self.assertRaisesRegex(core.ConfigError, "World: threads must be an integer, got 1.5"):
+            core.World(threads=1.5)
+        with self.assertRaisesRegex(core.ConfigError, "World: collisions must be True or False, got 1"):
+            core.World(collisions=1)
+        with self.assertRaisesRegex(core.ConfigError, "World: dt must be > 0, got -0.001"):
+            core.World(dt=-0.001)
+        with self.assertRaisesRegex(core.ConfigError, r"World: collision_restitution must be \[0, 1\], got 1.5"):
+            core.World(collision_restitution=1.5)
+        with self.assertRaisesRegex(core.ConfigError, "World: dt given twice"):
+            core.World(0.001, dt=0.002)
+        world = core.World(dt=0.001)
+        origin = np.zeros((1, 3))
+        airframe = core.load_airframe(AIRFRAME)
+        with self.assertRaisesRegex(core.ConfigError, "add_vehicles: command_timeout must be > 0, got 0"):
+            world.add_vehicles(airframe, origin, command_timeout=0.0)
+        with self.assertRaisesRegex(core.ConfigError, "add_vehicles: no option 'wind'"):
+            world.add_vehicles(airframe, origin, wind=1.0)
+        with self.assertRaisesRegex(core.ConfigError, "add_vehicles: seed must be an integer or None"):
+            world.add_vehicles(airframe, origin, seed="1")
+        self.assertEqual(len(world), 0)  # nothing refused was added
+        # In the old positional order after yaws: start_at_hover, command_timeout.
+        world.add_vehicles(airframe, origin, None, True, 0.2, noise=False)
+        world.step(300)  # 0.3 s: the hover command held 0.2 s, then the rotors spin down
+        self.assertTrue(np.all(world.rotor_speeds() < airframe.hover_speeds()[0] * 0.99))
+
+
 if __name__ == "__main__":
     rostest.rosrun("quadrotor_sim", "python_core", "__main__")  # every TestCase above

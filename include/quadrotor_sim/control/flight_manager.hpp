@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "quadrotor_sim/core/runtime/verdict.hpp"
 #include "quadrotor_sim/control/cascade.hpp"
 #include "quadrotor_sim/control/flight_params.hpp"
 #include "quadrotor_sim/control/min_snap.hpp"
@@ -51,12 +52,6 @@ class SetpointSchedule {
 /// ControllerParamsError naming the file and the line.
 SetpointSchedule load_setpoint_schedule(const std::string& path);
 
-/// The answer to a request: done, or why not.
-struct Outcome {
-  bool ok = true;
-  std::string message;
-};
-
 class FlightManager {
  public:
   enum class Severity { kInfo, kWarn };
@@ -69,7 +64,7 @@ class FlightManager {
   /// Odometry (REP 103: position and orientation in the world, velocity and
   /// rates in the body frame) at time t. Refused (returns why) when not
   /// finite or the orientation is not a unit quaternion.
-  Outcome measured(double t, const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
+  Verdict measured(double t, const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
                    const Eigen::Vector3d& body_velocity, const Eigen::Vector3d& body_rates);
   /// The front end saw no odometry for `age` s of its time (sim time in
   /// ROS, so that a simulator holding sim time is no loss) from `source`
@@ -80,31 +75,31 @@ class FlightManager {
   void simulator_reset();
 
   // Commands. Each is refused, with the reason, when not finite.
-  Outcome pose(const Eigen::Vector3d& position, double yaw);
+  Verdict pose(const Eigen::Vector3d& position, double yaw);
   /// rviz's 2D Nav Goal: x, y and heading; the altitude stays.
-  Outcome goal(double x, double y, double yaw);
+  Verdict goal(double x, double y, double yaw);
   /// Velocity (world, m/s) and yaw rate (rad/s) at time t; held for
   /// velocity_timeout, then the vehicle holds its position.
-  Outcome velocity(const Eigen::Vector3d& v_world, double yaw_rate, double t);
+  Verdict velocity(const Eigen::Vector3d& v_world, double yaw_rate, double t);
   /// Acceleration (world, m/s^2, without g) at time t; the heading stays.
-  Outcome acceleration(const Eigen::Vector3d& a_world, double t);
+  Verdict acceleration(const Eigen::Vector3d& a_world, double t);
   /// Attitude (body -> world, a unit quaternion) and collective thrust (N
   /// along body z) at time t. Thrust beyond what the rotors give is limited
   /// (the outcome says so, and thrust_limited() counts it).
-  Outcome attitude(const Eigen::Quaterniond& attitude, double thrust, double t);
+  Verdict attitude(const Eigen::Quaterniond& attitude, double thrust, double t);
   /// Roll and pitch (rad, z-y-x Euler angles), a yaw rate (rad/s) and
   /// collective thrust (N) at time t; the yaw integrates the rate.
-  Outcome roll_pitch_yawrate(double roll, double pitch, double yaw_rate, double thrust, double t);
+  Verdict roll_pitch_yawrate(double roll, double pitch, double yaw_rate, double thrust, double t);
   /// Body rates (rad/s) and collective thrust (N) at time t.
-  Outcome rates(const Eigen::Vector3d& body_rates, double thrust, double t);
+  Verdict rates(const Eigen::Vector3d& body_rates, double thrust, double t);
   /// A trajectory to follow by time, with its velocity and acceleration as
   /// feed-forward; held trajectory_timeout past its last point.
-  Outcome trajectory(TimedTrajectory trajectory);
+  Verdict trajectory(TimedTrajectory trajectory);
   /// A minimum-snap path from where the vehicle is through the waypoints
   /// (waypoint_speed, waypoint_acceleration), flown as a trajectory from t.
-  Outcome waypoints(const std::vector<Waypoint>& waypoints, double t);
-  Outcome takeoff();
-  Outcome land();
+  Verdict waypoints(const std::vector<Waypoint>& waypoints, double t);
+  Verdict takeoff();
+  Verdict land();
   /// Setpoints by time, applied in update() as their rows fall due.
   void set_schedule(SetpointSchedule schedule) { schedule_ = std::move(schedule); schedule_index_ = -1; }
 
@@ -152,7 +147,7 @@ class FlightManager {
   /// another kind came before) and the vehicle is flying.
   void commanded(Command kind, Level level, double t);
   /// The collective thrust within [0, T_max]; counts and says when limited.
-  double limit_thrust(double thrust, Outcome& out);
+  double limit_thrust(double thrust, Verdict& out);
   void hold_position(double yaw, const std::string& why);
   /// The timeout of the current command's kind (0: none).
   double timeout() const;

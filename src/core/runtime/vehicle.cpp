@@ -1,22 +1,48 @@
 #include "quadrotor_sim/core/runtime/vehicle.hpp"
 
 #include <cmath>
-#include <sstream>
+
+#include "quadrotor_sim/core/config/config_error.hpp"
 
 namespace quadrotor_sim {
-namespace {
 
-std::string number(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
+const std::vector<Option<VehicleOptions>>& vehicle_option_table() {
+  using O = VehicleOptions;
+  using T = OptionType;
+  static const std::vector<Option<O>> table = {
+      {"initial_position", T::kVector3, [](O& o) -> Eigen::Vector3d& { return o.initial_position; }, "m", {},
+       "where it starts, world frame (ENU)", "[0, 0, ground height]"},
+      {"initial_yaw", T::kNumber, [](O& o) -> double& { return o.initial_yaw; }, "rad", OptionRange::any(),
+       "its heading at the start"},
+      {"start_at_hover", T::kBoolean, [](O& o) -> bool& { return o.start_at_hover; }, "", {},
+       "start with the rotors at the hover speeds, that command held until the timeout"},
+      {"command_timeout", T::kNumber, [](O& o) -> double& { return o.command_timeout; }, "s",
+       OptionRange::positive(), "sim time without a rotor command before the rotors spin down"},
+      {"restart_on_failure", T::kBoolean, [](O& o) -> bool& { return o.restart_on_failure; }, "", {},
+       "after a refused step: back to the initial state (true) or keep the last good state (false)"},
+      {"ground", T::kBoolean, [](O& o) -> bool& { return o.simulator.ground; }, "", {},
+       "the airframe's ground plane acts (false: free flight below it)"},
+      {"sensors", T::kBoolean, [](O& o) -> std::optional<bool>& { return o.sensors.enabled; }, "", {},
+       "false: no sensor sampled at all (swarms, benchmarks)", "true"},
+      {"sensors_noise", T::kBoolean, [](O& o) -> std::optional<bool>& { return o.sensors.noise; }, "", {},
+       "instead of every sensor's noise key: false for exact readings", "each sensor's", "noise"},
+      {"sensors_seed", T::kInteger, [](O& o) -> std::optional<std::uint32_t>& { return o.sensors.seed; }, "",
+       OptionRange::at_least(0), "instead of the airframe's sensors.seed (vehicle i of a list draws seed + i)",
+       "the airframe's", "seed"},
+      {"wind", T::kYaml, nullptr, "", {}, "the wind: {mean: [x, y, z] m/s, turbulence, gusts} (docs/wind.md)",
+       "calm"},
+  };
+  return table;
 }
 
-}  // namespace
-
 Vehicle::Vehicle(const Airframe& airframe, VehicleOptions options)
-    : options_(std::move(options)), sim_(airframe, options_.simulator), wind_(options_.wind, options_.wind_stream) {
-  if (airframe.battery.enabled) battery_.emplace(airframe.battery);
+    : options_(std::move(options)),
+      sim_(airframe, options_.simulator),
+      command_(options_.command_timeout),
+      battery_(airframe.battery),
+      wind_(options_.wind, options_.wind_stream) {
+  if (!options_.initial_position.allFinite()) throw ConfigError("initial_position must be finite");
+  check_options(vehicle_option_table(), options_, "");
   reset();
 }
 
@@ -28,192 +54,115 @@ State Vehicle::initial_state() const {
 
 void Vehicle::reset() {
   const State x = initial_state();
-  for (int i = 0; i < airframe().rotor_count(); ++i) sim_.set_rotor_efficiency(i, 1.0);
+  faults_.restart(sim_);
   sim_.reset(x, t_);
   input_ = Input();
-  wind_.set_mean(options_.wind.mean);
+  wind_.restart();
   input_.wind = wind_.mean();
-  last_command_ = options_.start_at_hover ? x.rotor_speeds : RotorVector::Zero(x.rotor_speeds.size());
-  input_.rotor_speed_commands = last_command_;
   // A hover start counts as commanded now, so the timeout runs from here.
-  last_command_t_ = options_.start_at_hover ? t_ : -1e300;
-  wrench_end_t_ = -1.0;
-  timed_out_ = false;
-  if (battery_) {
-    // A fresh pack, under the load of the initial rotor speeds.
-    battery_->reset();
-    battery_->load(model().rotor_power(state().rotor_speeds));
-  }
+  command_.restart(options_.start_at_hover ? x.rotor_speeds : RotorVector::Zero(x.rotor_speeds.size()), t_,
+                   options_.start_at_hover);
+  input_.rotor_speed_commands = command_.held();
+  wrench_.clear();
+  // A fresh pack, under the load of the initial rotor speeds.
+  battery_.restart(model(), state().rotor_speeds);
 }
 
 void Vehicle::place(const State& x) {
   sim_.reset(x, t_);
 }
 
+VehicleCounters Vehicle::counters() const {
+  VehicleCounters c;
+  c.steps = steps_;
+  c.non_finite_resets = non_finite_resets_;
+  c.collisions = collisions_;
+  c.poses_rejected = poses_rejected_;
+  c.front_end_rejected = front_end_rejected_;
+  c.commands = command_.counters();
+  c.battery = battery_.counters();
+  c.wrench = wrench_.counters();
+  c.wind = wind_.counters();
+  c.faults = faults_.counters();
+  return c;
+}
+
 Verdict Vehicle::refuse_input(std::string why) {
-  ++counters_.inputs_rejected;
-  Verdict v;
-  v.accepted = false;
-  v.why = std::move(why);
-  return v;
+  ++front_end_rejected_;
+  return Verdict::refused(std::move(why));
 }
 
 Verdict Vehicle::command(const std::vector<double>& speeds) {
   const int n = airframe().rotor_count();
-  Verdict v;
   if (static_cast<int>(speeds.size()) != n) {
-    ++counters_.commands_rejected;
-    v.accepted = false;
-    v.why = "rejected a rotor command with " + std::to_string(speeds.size()) + " speeds: the airframe has " +
-            std::to_string(n) + " rotors";
-    return v;
+    return command_.refuse("rejected a rotor command with " + std::to_string(speeds.size()) +
+                           " speeds: the airframe has " + std::to_string(n) + " rotors");
   }
-  RotorVector command(n);
-  for (int i = 0; i < n; ++i) command(i) = speeds[i];
-  return this->command(command);
+  return command_.accept(Eigen::Map<const Eigen::VectorXd>(speeds.data(), n), model(), t_);
 }
 
 Verdict Vehicle::command(const RotorVector& speeds) {
-  const int n = airframe().rotor_count();
-  Verdict v;
-  if (speeds.size() != n) return command(std::vector<double>(speeds.data(), speeds.data() + speeds.size()));
-  for (int i = 0; i < n; ++i) {
-    if (!std::isfinite(speeds(i))) {
-      ++counters_.commands_rejected;
-      v.accepted = false;
-      v.why = "rejected a rotor command with a non-finite speed for rotor " + std::to_string(i + 1);
-      return v;
-    }
+  if (speeds.size() != airframe().rotor_count()) {
+    return command(std::vector<double>(speeds.data(), speeds.data() + speeds.size()));
   }
-  const RotorVector clamped = model().clamp_speeds(speeds);
-  if (clamped != speeds) {
-    ++counters_.commands_clamped;
-    v.clamped = true;
-    v.why = "rotor speeds limited to [" + number(airframe().min_speed) + ", " + number(airframe().max_speed) +
-            "] rad/s";
-  }
-  v.resumed = timed_out_;
-  timed_out_ = false;
-  ++counters_.commands_received;
-  last_command_ = clamped;
-  last_command_t_ = t_;
-  return v;
+  return command_.accept(speeds, model(), t_);
 }
 
 Verdict Vehicle::set_wind(const Eigen::Vector3d& wind) {
-  if (!wind.allFinite()) return refuse_input("rejected a non-finite wind; the last good wind stays");
-  wind_.set_mean(wind);
-  input_.wind = wind;
-  Verdict v;
-  if (!wind.isZero(0.0) && !feels_wind(airframe())) {
-    v.unfelt = true;
-    v.why = wind_not_felt(airframe());
-  }
+  Verdict v = wind_.set_mean(wind, airframe());
+  if (v) input_.wind = wind;
   return v;
 }
 
 Verdict Vehicle::apply_wrench(const Eigen::Vector3d& force, const Eigen::Vector3d& torque, double duration) {
-  if (!force.allFinite() || !torque.allFinite() || !std::isfinite(duration) || duration <= 0.0) {
-    return refuse_input("the wrench must be finite and the duration > 0");
-  }
-  wrench_force_ = force;
-  wrench_torque_ = torque;
-  wrench_end_t_ = t_ + duration;
-  Verdict v;
-  v.why = "applying the wrench until t = " + std::to_string(wrench_end_t_) + " s";
-  return v;
+  return wrench_.set(force, torque, duration, t_);
 }
 
 Verdict Vehicle::set_rotor_efficiency(int rotor, double efficiency) {
-  const int n = airframe().rotor_count();
-  if (rotor < 1 || rotor > n || !std::isfinite(efficiency) || efficiency < 0.0 || efficiency > 1.0) {
-    return refuse_input("rotor must be 1 to " + std::to_string(n) + " and efficiency in [0, 1]");
-  }
-  sim_.set_rotor_efficiency(rotor - 1, efficiency);
-  Verdict v;
-  v.why = "rotor " + std::to_string(rotor) + " at " + std::to_string(efficiency);
-  return v;
+  return faults_.set(sim_, rotor, efficiency);
 }
 
 Verdict Vehicle::set_pose(const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
                           const Eigen::Vector3d& velocity, const Eigen::Vector3d& body_rates) {
+  std::string why;
   if (!position.allFinite() || !orientation.coeffs().allFinite() || !velocity.allFinite() ||
       !body_rates.allFinite()) {
-    return refuse_input("pose and twist must be finite");
+    why = "pose and twist must be finite";
+  } else if (orientation.norm() < 1e-6) {
+    why = "the orientation quaternion is zero";
   }
-  if (orientation.norm() < 1e-6) return refuse_input("the orientation quaternion is zero");
+  if (!why.empty()) {
+    ++poses_rejected_;
+    return Verdict::refused(why);
+  }
   State x = sim_.state();
   x.position = position;
   x.attitude = orientation.normalized();
   x.velocity = velocity;
   x.body_rates = body_rates;
   sim_.reset(x, t_);
-  Verdict v;
-  v.why = "pose set";
-  return v;
+  return Verdict::noted("pose set");
 }
 
 void Vehicle::step(long k, double dt) {
-  report_.timed_out = false;
-  report_.battery_cut_off = false;
-  if (report_.failed) {
-    report_.failed = false;
-    report_.error.clear();
-  }
+  report_ = StepReport();
   const double t = static_cast<double>(k) * dt;
-  // No command for command_timeout: the rotors spin down (and up again on
-  // the next command). There is no arming step.
-  if (t - last_command_t_ > options_.command_timeout) {
-    if (!timed_out_ && !last_command_.isZero(0.0)) {
-      ++counters_.command_timeouts;
-      timed_out_ = true;
-      report_.timed_out = true;
-    }
-    input_.rotor_speed_commands.setZero();
-  } else {
-    input_.rotor_speed_commands = last_command_;
-  }
-  if (battery_) draw_battery(dt);
-  const bool wrench_on = t < wrench_end_t_;
-  input_.external_force = wrench_on ? wrench_force_ : Eigen::Vector3d::Zero();
-  input_.external_torque = wrench_on ? wrench_torque_ : Eigen::Vector3d::Zero();
-
-  // The wind over this step: the mean alone, or with turbulence and gusts.
-  input_.wind = wind_.config().steady()
-                    ? wind_.mean()
-                    : wind_.step(t, dt, sim_.state().position, sim_.state().world_velocity(), airframe().ground_height);
+  report_.timed_out = command_.apply(t, input_.rotor_speed_commands);
+  report_.battery_cut_off = battery_.apply(model(), state().rotor_speeds, dt, input_.rotor_speed_commands);
+  wrench_.apply(t, input_.external_force, input_.external_torque);
+  input_.wind = wind_.apply(t, dt, sim_.state(), airframe().ground_height);
 
   const StepStatus result = sim_.step(input_, dt);
-  ++counters_.steps;
+  ++steps_;
   // Now is the end of this step: inputs until the next one act from here.
   t_ = static_cast<double>(k + 1) * dt;
   if (result != StepStatus::kOk) {
     report_.failed = true;
     report_.error = sim_.last_error();
     if (options_.restart_on_failure) {
-      ++counters_.non_finite_resets;
+      ++non_finite_resets_;
       reset();
     }
-  }
-}
-
-void Vehicle::draw_battery(double dt) {
-  // The pack feeds the rotors' shaft power at the state this step starts
-  // from, held over the step as the inputs are; its voltage under that load
-  // limits this step's commands (the speed an ESC reaches scales with its
-  // supply). Below the cut-off the ESCs stop the motors until a reset.
-  const bool was_cut_off = battery_->reading().cut_off;
-  battery_->draw(model().rotor_power(state().rotor_speeds), dt);
-  const BatteryReading& b = battery_->reading();
-  if (b.overloaded) ++counters_.battery_overloads;
-  if (b.cut_off && !was_cut_off) {
-    ++counters_.battery_cutoffs;
-    report_.battery_cut_off = true;
-  }
-  const double limit = battery_->speed_limit(airframe().max_speed);
-  if (input_.rotor_speed_commands.maxCoeff() > limit) {
-    ++counters_.battery_limited;
-    input_.rotor_speed_commands = input_.rotor_speed_commands.cwiseMin(limit);
   }
 }
 

@@ -5,24 +5,41 @@
 
 namespace quadrotor_sim {
 
+const std::vector<Option<WorldOptions>>& world_option_table() {
+  using O = WorldOptions;
+  using T = OptionType;
+  static const std::vector<Option<O>> table = {
+      {"dt", T::kNumber, [](O& o) -> double& { return o.dt; }, "s", OptionRange::positive(),
+       "the physics step: the state advances by dt per step, t = k dt"},
+      {"odom_rate", T::kNumber, [](O& o) -> double& { return o.odom_rate; }, "Hz", OptionRange::at_least(0.0),
+       "odometry and TF (0: none); at most 1/dt, sampled on the step grid"},
+      {"imu_rate", T::kNumber, [](O& o) -> double& { return o.imu_rate; }, "Hz", OptionRange::any(),
+       "every vehicle's IMU instead of its airframe's sensors.imu.rate (0: no IMU; < 0: each airframe's)",
+       "the airframe's"},
+      {"status_rate", T::kNumber, [](O& o) -> double& { return o.status_rate; }, "Hz", OptionRange::at_least(0.0),
+       "each vehicle's status (0: none)"},
+      {"collisions/enabled", T::kBoolean, [](O& o) -> bool& { return o.collisions; }, "", {},
+       "sphere collisions between vehicles", "", "collisions"},
+      {"threads", T::kInteger, [](O& o) -> int& { return o.threads; }, "", OptionRange::at_least(1),
+       "threads that step the vehicles, the caller's included; any count gives the same bits"},
+      {"collisions/radius", T::kNumber, [](O& o) -> double& { return o.spheres.radius; }, "m",
+       OptionRange::positive(), "each vehicle's sphere", "", "collision_radius"},
+      {"collisions/restitution", T::kNumber, [](O& o) -> double& { return o.spheres.restitution; }, "",
+       OptionRange::between(0.0, 1.0), "e: the share of the normal relative speed a contact keeps, reversed", "",
+       "collision_restitution"},
+  };
+  return table;
+}
+
 World::World(WorldOptions options) : options_(options) {
-  if (!(std::isfinite(options_.dt) && options_.dt > 0.0)) {
-    throw ConfigError("dt: the physics step must be > 0 s, got " + std::to_string(options_.dt));
-  }
+  check_options(world_option_table(), options_, "");
   odometry_ = Cadence(options_.odom_rate, options_.dt, "odom_rate");
   if (options_.imu_rate >= 0.0) Cadence(options_.imu_rate, options_.dt, "imu_rate");
   status_ = Cadence(options_.status_rate, options_.dt, "status_rate");
   if (options_.first_index < 0) {
     throw ConfigError("first_index: must be >= 0, got " + std::to_string(options_.first_index));
   }
-  if (options_.threads < 1) {
-    throw ConfigError("threads: must be >= 1, got " + std::to_string(options_.threads));
-  }
   pool_ = std::make_unique<WorkerPool>(options_.threads);
-  if (!(options_.spheres.radius > 0.0) ||
-      !(options_.spheres.restitution >= 0.0 && options_.spheres.restitution <= 1.0)) {
-    throw ConfigError("collisions: the radius must be > 0 and the restitution in [0, 1]");
-  }
 }
 
 Vehicle& World::add_vehicle(const Airframe& airframe, VehicleOptions options) {

@@ -37,19 +37,19 @@ void ControllerNode::subscribe_commands(ros::NodeHandle& nh) {
 
 double ControllerNode::now() const { return (lockstep_ ? odom_stamp_ : ros::Time::now()).toSec(); }
 
-bool ControllerNode::answer(Input input, const Outcome& o) {
-  if (!o.ok) {
+bool ControllerNode::answer(Input input, const Verdict& o) {
+  if (!o.accepted) {
     ++rejected_[input];
     if (reject_log_[input].ready()) {
       ROS_WARN("%s: rejected %s (%lu so far); the last good command stays", topics_[input].c_str(),
-               o.message.c_str(), static_cast<unsigned long>(rejected_[input]));
+               o.why.c_str(), static_cast<unsigned long>(rejected_[input]));
     }
     return false;
   }
   if (manager_->thrust_limited() != thrust_limited_logged_) {
     thrust_limited_logged_ = manager_->thrust_limited();
     if (thrust_log_.ready()) {
-      ROS_WARN("%s: %s (%lu commands so far)", topics_[input].c_str(), o.message.c_str(), thrust_limited_logged_);
+      ROS_WARN("%s: %s (%lu commands so far)", topics_[input].c_str(), o.why.c_str(), thrust_limited_logged_);
     }
   }
   return true;
@@ -57,7 +57,7 @@ bool ControllerNode::answer(Input input, const Outcome& o) {
 
 bool ControllerNode::in_world_frame(const std::string& frame, Input input) {
   if (frame.empty() || frame == world_frame_) return true;
-  return answer(input, {false, frame_refusal("a command", frame, {world_frame_})});
+  return answer(input, Verdict::refused(frame_refusal("a command", frame, {world_frame_})));
 }
 
 void ControllerNode::on_pose(const geometry_msgs::PoseStamped::ConstPtr& msg, Input input) {
@@ -66,13 +66,13 @@ void ControllerNode::on_pose(const geometry_msgs::PoseStamped::ConstPtr& msg, In
   const Eigen::Quaterniond q = from_msg(msg->pose.orientation);
   if (!in_world_frame(msg->header.frame_id, input)) return;
   if (!q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > 1e-3) {
-    answer(input, {false, "a pose whose orientation is not a unit quaternion (norm " + std::to_string(q.norm()) + ")"});
+    answer(input, Verdict::refused("a pose whose orientation is not a unit quaternion (norm " + std::to_string(q.norm()) + ")"));
     return;
   }
   const double yaw = heading_from_quaternion(q.normalized());
   // A goal gives x, y and heading; the altitude stays.
-  const Outcome o = input == kGoal ? manager_->goal(p.x(), p.y(), yaw) : manager_->pose(p, yaw);
-  if (answer(input, o) && input == kGoal) ROS_INFO("%s", o.message.c_str());
+  const Verdict o = input == kGoal ? manager_->goal(p.x(), p.y(), yaw) : manager_->pose(p, yaw);
+  if (answer(input, o) && input == kGoal) ROS_INFO("%s", o.why.c_str());
 }
 
 void ControllerNode::on_velocity(const geometry_msgs::TwistStamped::ConstPtr& msg) {
@@ -88,7 +88,7 @@ void ControllerNode::on_velocity(const geometry_msgs::TwistStamped::ConstPtr& ms
     v = q * v;
     yaw_rate = (q * from_msg(msg->twist.angular)).z();
   } else if (!frame.empty() && frame != world_frame_) {
-    answer(kVelocity, {false, frame_refusal("a velocity", frame, {world_frame_, heading_frame_, body_frame_})});
+    answer(kVelocity, Verdict::refused(frame_refusal("a velocity", frame, {world_frame_, heading_frame_, body_frame_})));
     return;
   }
   answer(kVelocity, manager_->velocity(v, yaw_rate, now()));
@@ -127,10 +127,10 @@ void ControllerNode::on_trajectory(const trajectory_msgs::MultiDOFJointTrajector
   for (std::size_t i = 0; i < msg->points.size(); ++i) {
     const auto& m = msg->points[i];
     const std::string where = "a trajectory whose point " + std::to_string(i);
-    if (m.transforms.empty()) return (void)answer(kTrajectory, {false, where + " has no transform"});
+    if (m.transforms.empty()) return (void)answer(kTrajectory, Verdict::refused(where + " has no transform"));
     const Eigen::Quaterniond q = from_msg(m.transforms[0].rotation);
     if (!q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > 1e-3) {
-      return (void)answer(kTrajectory, {false, where + " has a rotation that is not a unit quaternion"});
+      return (void)answer(kTrajectory, Verdict::refused(where + " has a rotation that is not a unit quaternion"));
     }
     TrajectoryPoint p;
     p.t = t0 + m.time_from_start.toSec();
@@ -143,7 +143,7 @@ void ControllerNode::on_trajectory(const trajectory_msgs::MultiDOFJointTrajector
   try {
     if (answer(kTrajectory, manager_->trajectory(TimedTrajectory(std::move(points))))) publish_planned_path();
   } catch (const std::invalid_argument& e) {
-    answer(kTrajectory, {false, std::string("a trajectory: ") + e.what()});
+    answer(kTrajectory, Verdict::refused(std::string("a trajectory: ") + e.what()));
   }
 }
 
@@ -154,14 +154,14 @@ void ControllerNode::on_waypoints(const nav_msgs::Path::ConstPtr& msg) {
   for (std::size_t i = 0; i < msg->poses.size(); ++i) {
     const Eigen::Quaterniond q = from_msg(msg->poses[i].pose.orientation);
     if (!q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > 1e-3) {
-      return (void)answer(kWaypoints, {false, "a path whose pose " + std::to_string(i) +
-                                                  " has an orientation that is not a unit quaternion"});
+      return (void)answer(kWaypoints, Verdict::refused("a path whose pose " + std::to_string(i) +
+                                                  " has an orientation that is not a unit quaternion"));
     }
     waypoints.push_back({from_msg(msg->poses[i].pose.position), heading_from_quaternion(q.normalized())});
   }
-  const Outcome o = manager_->waypoints(waypoints, now());
+  const Verdict o = manager_->waypoints(waypoints, now());
   if (!answer(kWaypoints, o)) return;
-  ROS_INFO("%s: %s", topics_[kWaypoints].c_str(), o.message.c_str());
+  ROS_INFO("%s: %s", topics_[kWaypoints].c_str(), o.why.c_str());
   publish_planned_path();
 }
 

@@ -87,7 +87,7 @@ void ControllerNode::on_reconfigure(ControllerConfig& config, uint32_t) {
 
 void ControllerNode::on_odometry(const nav_msgs::Odometry::ConstPtr& msg) {
   boost::recursive_mutex::scoped_lock lock(mutex_);
-  const Outcome o = manager_->measured(msg->header.stamp.toSec(), from_msg(msg->pose.pose.position),
+  const Verdict o = manager_->measured(msg->header.stamp.toSec(), from_msg(msg->pose.pose.position),
                                        from_msg(msg->pose.pose.orientation), from_msg(msg->twist.twist.linear),
                                        from_msg(msg->twist.twist.angular));
   if (!answer(kOdometry, o)) return;
@@ -113,17 +113,17 @@ void ControllerNode::on_watchdog(const ros::WallTimerEvent&) {
 
 bool ControllerNode::on_takeoff(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
   boost::recursive_mutex::scoped_lock lock(mutex_);
-  const Outcome o = manager_->takeoff();
-  res.success = o.ok;
-  res.message = o.message;
+  const Verdict o = manager_->takeoff();
+  res.success = o.accepted;
+  res.message = o.why;
   return true;
 }
 
 bool ControllerNode::on_land(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
   boost::recursive_mutex::scoped_lock lock(mutex_);
-  const Outcome o = manager_->land();
-  res.success = o.ok;
-  res.message = o.message;
+  const Verdict o = manager_->land();
+  res.success = o.accepted;
+  res.message = o.why;
   return true;
 }
 

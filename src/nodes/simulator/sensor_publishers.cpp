@@ -44,11 +44,7 @@ std::string sensor_frame(const std::string& body, Sensor s) {
   return body + "_" + names[static_cast<int>(s)];
 }
 
-SensorOverrides read_sensor_overrides(ParamReader& params) {
-  SensorOverrides o;
-  if (params.has("sensors_seed")) o.seed = static_cast<std::uint32_t>(params.integer("sensors_seed", 0, 0));
-  if (params.has("sensors_noise")) o.noise = params.boolean("sensors_noise", true);
-  if (params.has("sensors")) o.enabled = params.boolean("sensors", true);
+void read_deprecated_imu(ParamReader& params, SensorOverrides& o) {
   const auto deprecated = [&](const char* name, const char* key) {
     const bool given = params.has(name);
     if (given) {
@@ -71,7 +67,6 @@ SensorOverrides read_sensor_overrides(ParamReader& params) {
   if (deprecated("imu/seed", "sensors.seed (or ~sensors_seed)")) {
     o.seed = static_cast<std::uint32_t>(params.integer("imu/seed", 0, 0));
   }
-  return o;
 }
 
 SensorPublishers::SensorPublishers(ros::NodeHandle nh, const Vehicle& vehicle, std::string world_frame,

@@ -20,13 +20,14 @@ ros::CallbackQueue* shared_callback_queue() {
 
 SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
   ParamReader params(pnh);
-  if (params.boolean("shared_queue", false)) queue_ = shared_callback_queue();
+  const SimulatorSetup setup = read_simulator_setup(params);
+  if (setup.node.shared_queue) queue_ = shared_callback_queue();
   nh.setCallbackQueue(queue_);
   pnh.setCallbackQueue(queue_);
 
-  WorldOptions world = read_world_options(params);
-  std::optional<ShardConfig> shard;  // ~shard_count set: one shard of a swarm
-  loop_ = read_loop_config(params, world, shard);
+  const WorldOptions& world = setup.world;
+  const std::optional<ShardConfig>& shard = setup.shard;  // ~shard_count set: one shard of a swarm
+  loop_ = setup.node.loop;
   pacer_ = Pacer(loop_.time_source == TimeSource::kWallClock ? 1.0 : loop_.real_time_factor);
   try {
     world_ = std::make_unique<World>(world);
@@ -38,7 +39,7 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
   } catch (const ConfigError& e) {
     throw std::runtime_error(std::string("parameter ~") + e.what());
   }
-  build_vehicles(nh, params);
+  build_vehicles(nh, params, setup);
   tf_.advertise(nh, static_cast<int>(vehicles_.size()));
 
   // One clock, pause and unpause for a swarm in shards: shard 0's.
@@ -48,7 +49,7 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
     const bool faster = loop_.real_time_factor == 0.0 || loop_.real_time_factor > 1.0;
     clock_.advertise(nh, faster ? loop_.clock_wall_rate : 0.0);
   }
-  paused_ = params.boolean("start_paused", false) && one_clock;
+  paused_ = setup.node.start_paused && one_clock;
   params.reject_unknown();
   if (one_clock) pause_srv_ = nh.advertiseService("pause", &SimulatorNode::on_pause, this);
   if (one_clock) unpause_srv_ = nh.advertiseService("unpause", &SimulatorNode::on_unpause, this);
@@ -59,48 +60,38 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
   ROS_INFO("simulating %s: dt %g s, odom %g Hz, %s", what.c_str(), world.dt, world.odom_rate, timing.c_str());
 }
 
-void SimulatorNode::build_vehicles(ros::NodeHandle& nh, ParamReader& params) {
-  // What every vehicle shares unless its entry in ~vehicles says otherwise.
-  const std::string airframe_path = params.text("airframe", default_airframe_path());
-  const std::string world_frame = params.text("world_frame", "world");
-  const InterfaceOptions interface{params.integer("command_queue_size", 10, 1),
-                                   params.boolean("rotors_topics", false)};  // also `odometry`
-  VehicleOptions common;
-  common.command_timeout = loop_.command_timeout;
-  common.start_at_hover = params.boolean("start_at_hover", false);
-  common.sensors = read_sensor_overrides(params);
-  if (const auto wind = params.yaml("wind")) common.wind = parse_wind(YAML::Dump(*wind), "parameter ~wind");
-
+void SimulatorNode::build_vehicles(ros::NodeHandle& nh, ParamReader& params, const SimulatorSetup& setup) {
+  const SimulatorNodeOptions& node = setup.node;
+  const VehicleOptions& common = setup.common;
+  const InterfaceOptions interface{node.command_queue_size, node.rotors_topics};
   const std::string ns = relative_namespace(nh);
-  const int swarm_count = params.integer("swarm_count", 0, 0);
-  const double swarm_spacing = params.positive("swarm_spacing", 1.5);
   std::vector<VehicleEntry> entries;
   bool listed = true;
   if (const auto list = params.yaml("vehicles")) {
     // Several vehicles in this one process: each gets the topics, services
     // and frame (NS/base_link) a lone simulator would have in NS.
     entries = parse_vehicle_list(*list, "~vehicles");  // throws ConfigError
-  } else if (swarm_count > 0) {
-    entries = swarm_grid(swarm_count, swarm_spacing);  // uav1 ... uavN
+  } else if (node.swarm_count > 0) {
+    entries = swarm_grid(node.swarm_count, node.swarm_spacing);  // uav1 ... uavN
     if (shard_) entries = shard_->own(entries);  // its block of them
   } else {
     listed = false;
     VehicleEntry lone;
     lone.ns = ns;
-    if (params.has("initial_position")) lone.initial_position = params.vector3("initial_position", {});
-    lone.initial_yaw = params.number("initial_yaw", 0.0);
+    if (params.has("initial_position")) lone.initial_position = common.initial_position;
+    lone.initial_yaw = common.initial_yaw;
     entries.push_back(lone);
   }
-  const std::string lone_body = params.text("body_frame", body_frame_in(ns));
+  const std::string lone_body = node.body_frame.empty() ? body_frame_in(ns) : node.body_frame;
 
-  const std::vector<Vehicle*> added = add_vehicles(*world_, entries, airframe_path, common, listed);
+  const std::vector<Vehicle*> added = add_vehicles(*world_, entries, node.airframe, common, listed);
   for (const std::string& why : unfelt_wind(added, common.wind)) ROS_WARN("parameter ~wind: %s", why.c_str());
   std::vector<geometry_msgs::TransformStamped> sensor_frames;
   gate_ = std::make_unique<lockstep::Gate>(static_cast<int>(added.size()));
   timeouts_ = std::make_unique<TimeoutLog>(static_cast<int>(added.size()));
   for (int i = 0; i < static_cast<int>(added.size()); ++i) {
     const std::string& vns = entries[i].ns;
-    const VehicleFrames frames{world_frame, listed ? body_frame_in(vns) : lone_body};
+    const VehicleFrames frames{node.world_frame, listed ? body_frame_in(vns) : lone_body};
     const ros::NodeHandle vehicle_nh = listed ? ros::NodeHandle(nh, vns) : nh;
     vehicles_.push_back(std::make_unique<VehicleInterface>(vehicle_nh, *added[i], i, frames, interface, *gate_));
     batteries_.add(vehicle_nh, *added[i], world_->dt(), frames.body);

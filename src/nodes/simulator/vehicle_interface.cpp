@@ -63,12 +63,12 @@ void VehicleInterface::command(const std::vector<double>& speeds, const ros::Tim
   if (!v) {
     if (reject_log_.ready()) {
       ROS_WARN("%s: %s (%lu rejected so far; the last good command stays)", topic, v.why.c_str(),
-               vehicle_.counters().commands_rejected);
+               vehicle_.counters().commands.rejected);
     }
     return;
   }
   if (v.clamped && clamp_log_.ready()) {
-    ROS_WARN("%s: %s (%lu commands so far)", topic, v.why.c_str(), vehicle_.counters().commands_clamped);
+    ROS_WARN("%s: %s (%lu commands so far)", topic, v.why.c_str(), vehicle_.counters().commands.clamped);
   }
   if (v.resumed) ROS_INFO("%s: commands again: rotors spinning up", topic);
   last_command_sub_ = &sub;
@@ -128,7 +128,7 @@ bool VehicleInterface::on_set_rotor_efficiency(SetRotorEfficiency::Request& req,
 }
 
 bool VehicleInterface::commanders_left() const {
-  return vehicle_.counters().commands_received > 0 && command_sub_.getNumPublishers() == 0 &&
+  return vehicle_.counters().commands.received > 0 && command_sub_.getNumPublishers() == 0 &&
          motor_speed_sub_.getNumPublishers() == 0;
 }
 
@@ -222,18 +222,13 @@ void VehicleInterface::publish_odometry(const ros::Time& stamp, geometry_msgs::T
 }
 
 void VehicleInterface::publish_status(const ros::Time& stamp, double sim_time, double real_time_factor) {
-  const VehicleCounters& c = vehicle_.counters();
+  const VehicleCounters c = vehicle_.counters();
   status_.header.stamp = stamp;
   status_.sim_time = sim_time;
   status_.real_time_factor = real_time_factor;
-  status_.steps = c.steps;
-  status_.commands_received = c.commands_received;
-  status_.commands_rejected = c.commands_rejected;
-  status_.commands_clamped = c.commands_clamped;
-  status_.command_timeouts = c.command_timeouts;
-  status_.non_finite_resets = c.non_finite_resets;
-  status_.collisions = c.collisions;
-  status_.inputs_rejected = c.inputs_rejected;
+#define QS_STATUS_FIELD(field, value, meaning) status_.field = value;
+  QS_VEHICLE_STATUS_COUNTERS(QS_STATUS_FIELD)
+#undef QS_STATUS_FIELD
   status_.rotors_timed_out = vehicle_.rotors_timed_out();
   status_.on_ground = vehicle_.on_ground();
   status_pub_.publish(status_);

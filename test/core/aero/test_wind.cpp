@@ -225,5 +225,5 @@ TEST(WindField, VehiclesOfOneWorldFeelTheirOwnTurbulenceAndSetWindMovesTheMean) 
   EXPECT_GT((a.wind() - b.wind()).norm(), 1e-3);           // their own streams
   EXPECT_GT((a.wind() - Vector3d(2, 0, 0)).norm(), 1e-3);  // turbulent about the mean
   EXPECT_FALSE(a.set_wind(Vector3d(NAN, 0, 0)));           // refused, counted
-  EXPECT_EQ(a.counters().inputs_rejected, 1u);
+  EXPECT_EQ(a.counters().inputs_rejected(), 1u);
 }

@@ -167,8 +167,8 @@ TEST(Battery, HoverDrainsThePackAtTheCurrentTheModelImplies) {
   // It still hovers: the rotors are not limited, nothing fell.
   EXPECT_NEAR(v.state().position.z(), 10.0, 1e-6);
   EXPECT_NEAR(v.state().rotor_speeds(0), Omega, 1e-6);
-  EXPECT_EQ(v.counters().battery_limited, 0u);
-  EXPECT_EQ(v.counters().battery_cutoffs, 0u);
+  EXPECT_EQ(v.counters().battery.limited, 0u);
+  EXPECT_EQ(v.counters().battery.cutoffs, 0u);
 }
 
 TEST(Battery, ConstantPowerAtConstantVoltageReachesTheCutOffAtCVOverP) {
@@ -181,8 +181,8 @@ TEST(Battery, ConstantPowerAtConstantVoltageReachesTheCutOffAtCVOverP) {
   const double P = electrical_power(a, hover_speed(a)), V = 3.0 * 3.7;
   const double t_closed = 0.1 * 3600.0 * V / P;
   EXPECT_NEAR(t_closed, 58.84, 0.01);
-  while (v.counters().battery_cutoffs == 0 && w.time() < 2.0 * t_closed) w.step();
-  ASSERT_EQ(v.counters().battery_cutoffs, 1u);
+  while (v.counters().battery.cutoffs == 0 && w.time() < 2.0 * t_closed) w.step();
+  ASSERT_EQ(v.counters().battery.cutoffs, 1u);
   EXPECT_NEAR(w.time(), t_closed, 0.01 * t_closed);
   EXPECT_NEAR(w.time(), t_closed, 2e-3);  // in fact within two steps
   std::cout << "flat_pack_time_to_cutoff_s " << w.time() << " closed_form_s " << t_closed << "\n";
@@ -198,7 +198,7 @@ TEST(Battery, ConstantPowerAtConstantVoltageReachesTheCutOffAtCVOverP) {
   EXPECT_LT(v.state().world_velocity().z(), -4.0);  // g t after 0.5 s less the spin-down
   EXPECT_EQ(v.battery()->reading().current, 0.0);
   EXPECT_EQ(v.battery()->reading().status, qs::PowerSupplyStatus::kNotCharging);
-  EXPECT_EQ(v.counters().battery_cutoffs, 1u);  // counted once
+  EXPECT_EQ(v.counters().battery.cutoffs, 1u);  // counted once
   // A reset puts a fresh pack in.
   v.reset();
   EXPECT_FALSE(v.battery()->reading().cut_off);
@@ -233,7 +233,7 @@ TEST(Battery, SaggingPackNeedsALargerFractionOfTheMaximumSpeedToHover) {
     const double Omega = v.state().rotor_speeds(0);
     EXPECT_NEAR(Omega, v.battery()->speed_limit(max_speed), 0.05) << soc;
     EXPECT_LT(Omega, 0.98 * max_speed) << soc;
-    EXPECT_GT(v.counters().battery_limited, 150u) << soc;
+    EXPECT_GT(v.counters().battery.limited, 150u) << soc;
     const double climb = 4.0 * a.thrust_coefficient * Omega * Omega / a.mass - a.gravity;
     EXPECT_LT(climb, last_climb) << soc;
     last_climb = climb;
@@ -248,11 +248,11 @@ TEST(Battery, SaggingPackNeedsALargerFractionOfTheMaximumSpeedToHover) {
   qs::World w(quiet());
   qs::Vehicle& v = w.add_vehicle(a, hovering());
   for (int k = 0; k < 1000; ++k) w.step();
-  EXPECT_EQ(v.counters().battery_cutoffs, 0u);
+  EXPECT_EQ(v.counters().battery.cutoffs, 0u);
   EXPECT_GT(v.battery()->reading().voltage, v.battery()->cutoff_voltage());
   v.command(qs::RotorVector::Constant(4, max_speed));
-  for (int k = 0; k < 200 && v.counters().battery_cutoffs == 0; ++k) w.step();
-  EXPECT_EQ(v.counters().battery_cutoffs, 1u);
+  for (int k = 0; k < 200 && v.counters().battery.cutoffs == 0; ++k) w.step();
+  EXPECT_EQ(v.counters().battery.cutoffs, 1u);
   EXPECT_LT(v.battery()->reading().voltage, v.battery()->cutoff_voltage());
   EXPECT_GT(v.battery()->state_of_charge(), 0.04);
 }
@@ -260,8 +260,8 @@ TEST(Battery, SaggingPackNeedsALargerFractionOfTheMaximumSpeedToHover) {
 TEST(Battery, ShippedPackHoversToItsCutOffInAboutTwentyMinutes) {
   qs::World w(quiet());
   qs::Vehicle& v = w.add_vehicle(shipped("hummingbird_x_battery"), hovering());
-  while (v.counters().battery_cutoffs == 0 && w.time() < 3600.0) w.step();
-  ASSERT_EQ(v.counters().battery_cutoffs, 1u);
+  while (v.counters().battery.cutoffs == 0 && w.time() < 3600.0) w.step();
+  ASSERT_EQ(v.counters().battery.cutoffs, 1u);
   const double minutes = w.time() / 60.0;
   std::cout << "hummingbird_x_battery_hover_minutes " << minutes << " soc_at_cutoff "
             << v.battery()->state_of_charge() << "\n";
@@ -271,7 +271,7 @@ TEST(Battery, ShippedPackHoversToItsCutOffInAboutTwentyMinutes) {
   EXPECT_LT(v.battery()->reading().voltage, 9.9);
   EXPECT_GT(v.battery()->state_of_charge(), 0.0);
   EXPECT_LT(v.battery()->state_of_charge(), 0.1);
-  EXPECT_EQ(v.counters().battery_overloads, 0u);
+  EXPECT_EQ(v.counters().battery.overloads, 0u);
 }
 
 TEST(Battery, OffFliesBitwiseAsAnAirframeWithoutTheSection) {
@@ -298,8 +298,8 @@ TEST(Battery, OffFliesBitwiseAsAnAirframeWithoutTheSection) {
         << "step " << k;
   }
   EXPECT_GT(a.state().position.z(), 0.5);  // it flew
-  EXPECT_GT(a.counters().commands_clamped, 0u);
-  EXPECT_EQ(a.counters().command_timeouts, 1u);
+  EXPECT_GT(a.counters().commands.clamped, 0u);
+  EXPECT_EQ(a.counters().commands.timeouts, 1u);
 }
 
 TEST(Battery, BadKeysAreErrorsNamingTheKey) {

@@ -199,7 +199,7 @@ TEST(Vehicle, HoldsACommandThenTimesOutAndSpinsDown) {
   EXPECT_EQ(timeouts_reported, 1);
   // Commanded at t = 0: the step from t = 0.201 s is the first past 0.2005 s.
   EXPECT_EQ(k_timeout, 201);
-  EXPECT_EQ(v.counters().command_timeouts, 1u);
+  EXPECT_EQ(v.counters().commands.timeouts, 1u);
   EXPECT_TRUE(v.rotors_timed_out());
   EXPECT_TRUE(v.rotor_commands().isZero(0.0));
   const qs::Verdict again = v.command(hover);
@@ -225,9 +225,9 @@ TEST(Vehicle, BadCommandsAreRejectedWholeAndTheLastGoodOneStays) {
   EXPECT_TRUE(fast.clamped);
   w.step();
   EXPECT_EQ(v.rotor_commands()(3), v.airframe().max_speed);
-  EXPECT_EQ(v.counters().commands_rejected, 2u);
-  EXPECT_EQ(v.counters().commands_clamped, 1u);
-  EXPECT_EQ(v.counters().commands_received, 2u);
+  EXPECT_EQ(v.counters().commands.rejected, 2u);
+  EXPECT_EQ(v.counters().commands.clamped, 1u);
+  EXPECT_EQ(v.counters().commands.received, 2u);
 }
 
 TEST(Vehicle, ATimedWrenchActsForItsDurationOnly) {
@@ -238,7 +238,7 @@ TEST(Vehicle, ATimedWrenchActsForItsDurationOnly) {
   ASSERT_TRUE(v.apply_wrench(Vector3d(0, 0, 2.0), Vector3d::Zero(), 0.1).accepted);
   EXPECT_FALSE(v.apply_wrench(Vector3d(std::nan(""), 0, 0), Vector3d::Zero(), 1.0).accepted);
   EXPECT_FALSE(v.apply_wrench(Vector3d::Zero(), Vector3d::Zero(), -1.0).accepted);
-  EXPECT_EQ(v.counters().inputs_rejected, 2u);
+  EXPECT_EQ(v.counters().inputs_rejected(), 2u);
   run(w, 0.3);
   const double vz = v.state().world_velocity().z();
   EXPECT_NEAR(vz, 2.0 / a.mass * 0.1 - a.gravity * 0.3, 1e-9);

@@ -1,9 +1,9 @@
-// One simulated vehicle: the physics (Simulator) with everything that acts
-// on it from outside and is not ROS: the rotor command it holds, the command
-// timeout that spins the rotors down, the timed external wrench, wind, rotor
-// efficiency, the flight battery, reset and the restart after a refused step. The World steps it
-// on its clock; a front end (ROS node, offline runner, test, benchmark) only
-// hands it inputs and reads its state.
+// One simulated vehicle: the physics (Simulator) and the parts that act on
+// it from outside (vehicle_parts.hpp: the held command and its timeout, the
+// battery, a timed wrench, the wind, rotor faults), its sensors, reset, and
+// the restart after a refused step. The World steps it on its clock; a front
+// end (ROS node, offline runner, test, benchmark) only hands it inputs and
+// reads its state. No ROS.
 #pragma once
 
 #include <Eigen/Core>
@@ -12,12 +12,15 @@
 #include <string>
 #include <vector>
 
-#include "quadrotor_sim/core/dynamics/airframe.hpp"
-#include "quadrotor_sim/core/runtime/battery.hpp"
-#include "quadrotor_sim/core/dynamics/model.hpp"
-#include "quadrotor_sim/core/sensors/sensor_suite.hpp"
 #include "quadrotor_sim/core/aero/wind.hpp"
+#include "quadrotor_sim/core/config/options.hpp"
+#include "quadrotor_sim/core/dynamics/airframe.hpp"
 #include "quadrotor_sim/core/dynamics/collisions.hpp"
+#include "quadrotor_sim/core/dynamics/model.hpp"
+#include "quadrotor_sim/core/runtime/battery.hpp"
+#include "quadrotor_sim/core/runtime/verdict.hpp"
+#include "quadrotor_sim/core/runtime/vehicle_parts.hpp"
+#include "quadrotor_sim/core/sensors/sensor_suite.hpp"
 
 namespace quadrotor_sim {
 
@@ -41,30 +44,46 @@ struct VehicleOptions {
   std::uint32_t wind_stream = 0;
 };
 
-/// What a vehicle counted since it was built.
+/// A vehicle's options, one row each (core/config/options.hpp): the
+/// simulator node's parameters, Python's add_vehicles keywords and the
+/// launch arguments, with their defaults from VehicleOptions. Vehicle's
+/// constructor checks them.
+const std::vector<Option<VehicleOptions>>& vehicle_option_table();
+
+/// What a vehicle counted since it was built: its own counts and each
+/// part's. A front end's status (SimulatorStatus) carries the rows of
+/// QS_VEHICLE_STATUS_COUNTERS.
 struct VehicleCounters {
   unsigned long steps = 0;
-  unsigned long commands_received = 0;
-  unsigned long commands_rejected = 0;
-  unsigned long commands_clamped = 0;
-  unsigned long command_timeouts = 0;
   unsigned long non_finite_resets = 0;
   unsigned long collisions = 0;
-  unsigned long inputs_rejected = 0;  ///< wind, pose, wrench and efficiency requests refused
-  unsigned long battery_limited = 0;    ///< steps whose command the pack's voltage lowered
-  unsigned long battery_overloads = 0;  ///< steps asking more power than the pack can give
-  unsigned long battery_cutoffs = 0;    ///< times the pack fell below its cut-off (rotors stopped)
+  unsigned long poses_rejected = 0;      ///< set_pose requests refused
+  unsigned long front_end_rejected = 0;  ///< inputs a front end refused (refuse_input)
+  CommandHold::Counters commands;
+  BatteryDrain::Counters battery;
+  TimedWrench::Counters wrench;
+  VehicleWind::Counters wind;
+  RotorFaults::Counters faults;
+  /// Every input refused but rotor commands: winds, poses, wrenches,
+  /// efficiencies and the front end's.
+  unsigned long inputs_rejected() const {
+    return poses_rejected + front_end_rejected + wrench.rejected + wind.rejected + faults.rejected;
+  }
 };
 
-/// The answer to an input: accepted, or why not (a sentence for a log line).
-struct Verdict {
-  bool accepted = true;
-  bool clamped = false;  ///< rotor commands: accepted, but limited to the rotors' range
-  bool resumed = false;  ///< rotor commands: the first after a timeout, rotors spinning up
-  bool unfelt = false;   ///< wind: accepted, but the airframe does not feel it (why says so)
-  std::string why;       ///< the reason, when refused or clamped
-  explicit operator bool() const { return accepted; }
-};
+/// The counters a vehicle's status carries, as X(field, value of the
+/// VehicleCounters c, meaning): one row each, in SimulatorStatus.msg's order
+/// and with its field names (a test holds the two equal). A front end fills
+/// its message with one X over them.
+#define QS_VEHICLE_STATUS_COUNTERS(X)                                                        \
+  X(steps, c.steps, "physics steps taken")                                                   \
+  X(commands_received, c.commands.received, "rotor-speed commands accepted")                 \
+  X(commands_rejected, c.commands.rejected, "rejected whole: wrong length, NaN or Inf")      \
+  X(commands_clamped, c.commands.clamped, "accepted with speeds limited to [min_speed, max_speed]") \
+  X(command_timeouts, c.commands.timeouts, "times the rotors were spun down for want of commands") \
+  X(inputs_rejected, c.inputs_rejected(), "wind, pose, wrench and efficiency requests refused") \
+  X(non_finite_resets, c.non_finite_resets, "times a non-finite state forced a reset")       \
+  X(collisions, c.collisions, "contacts with other vehicles (~collisions/enabled)")
 
 /// What the last step did that a front end may want to tell its user.
 struct StepReport {
@@ -107,7 +126,11 @@ class Vehicle {
     reset();
   }
 
-  /// Step k: from sim time k dt to (k + 1) dt (the World calls this).
+  /// Step k: from sim time k dt to (k + 1) dt (the World calls this). In
+  /// this order: the held command (zero after the timeout), the battery's
+  /// limit on it, the wrench, the wind, the physics; a refused step then
+  /// restarts the vehicle (options().restart_on_failure) or keeps the last
+  /// good state.
   void step(long k, double dt);
   /// The sensors, sampled on the World's schedule (the World calls these;
   /// configure_sensors only when it adds the vehicle, as it keeps count of
@@ -120,23 +143,23 @@ class Vehicle {
   const State& state() const { return sim_.state(); }
   double time() const { return t_; }
   bool on_ground() const { return sim_.on_ground(); }
-  bool rotors_timed_out() const { return timed_out_; }
+  bool rotors_timed_out() const { return command_.timed_out(); }
   /// The command acting now (after the timeout), rad/s.
   const RotorVector& rotor_commands() const { return input_.rotor_speed_commands; }
   /// The last accepted command (clamped): what the next step flies unless
   /// the command timeout stops the rotors in it, rad/s. A flight log's
   /// command at time t (the offline runner's cmd columns) is this one.
-  const RotorVector& held_command() const { return last_command_; }
+  const RotorVector& held_command() const { return command_.held(); }
   /// The wind that acted over the last step (mean, turbulence and gusts), world, m/s.
   const Eigen::Vector3d& wind() const { return input_.wind; }
-  const VehicleCounters& counters() const { return counters_; }
+  VehicleCounters counters() const;
   const StepReport& last_step() const { return report_; }
   const VehicleOptions& options() const { return options_; }
   const Model& model() const { return sim_.model(); }
   const Airframe& airframe() const { return sim_.model().airframe(); }
   /// The flight battery, or nullptr when the airframe has none enabled
   /// (then nothing limits the rotors but their own range).
-  const Battery* battery() const { return battery_ ? &*battery_ : nullptr; }
+  const Battery* battery() const { return battery_.battery(); }
 
   const Simulator& simulator() const { return sim_; }
 
@@ -146,27 +169,23 @@ class Vehicle {
   /// on), counted.
   CollisionBody collision_body() const { return quadrotor_sim::collision_body(sim_); }
   void apply_collision(const CollisionBody& body) { quadrotor_sim::apply_collision(body, sim_); }
-  void count_collision() { ++counters_.collisions; }
+  void count_collision() { ++collisions_; }
 
  private:
   State initial_state() const;
-  /// Drains the battery over the step and limits the commands to its voltage.
-  void draw_battery(double dt);
 
   VehicleOptions options_;
   Simulator sim_;
   SensorSuite sensors_;
-  WindField wind_;
-  std::optional<Battery> battery_;
-  Input input_;                     ///< what acts now (commands after timeout handling)
-  RotorVector last_command_;        ///< last accepted command, clamped
-  double t_ = 0.0;                  ///< sim time now (the end of the last step), s
-  double last_command_t_ = -1e300;  ///< sim time the last command was accepted
-  bool timed_out_ = false;
-  Eigen::Vector3d wrench_force_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d wrench_torque_ = Eigen::Vector3d::Zero();
-  double wrench_end_t_ = -1.0;
-  VehicleCounters counters_;
+  // The parts, in the order step() runs them.
+  CommandHold command_;
+  BatteryDrain battery_;
+  TimedWrench wrench_;
+  VehicleWind wind_;
+  RotorFaults faults_;
+  Input input_;  ///< what acts over the step (the parts' shares)
+  double t_ = 0.0;  ///< sim time now (the end of the last step), s
+  unsigned long steps_ = 0, non_finite_resets_ = 0, collisions_ = 0, poses_rejected_ = 0, front_end_rejected_ = 0;
   StepReport report_;
 };
 

@@ -16,6 +16,7 @@
 #include "quadrotor_sim/core/runtime/cadence.hpp"
 #include "quadrotor_sim/core/dynamics/collisions.hpp"
 #include "quadrotor_sim/core/config/config_error.hpp"
+#include "quadrotor_sim/core/config/options.hpp"
 #include "quadrotor_sim/core/runtime/vehicle.hpp"
 #include "quadrotor_sim/core/runtime/worker_pool.hpp"
 
@@ -41,10 +42,16 @@ struct WorldOptions {
   int first_index = 0;
 };
 
+/// The World's options, one row each (core/config/options.hpp): the
+/// simulator node's parameters, Python's World(...) keywords and the launch
+/// arguments of the same names, with their defaults from WorldOptions.
+/// first_index is the shard link's, not a user's option.
+const std::vector<Option<WorldOptions>>& world_option_table();
+
 class World {
  public:
-  /// Throws ConfigError for a step that is not > 0 or a rate above the
-  /// physics rate. Rates that do not divide it fall due on the step grid
+  /// Throws ConfigError for an option outside its row's range
+  /// (world_option_table) or a rate above the physics rate. Rates that do not divide it fall due on the step grid
   /// (Cadence).
   explicit World(WorldOptions options);
 

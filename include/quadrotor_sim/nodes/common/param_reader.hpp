@@ -8,10 +8,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <climits>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
+
+#include "quadrotor_sim/core/config/options.hpp"
 
 namespace quadrotor_sim {
 
@@ -51,6 +54,38 @@ class ParamReader {
   ros::NodeHandle pnh_;
   std::set<std::string> read_;
 };
+
+/// Reads each row of `table` that is set, as a private parameter of its
+/// name and its row's type, into `options` (a row not set keeps the value
+/// options has), then checks them all (check_options): the error names the
+/// parameter. Rows of YAML (bound to nothing) are the caller's to read.
+template <typename Options>
+void read_options(ParamReader& params, const std::vector<Option<Options>>& table, Options& options) {
+  for (const Option<Options>& row : table) {
+    if (!params.has(row.name)) continue;
+    const std::string& n = row.name;
+    std::visit(
+        [&](auto field) {
+          using F = decltype(field);
+          if constexpr (std::is_same_v<F, double& (*)(Options&)>) {
+            field(options) = params.number(n, 0.0);
+          } else if constexpr (std::is_same_v<F, int& (*)(Options&)>) {
+            field(options) = params.integer(n, 0, INT_MIN);
+          } else if constexpr (std::is_same_v<F, bool& (*)(Options&)> ||
+                               std::is_same_v<F, std::optional<bool>& (*)(Options&)>) {
+            field(options) = params.boolean(n, false);
+          } else if constexpr (std::is_same_v<F, std::string& (*)(Options&)>) {
+            field(options) = params.text(n, "");
+          } else if constexpr (std::is_same_v<F, Eigen::Vector3d& (*)(Options&)>) {
+            field(options) = params.vector3(n, Eigen::Vector3d::Zero());
+          } else if constexpr (std::is_same_v<F, std::optional<std::uint32_t>& (*)(Options&)>) {
+            field(options) = static_cast<std::uint32_t>(params.integer(n, 0, 0));
+          }
+        },
+        row.field);
+  }
+  check_options(table, options, "parameter ~");
+}
 
 /// An XmlRpc value (a parameter) as a YAML node: numbers, booleans,
 /// strings, lists and mappings, at any depth.

@@ -74,7 +74,7 @@ class ControllerNode {
   /// Whether a command's frame is the world frame (or empty); refuses it otherwise.
   bool in_world_frame(const std::string& frame, Input input);
   /// Counts and logs (rate-limited) a refused input; logs a limited thrust.
-  bool answer(Input input, const Outcome& o);
+  bool answer(Input input, const Verdict& o);
   /// Sim time of a command arriving now: in lockstep the odometry's clock (/clock is coarse).
   double now() const;
 

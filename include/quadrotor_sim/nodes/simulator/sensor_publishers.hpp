@@ -21,10 +21,10 @@ class ParamReader;
 /// "uav1/imu_link" ("base_link" -> "imu_link"; another body name B -> B_imu_link).
 std::string sensor_frame(const std::string& body_frame, Sensor s);
 
-/// The sensor overrides the simulator node's parameters give (~sensors_seed,
-/// ~sensors_noise and the deprecated ~imu/*, each with a warning naming
-/// the airframe key that replaces it).
-SensorOverrides read_sensor_overrides(ParamReader& params);
+/// The deprecated ~imu/* parameters into the sensor overrides, each with a
+/// warning naming the airframe key that replaces it (~sensors, ~sensors_noise
+/// and ~sensors_seed are rows of vehicle_option_table).
+void read_deprecated_imu(ParamReader& params, SensorOverrides& overrides);
 
 class SensorPublishers {
  public:

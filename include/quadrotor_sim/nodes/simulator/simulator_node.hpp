@@ -60,11 +60,35 @@ struct LoopConfig {
   }
 };
 
-/// The simulator's world and loop parameters (ParamReader: strict, typed).
-/// `shard`: the shard's part when ~shard_count is set (it takes over the
-/// world's collisions: see read_shard_config).
-WorldOptions read_world_options(class ParamReader& params);
-LoopConfig read_loop_config(class ParamReader& params, WorldOptions& world, std::optional<ShardConfig>& shard);
+/// The simulator node's own options, beside the World's and the vehicles'
+/// (world_option_table, vehicle_option_table): one row each in
+/// simulator_node_option_table.
+struct SimulatorNodeOptions {
+  std::string airframe;  ///< empty: the package's default airframe
+  std::string world_frame = "world";
+  std::string body_frame;  ///< empty: NS/base_link
+  int command_queue_size = 10;
+  bool rotors_topics = false;
+  bool start_paused = false;
+  bool shared_queue = false;
+  int swarm_count = 0;
+  double swarm_spacing = 1.5;  ///< m
+  bool publish_clock = false;  ///< its default: /use_sim_time
+  LoopConfig loop;
+};
+const std::vector<Option<SimulatorNodeOptions>>& simulator_node_option_table();
+
+/// Everything the node's parameters give (ParamReader: strict, typed, each
+/// table's rows and checks).
+struct SimulatorSetup {
+  WorldOptions world;
+  VehicleOptions common;  ///< what every vehicle shares unless ~vehicles says otherwise
+  SimulatorNodeOptions node;
+  /// The shard's part when ~shard_count is set (it takes over the world's
+  /// collisions: see read_shard_config).
+  std::optional<ShardConfig> shard;
+};
+SimulatorSetup read_simulator_setup(class ParamReader& params);
 
 class SimulatorNode {
  public:
@@ -79,7 +103,7 @@ class SimulatorNode {
 
  private:
   bool running() const { return ros::ok() && !stop_; }
-  void build_vehicles(ros::NodeHandle& nh, class ParamReader& params);
+  void build_vehicles(ros::NodeHandle& nh, class ParamReader& params, const SimulatorSetup& setup);
   void publish_odometry(const ros::Time& stamp);
   void wait_for_commands(const ros::Time& stamp);
   void pace(long steps);
