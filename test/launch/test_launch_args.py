@@ -44,6 +44,21 @@ PROBES = {"boolean": ["true", "false"], "integer": ["3", "4"], "text": ["probe"]
           "non_negative": ["0.37", "0.73"]}
 
 
+# The defaults a launch file sets on purpose, other than the node's: what the
+# file is for. Any other literal default must be the option table's.
+CHOSEN = {
+    ("demo.launch", "lockstep"): "the demo flies in lockstep, so its summary is the same on every machine",
+    ("multi.launch", "count"): "three drones",
+    ("rotors_sim.launch", "rotors_topics"): "RotorS's controllers read `odometry`",
+    ("sim_nodelets.launch", "shared_queue"): "the nodelets share one queue",
+    ("swarm.launch", "count"): "a swarm of ten",
+    ("swarm.launch", "shards"): "one process unless told",
+    ("swarm.launch", "shard"): "its first shard",
+    ("swarm.launch", "odom_rate"): "a swarm's lighter rates",
+    ("swarm.launch", "imu_rate"): "a swarm's lighter rates",
+    ("swarm.launch", "status_rate"): "a swarm's lighter rates",
+}
+
 # An option table's types as the probes name them.
 TABLE_TYPES = {"number": "number", "integer": "integer", "boolean": "boolean", "string": "text",
                "[x, y, z]": "vector3", "YAML": "yaml"}
@@ -264,6 +279,9 @@ class LaunchArgs(unittest.TestCase):
                 if param not in rows or not raw or "$(" in raw:
                     continue
                 default = rows[param]["default"]
+                if (name, arg) in CHOSEN:
+                    self.assertNotEqual(raw, default.strip("`"), "%s: %s is the table's: not a choice" % (name, arg))
+                    continue
                 with self.subTest(file=name, arg=arg):
                     self.assertTrue(default.startswith("`"), "%s: %s has no value default in the table" % (name, arg))
                     want = default.strip("`")

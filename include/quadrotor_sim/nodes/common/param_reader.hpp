@@ -59,9 +59,11 @@ class ParamReader {
 /// name and its row's type, into `options` (a row not set keeps the value
 /// options has), then checks them all (check_options): the error names the
 /// parameter. Rows of YAML (bound to nothing) are the caller's to read.
+/// Every row's name is a known parameter (reject_unknown).
 template <typename Options>
 void read_options(ParamReader& params, const std::vector<Option<Options>>& table, Options& options) {
   for (const Option<Options>& row : table) {
+    params.allow({row.name});  // known, for the nearest name of a misspelt one
     if (!params.has(row.name)) continue;
     const std::string& n = row.name;
     std::visit(
