@@ -78,6 +78,7 @@ add_library(quadrotor_sim_nodes
   src/nodes/simulator/battery_publisher.cpp
   src/nodes/simulator/sensor_publishers.cpp
   src/nodes/simulator/simulator_node.cpp
+  src/nodes/simulator/lockstep_wait.cpp
   src/nodes/simulator/simulator_params.cpp
   src/nodes/simulator/shard_link.cpp
 )
