@@ -172,7 +172,16 @@ Options parse_args(int argc, char** argv) {
   }
   if (o.airframe.empty()) bad("--airframe FILE is required");
   if (o.duration < 0.0) bad("--duration S is required and must be >= 0");
-  if (!(o.dt > 0.0)) bad("--dt: must be > 0");
+  {
+    // The step's range is the World's option table's, as for every front end.
+    qs::WorldOptions world;
+    world.dt = o.dt;
+    try {
+      qs::check_options(qs::world_option_table(), world, "--", true);
+    } catch (const qs::ConfigError& e) {
+      bad(e.what());
+    }
+  }
   const int sources = (o.rotor_speeds ? 1 : 0) + (o.rotor_speeds_squared ? 1 : 0) +
                       (o.rotor_speeds_schedule.empty() ? 0 : 1) + (o.controller.empty() ? 0 : 1);
   if (sources > 1) {

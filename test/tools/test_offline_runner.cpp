@@ -130,7 +130,7 @@ TEST(OfflineRunner, BadArgumentsExitTwoWithOneLine) {
       {af + " --duration 1 --rotor-speeds 1,2,x,4", "'x' is not a number"},
       {af + " --duration 1 --rotor-speeds 1,2,3,4 --bogus 3", "unknown option '--bogus'"},
       {af + " --duration 1 --rotor-speeds 1,2,3,4 --attitude-model matrix", "expected quaternion or euler"},
-      {af + " --duration 1 --rotor-speeds 1,2,3,4 --dt 0", "--dt: must be > 0"},
+      {af + " --duration 1 --rotor-speeds 1,2,3,4 --dt 0", "--dt must be > 0, got 0"},
       {af + " --rotor-speeds 1,2,3,4", "--duration S is required"},
       {"--airframe missing.yaml --duration 1 --rotor-speeds 1,2,3,4", "missing.yaml: cannot open"},
       {"--airframe " + std::string(QS_OFFLINE_RUNNER) + " --duration 1 --rotor-speeds 1,2,3,4",
