@@ -27,7 +27,8 @@ const std::vector<Option<SimulatorNodeOptions>>& simulator_node_option_table() {
        "sim time directly)",
        "/use_sim_time"},
       {"clock_rate", T::kNumber, [](O& o) -> double& { return o.loop.clock_rate; }, "Hz", R::positive(),
-       "/clock, sim time, at most one per step", "1000.0 (lockstep: 50.0; a shard: odom_rate)"},
+       "/clock, sim time, at most one per step; unless given, " + options_detail::default_text(kLockstepClockRate) +
+           " in lockstep and odom_rate in a shard"},
       {"clock_wall_rate", T::kNumber, [](O& o) -> double& { return o.loop.clock_wall_rate; }, "Hz, wall",
        R::at_least(0.0), "faster than real time, at most this many /clock a wall second (0: no limit)"},
       {"lockstep", T::kBoolean, [](O& o) -> bool& { return o.loop.lockstep; }, "", {},
@@ -76,10 +77,10 @@ SimulatorSetup read_simulator_setup(ParamReader& params) {
   LoopConfig& loop = node.loop;
   loop.command_timeout = s.common.command_timeout;
   s.shard = read_shard_config(params, s.world, loop.command_timeout);
-  // In lockstep a controller acts on the odometry's stamps, not on /clock,
-  // and every /clock message wakes every node: 50 Hz of sim time is enough.
   // A shard's /clock moves at window ends only.
-  if (!params.has("clock_rate")) loop.clock_rate = s.shard ? s.world.odom_rate : loop.lockstep ? 50.0 : 1000.0;
+  if (!params.has("clock_rate")) {
+    loop.clock_rate = s.shard ? s.world.odom_rate : loop.lockstep ? kLockstepClockRate : loop.clock_rate;
+  }
   loop.time_source = node.publish_clock || s.shard ? TimeSource::kOwnClock
                      : use_sim_time               ? TimeSource::kFollowClock
                                                   : TimeSource::kWallClock;

@@ -38,8 +38,13 @@ enum class TimeSource {
   kFollowClock,  ///< use_sim_time with another /clock: steps up to ros::Time::now()
 };
 
+/// /clock's rate in lockstep unless ~clock_rate is given: a controller acts
+/// on the odometry's stamps, not on /clock, and every /clock message wakes
+/// every node.
+constexpr double kLockstepClockRate = 50.0;
+
 struct LoopConfig {
-  double clock_rate = 1000.0;
+  double clock_rate = 1000.0;  ///< Hz of sim time (kLockstepClockRate in lockstep; a shard's: odom_rate)
   /// /clock messages a wall second at most, faster than real time (0: no limit).
   double clock_wall_rate = 1000.0;
   double real_time_factor = 1.0;
@@ -47,7 +52,9 @@ struct LoopConfig {
   /// s of wall time a lockstep wait polls for the command before it sleeps:
   /// an answer within it is taken without a thread wake-up.
   double lockstep_poll = 0.002;
-  double command_timeout = 0.5;  ///< also the wall-clock wait of a lockstep period
+  /// The vehicles' command_timeout (VehicleOptions), also the wall-clock
+  /// wait of a lockstep period.
+  double command_timeout = VehicleOptions().command_timeout;
   TimeSource time_source = TimeSource::kWallClock;
 
   /// How time runs, for the start-up log line.
