@@ -48,6 +48,27 @@ std::vector<std::pair<int, int>> resolve_collisions(std::vector<CollisionBody>& 
   return touched;
 }
 
+double resolve_surface_contact(CollisionBody& body, const Eigen::Vector3d& n, double depth,
+                               const SurfaceContact& surface) {
+  assert(surface.restitution >= 0.0 && surface.restitution <= 1.0 && surface.friction >= 0.0);
+  if (depth > 0.0) {
+    body.position += n * depth;
+    body.moved = true;
+  }
+  const double v_n = body.velocity.dot(n);
+  if (!(v_n < 0.0)) return 0.0;
+  const double e = surface.restitution;
+  const double mu = surface.friction;
+  const Eigen::Vector3d v_t = body.velocity - v_n * n;
+  const double speed_t = v_t.norm();
+  // The friction impulse per unit mass, mu times the normal one, (1 + e) |v_n|.
+  const double dv_t = std::min(speed_t, mu * (1.0 + e) * -v_n);
+  const Eigen::Vector3d v_t_after = speed_t > 0.0 ? Eigen::Vector3d(v_t * (1.0 - dv_t / speed_t)) : v_t;
+  body.velocity = v_t_after - e * v_n * n;
+  body.impacted = true;
+  return -v_n;
+}
+
 CollisionBody collision_body(const Simulator& vehicle) {
   CollisionBody body;
   body.position = vehicle.state().position;

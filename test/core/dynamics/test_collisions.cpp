@@ -80,3 +80,44 @@ TEST(Collisions, VehiclesApartDoNotTouch) {
   EXPECT_NEAR((sims[3].state().position - sims[2].state().position).norm(), 0.5, 1e-12);
   EXPECT_LT(sims[3].state().velocity.norm(), 1e-12);
 }
+
+// A body against a fixed surface (the world's shapes): Newton's restitution
+// along the normal and Coulomb friction along the surface.
+TEST(SurfaceContact, MovesOutAndReversesTheNormalSpeedByTheRestitution) {
+  qs::CollisionBody b;
+  b.position = Vector3d(1.0, 0.0, 0.0);
+  b.velocity = Vector3d(-2.0, 0.0, 0.0);  // into a wall whose normal is +x
+  qs::SurfaceContact s;
+  s.restitution = 0.25;
+  s.friction = 0.0;
+  const double impact = qs::resolve_surface_contact(b, Vector3d::UnitX(), 0.01, s);
+  EXPECT_DOUBLE_EQ(impact, 2.0);
+  EXPECT_DOUBLE_EQ(b.position.x(), 1.01);
+  EXPECT_DOUBLE_EQ(b.velocity.x(), 0.5);
+  EXPECT_TRUE(b.moved && b.impacted);
+}
+
+TEST(SurfaceContact, FrictionTakesMuTimesTheNormalImpulseOffTheSlideAndNoMore) {
+  const Vector3d n = Vector3d(0.0, 0.0, 1.0);
+  qs::SurfaceContact s;
+  s.restitution = 0.0;
+  s.friction = 0.5;
+  qs::CollisionBody fast;
+  fast.velocity = Vector3d(3.0, 4.0, -1.0);  // 5 m/s along the surface, 1 m/s into it
+  EXPECT_DOUBLE_EQ(qs::resolve_surface_contact(fast, n, 0.0, s), 1.0);
+  EXPECT_NEAR(fast.velocity.head<2>().norm(), 5.0 - 0.5, 1e-12);  // mu |v_n| off the slide
+  EXPECT_NEAR(fast.velocity.x() / fast.velocity.y(), 0.75, 1e-12);  // in its direction
+  EXPECT_DOUBLE_EQ(fast.velocity.z(), 0.0);  // e = 0: stopped along the normal
+  qs::CollisionBody slow;
+  slow.velocity = Vector3d(0.1, 0.0, -1.0);  // the friction impulse would reverse it: it stops
+  qs::resolve_surface_contact(slow, n, 0.0, s);
+  EXPECT_DOUBLE_EQ(slow.velocity.x(), 0.0);
+}
+
+TEST(SurfaceContact, LeavingTheSurfaceIsNoImpact) {
+  qs::CollisionBody b;
+  b.velocity = Vector3d(0.0, 0.0, 1.0);
+  EXPECT_EQ(qs::resolve_surface_contact(b, Vector3d::UnitZ(), 0.0, {}), 0.0);
+  EXPECT_EQ(b.velocity, Vector3d(0.0, 0.0, 1.0));
+  EXPECT_FALSE(b.impacted);
+}

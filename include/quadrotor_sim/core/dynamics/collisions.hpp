@@ -35,6 +35,26 @@ struct CollisionBody {
 std::vector<std::pair<int, int>> resolve_collisions(std::vector<CollisionBody>& bodies,
                                                     const SphereCollisions& spheres);
 
+/// How a surface of the world answers a contact: restitution e in [0, 1]
+/// (the normal speed kept, reversed), Coulomb friction mu >= 0, and the
+/// impact speed above which the vehicle counts as crashed.
+struct SurfaceContact {
+  double restitution = 0.0;
+  double friction = 0.5;
+  double crash_speed = 4.0;  ///< m/s of normal speed into the surface
+};
+
+/// A body that reaches `depth` m into a fixed surface of outward unit normal
+/// n is moved out along n to touch it and, when it moves into it
+/// (v_n = v . n < 0), given the impulse of an impact with a fixed body:
+///   v_n' = -e v_n, and the tangential velocity v_t reduced by the Coulomb
+///   friction impulse mu (1 + e) |v_n|, to zero at most
+/// (e.g. B. Brogliato, "Nonsmooth Mechanics", 3rd ed., 2016, ch. 4: Newton's
+/// restitution with Coulomb friction at a single contact). Returns the
+/// impact speed -v_n (0 when it was not moving into the surface).
+double resolve_surface_contact(CollisionBody& body, const Eigen::Vector3d& n, double depth,
+                               const SurfaceContact& surface);
+
 /// A vehicle as a body, and a resolved body written back into its state
 /// (Simulator::set_state: its clock goes on).
 CollisionBody collision_body(const Simulator& vehicle);
