@@ -35,6 +35,11 @@
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>geographiclib</depend>
+  <!-- the world's obstacles (core/geometry): Embree 3 casts the rays, Assimp reads
+       meshes, OctoMap octomaps -->
+  <depend>embree</depend>
+  <depend>assimp</depend>
+  <depend>liboctomap-dev</depend>
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-numpy</exec_depend>

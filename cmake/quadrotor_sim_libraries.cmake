@@ -36,8 +36,15 @@ find_package(yaml-cpp REQUIRED)
 # GPS's ENU -> WGS84 conversion.
 find_library(GEOGRAPHICLIB_LIBRARY NAMES Geographic GeographicLib REQUIRED)
 find_path(GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/LocalCartesian.hpp REQUIRED)
+# The world's obstacles (core/geometry): Embree 3 casts the rays, Assimp
+# reads meshes, OctoMap octomaps. Private to the core: its headers name none
+# of them.
+find_package(embree 3 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(octomap REQUIRED)
 
-# Core: the physics (Eigen and yaml-cpp only).
+# Core: the physics and the world's obstacles (its headers need Eigen, yaml-cpp
+# and GeographicLib; Embree, Assimp and OctoMap stay inside it).
 set(QS_CORE_SOURCES
   src/core/config/options.cpp
   src/core/dynamics/airframe.cpp
@@ -64,6 +71,9 @@ set(QS_CORE_SOURCES
   src/core/runtime/vehicle_list.cpp
   src/core/runtime/worker_pool.cpp
   src/core/runtime/world.cpp
+  src/core/geometry/world_geometry.cpp
+  src/core/geometry/model_files.cpp
+  src/core/geometry/scene.cpp
 )
 
 # Identification of an airframe's figures from flight logs: a library of its
@@ -109,6 +119,8 @@ set(QS_LIBRARY_TESTS
   test/core/runtime/test_shard.cpp
   test/core/runtime/test_worker_pool.cpp
   test/core/runtime/test_world.cpp
+  test/core/geometry/test_world_geometry.cpp
+  test/core/geometry/test_scene.cpp
   test/control/test_controller.cpp
   test/control/test_flight_manager.cpp
   test/control/test_min_snap.cpp
@@ -137,6 +149,8 @@ macro(qs_add_library_targets)
   # The World's worker pool (core/runtime/worker_pool.hpp) runs on std::thread.
   find_package(Threads REQUIRED)
   target_link_libraries(quadrotor_sim_core PUBLIC Eigen3::Eigen yaml-cpp ${GEOGRAPHICLIB_LIBRARY} Threads::Threads)
+  target_link_libraries(quadrotor_sim_core PRIVATE embree assimp::assimp octomap)
+  target_include_directories(quadrotor_sim_core SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
   # A call between functions of one source file of a library goes direct
   # and may be inlined, not through the PLT: nobody replaces the libraries'
   # functions with others of the same name at load time (GCC's default for
@@ -210,4 +224,9 @@ function(qs_library_test_setup target)
     QS_IDENTIFY="$<TARGET_FILE:quadrotor_sim_identify>"
   )
   add_dependencies(${target} quadrotor_sim_offline quadrotor_sim_identify)
+  # The world files' tests write octomaps with OctoMap's own API.
+  if(target MATCHES "^test_geometry_")
+    target_link_libraries(${target} octomap)
+    target_include_directories(${target} SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+  endif()
 endfunction()

@@ -21,6 +21,8 @@ QS_DEBIAN_PACKAGES=(
   libvisualization-msgs-dev libtrajectory-msgs-dev rviz python3-rosbag librosbag-dev xvfb imagemagick
   libnodeletlib-dev libnodeletlib-tools pluginlib-dev libtf2-msgs-dev
   libeigen3-dev libyaml-cpp-dev libgeographiclib-dev libgtest-dev
+  # the world's obstacles (core/geometry): ray casting, meshes, octomaps
+  libembree-dev libassimp-dev liboctomap-dev
   python3-rostest python3-rospy python3-tf2-ros python3-matplotlib python3-numpy
   ros-core rosbash python3-setuptools
   # the Python side of the messages (the -dev packages bring only C++)

@@ -1,0 +1,2 @@
+# No obstacles: the airframe's ground alone. The format: docs/worlds.md.
+shapes: []

@@ -1,0 +1,529 @@
+// The scene on Embree 3: one user geometry per analytic kind (boxes, with
+// the octomap voxels among them; spheres; cylinders) whose callbacks run the
+// closed forms of closed_forms.hpp in double precision on the caller's
+// double rays, and one triangle geometry per mesh. Planes are infinite, so
+// they stay outside the BVH: each ray meets them first, which also
+// shortens the range the BVH is searched over.
+//
+// Embree carries rays in single precision. The double origin and direction
+// of each ray reach the callbacks through the ray's id and the intersect
+// context; the best double hit of each ray is kept there, and Embree's
+// float tfar is only the bound of its search (rounded up, so that it never
+// cuts off a closer hit). A triangle that Embree reports is measured again
+// in double against its plane.
+#include "quadrotor_sim/core/geometry/scene.hpp"
+
+#include <embree3/rtcore.h>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+#include "closed_forms.hpp"
+#include "quadrotor_sim/core/config/config_error.hpp"
+
+namespace quadrotor_sim {
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+using geometry::Nearest;
+using geometry::SurfaceHit;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr unsigned kInvalid = RTC_INVALID_GEOMETRY_ID;
+
+// A solid placed in the world: centre c, rotation R (shape -> world).
+struct Placed {
+  Matrix3d R = Matrix3d::Identity();
+  Vector3d c = Vector3d::Zero();
+  bool aligned = true;  // R is the identity (walls, most voxels): no rotation to apply
+  int shape = -1;
+  Vector3d to_local(const Vector3d& p) const { return aligned ? Vector3d(p - c) : Vector3d(R.transpose() * (p - c)); }
+  Vector3d to_local_direction(const Vector3d& d) const { return aligned ? d : Vector3d(R.transpose() * d); }
+  Vector3d to_world_direction(const Vector3d& n) const { return aligned ? n : Vector3d(R * n); }
+};
+
+struct BoxPrim : Placed {
+  Vector3d h;  // half edges
+};
+struct SpherePrim : Placed {
+  double r = 0.0;
+};
+struct CylinderPrim : Placed {
+  double r = 0.0, half_height = 0.0;
+};
+struct PlanePrim : Placed {};  // the plane z = 0 of its frame, solid below
+
+struct Mesh {
+  int shape = -1;
+  std::vector<Vector3d> vertices;  // world
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+};
+
+bool hit_of(const BoxPrim& p, const Vector3d& o, const Vector3d& d, SurfaceHit& hit) {
+  return geometry::ray_box(o, d, p.h, hit);
+}
+bool hit_of(const SpherePrim& p, const Vector3d& o, const Vector3d& d, SurfaceHit& hit) {
+  return geometry::ray_sphere(o, d, p.r, hit);
+}
+bool hit_of(const CylinderPrim& p, const Vector3d& o, const Vector3d& d, SurfaceHit& hit) {
+  return geometry::ray_cylinder(o, d, p.r, p.half_height, hit);
+}
+bool hit_of(const PlanePrim&, const Vector3d& o, const Vector3d& d, SurfaceHit& hit) {
+  return geometry::ray_plane(o, d, hit);
+}
+Nearest nearest_of(const BoxPrim& p, const Vector3d& q) { return geometry::nearest_on_box(q, p.h); }
+Nearest nearest_of(const SpherePrim& p, const Vector3d& q) { return geometry::nearest_on_sphere(q, p.r); }
+Nearest nearest_of(const CylinderPrim& p, const Vector3d& q) {
+  return geometry::nearest_on_cylinder(q, p.r, p.half_height);
+}
+Nearest nearest_of(const PlanePrim&, const Vector3d& q) { return geometry::nearest_on_plane(q); }
+
+// World half extents of each kind's bounding box. A box's: |R| h (Arvo,
+// "Transforming axis-aligned bounding boxes", Graphics Gems, 1990).
+Vector3d half_extents(const BoxPrim& p) { return p.R.cwiseAbs() * p.h; }
+Vector3d half_extents(const SpherePrim& p) { return Vector3d::Constant(p.r); }
+// A cylinder of axis a and half height h: |a_k| h + r sqrt(1 - a_k^2) along
+// world axis k (Quilez, "Cylinder bounding box", iquilezles.org, 2016).
+Vector3d half_extents(const CylinderPrim& p) {
+  const Vector3d a = p.R.col(2);
+  return (a.cwiseAbs() * p.half_height + p.r * (Vector3d::Ones() - a.cwiseAbs2()).cwiseMax(0.0).cwiseSqrt());
+}
+
+// The float next to f towards -inf or +inf (f finite). round_down and
+// round_up: the float nearest x on that side of it (x not NaN; beyond the
+// floats' range, their largest or infinity).
+float float_step(float f, bool up) {
+  if (f == 0.0f) return up ? std::numeric_limits<float>::denorm_min() : -std::numeric_limits<float>::denorm_min();
+  std::uint32_t bits;
+  std::memcpy(&bits, &f, sizeof bits);
+  bits += ((f > 0.0f) == up) ? 1 : -1;  // the magnitude grows or shrinks by one unit in the last place
+  std::memcpy(&f, &bits, sizeof f);
+  return f;
+}
+float round_down(double x) {
+  constexpr double kMax = std::numeric_limits<float>::max();
+  if (x > kMax) return std::numeric_limits<float>::max();
+  if (x < -kMax) return -std::numeric_limits<float>::infinity();
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) > x ? float_step(f, false) : f;
+}
+float round_up(double x) {
+  constexpr double kMax = std::numeric_limits<float>::max();
+  if (x > kMax) return std::numeric_limits<float>::infinity();
+  if (x < -kMax) return -std::numeric_limits<float>::max();
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) < x ? float_step(f, true) : f;
+}
+
+// The best hit of one ray so far.
+struct Best {
+  double t = kInf;
+  int shape = -1;
+  Vector3d n = Vector3d::Zero();  // outward, world
+  // Closer, or as close and of a lower shape index (so that the answer does
+  // not depend on the order Embree visits the shapes in).
+  bool beaten_by(double t_new, int shape_new) const {
+    if (shape < 0) return t_new <= t;
+    return t_new < t || (t_new == t && shape_new < shape);
+  }
+};
+
+// The context of one chunk of rays: Embree's, then the rays in double and
+// their best hits, indexed by the ray's id.
+struct RayContext {
+  RTCIntersectContext embree;
+  const double* origins = nullptr;
+  const double* directions = nullptr;
+  Eigen::Index origin_stride = 3, direction_stride = 3;
+  Best* best = nullptr;
+  Vector3d origin(unsigned id) const { return Eigen::Map<const Vector3d>(origins + id * origin_stride); }
+  Vector3d direction(unsigned id) const { return Eigen::Map<const Vector3d>(directions + id * direction_stride); }
+};
+
+template <typename Prim>
+void bounds(const RTCBoundsFunctionArguments* args) {
+  const Prim& p = static_cast<const Prim*>(args->geometryUserPtr)[args->primID];
+  // Padded by a millionth (relative) and rounded outwards to float, so that
+  // Embree's single-precision search never drops a surface the double
+  // intersection would find.
+  const Vector3d e = half_extents(p);
+  const Vector3d pad = 1e-6 * (Vector3d::Ones() + p.c.cwiseAbs() + e);
+  const Vector3d lo = p.c - e - pad, hi = p.c + e + pad;
+  RTCBounds& b = *args->bounds_o;
+  b.lower_x = round_down(lo.x()), b.lower_y = round_down(lo.y()), b.lower_z = round_down(lo.z());
+  b.upper_x = round_up(hi.x()), b.upper_y = round_up(hi.y()), b.upper_z = round_up(hi.z());
+}
+
+template <typename Prim>
+void intersect(const RTCIntersectFunctionNArguments* args) {
+  const auto* context = reinterpret_cast<const RayContext*>(args->context);
+  const Prim& p = static_cast<const Prim*>(args->geometryUserPtr)[args->primID];
+  RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
+  RTCHitN* hit_n = RTCRayHitN_HitN(args->rayhit, args->N);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    const unsigned id = RTCRayN_id(ray, args->N, i);
+    const Vector3d d = context->direction(id);
+    SurfaceHit hit;
+    if (!hit_of(p, p.to_local(context->origin(id)), p.to_local_direction(d), hit)) continue;
+    float& tfar = RTCRayN_tfar(ray, args->N, i);
+    Best& best = context->best[id];
+    // Within what Embree still searches (a triangle it found may be nearer).
+    if (!(hit.t <= static_cast<double>(tfar)) || !best.beaten_by(hit.t, p.shape)) continue;
+    best.t = hit.t;
+    best.shape = p.shape;
+    best.n = p.to_world_direction(hit.n);
+    tfar = round_up(hit.t);
+    RTCHitN_geomID(hit_n, args->N, i) = args->geomID;
+    RTCHitN_primID(hit_n, args->N, i) = args->primID;
+  }
+}
+
+struct SceneData;
+
+// The deepest contact of one sphere so far.
+struct SphereQuery {
+  const SceneData* scene = nullptr;
+  Vector3d centre = Vector3d::Zero();
+  double radius = 0.0;
+  SphereContact best;
+  void offer(const Nearest& s, int shape, const Placed* frame) {
+    const double depth = radius - s.distance;
+    if (!(depth > 0.0)) return;
+    if (best.shape >= 0 && !(depth > best.depth || (depth == best.depth && shape < best.shape))) return;
+    best.shape = shape;
+    best.depth = depth;
+    best.normal = frame ? frame->to_world_direction(s.normal) : s.normal;
+    best.point = frame ? Vector3d(frame->c + frame->to_world_direction(s.point)) : s.point;
+  }
+  template <typename Prim>
+  void offer(const Prim& p) {
+    offer(nearest_of(p, p.to_local(centre)), p.shape, &p);
+  }
+};
+
+enum class Kind { kBoxes, kSpheres, kCylinders, kMesh };
+
+struct Geometry {
+  Kind kind = Kind::kMesh;
+  int mesh = -1;  // kMesh: index into meshes
+};
+
+struct SceneData {
+  std::vector<BoxPrim> boxes;
+  std::vector<SpherePrim> spheres;
+  std::vector<CylinderPrim> cylinders;
+  std::vector<PlanePrim> planes;
+  std::vector<Mesh> meshes;
+  std::vector<Geometry> geometries;  // by Embree's geometry id
+  std::vector<std::string> names;
+};
+
+bool point_query(RTCPointQueryFunctionArguments* args) {
+  auto* query = static_cast<SphereQuery*>(args->userPtr);
+  const SceneData& s = *query->scene;
+  const Geometry& g = s.geometries[args->geomID];
+  switch (g.kind) {
+    case Kind::kBoxes:
+      query->offer(s.boxes[args->primID]);
+      break;
+    case Kind::kSpheres:
+      query->offer(s.spheres[args->primID]);
+      break;
+    case Kind::kCylinders:
+      query->offer(s.cylinders[args->primID]);
+      break;
+    case Kind::kMesh: {
+      const Mesh& m = s.meshes[g.mesh];
+      const auto& t = m.triangles[args->primID];
+      query->offer(geometry::nearest_on_triangle(query->centre, m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]),
+                   m.shape, nullptr);
+      break;
+    }
+  }
+  return false;  // the query's radius stays: the deepest, not the nearest, is sought
+}
+
+void report_error(void* user, RTCError, const char* message) {
+  auto* last = static_cast<std::string*>(user);
+  if (last->empty()) *last = message ? message : "unknown error";
+}
+
+// A new primitive of `prims` in the frame of shape `index`.
+template <typename Prim>
+Prim& add(std::vector<Prim>& prims, const Shape& s, int index) {
+  Prim& p = prims.emplace_back();
+  p.R = s.rotation;
+  p.c = s.position;
+  p.aligned = s.rotation == Matrix3d::Identity();
+  p.shape = index;
+  return p;
+}
+
+}  // namespace
+
+struct Scene::Impl : SceneData {
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  std::string error;
+
+  ~Impl() {
+    if (scene) rtcReleaseScene(scene);
+    if (device) rtcReleaseDevice(device);
+  }
+
+  void check(const char* what) {
+    if (device && rtcGetDeviceError(device) != RTC_ERROR_NONE && error.empty()) error = "error";
+    if (!error.empty()) throw std::runtime_error(std::string("Scene: Embree failed to ") + what + ": " + error);
+  }
+
+  template <typename Prim>
+  void add_user_geometry(std::vector<Prim>& prims, Kind kind) {
+    if (prims.empty()) return;
+    RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
+    rtcSetGeometryUserPrimitiveCount(g, static_cast<unsigned>(prims.size()));
+    rtcSetGeometryUserData(g, prims.data());
+    rtcSetGeometryBoundsFunction(g, bounds<Prim>, nullptr);
+    rtcSetGeometryIntersectFunction(g, intersect<Prim>);
+    rtcCommitGeometry(g);
+    const unsigned id = rtcAttachGeometry(scene, g);
+    rtcReleaseGeometry(g);
+    if (geometries.size() <= id) geometries.resize(id + 1);
+    geometries[id] = {kind, -1};
+  }
+
+  void add_mesh(std::size_t index) {
+    const Mesh& m = meshes[index];
+    RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* v = static_cast<float*>(
+        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.vertices.size()));
+    auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                             3 * sizeof(unsigned), m.triangles.size()));
+    check("allocate a mesh's buffers");
+    for (std::size_t k = 0; k < m.vertices.size(); ++k) {
+      for (int j = 0; j < 3; ++j) v[3 * k + j] = static_cast<float>(m.vertices[k](j));
+    }
+    for (std::size_t k = 0; k < m.triangles.size(); ++k) {
+      for (int j = 0; j < 3; ++j) t[3 * k + j] = m.triangles[k][j];
+    }
+    rtcCommitGeometry(g);
+    const unsigned id = rtcAttachGeometry(scene, g);
+    rtcReleaseGeometry(g);
+    if (geometries.size() <= id) geometries.resize(id + 1);
+    geometries[id] = {Kind::kMesh, static_cast<int>(index)};
+  }
+};
+
+Scene::Scene(const WorldGeometry& world, SceneOptions options) : impl_(std::make_unique<Impl>()) {
+  validate_world_geometry(world, "Scene");
+  if (options.ground_height && !std::isfinite(*options.ground_height)) {
+    throw ConfigError("Scene: the ground height must be finite");
+  }
+  Impl& s = *impl_;
+  for (std::size_t i = 0; i < world.shapes.size(); ++i) {
+    const Shape& shape = world.shapes[i];
+    const int index = static_cast<int>(i);
+    s.names.push_back(shape.name);
+    switch (shape.type) {
+      case ShapeType::kBox:
+        add(s.boxes, shape, index).h = shape.size / 2;
+        break;
+      case ShapeType::kSphere:
+        add(s.spheres, shape, index).r = shape.radius;
+        break;
+      case ShapeType::kCylinder: {
+        CylinderPrim& c = add(s.cylinders, shape, index);
+        c.r = shape.radius;
+        c.half_height = shape.height / 2;
+        break;
+      }
+      case ShapeType::kPlane:
+        add(s.planes, shape, index);
+        break;
+      case ShapeType::kMesh: {
+        Mesh m;
+        m.shape = index;
+        for (const Vector3d& v : shape.vertices) m.vertices.push_back(shape.position + shape.rotation * v);
+        m.triangles = shape.triangles;
+        s.meshes.push_back(std::move(m));
+        break;
+      }
+      case ShapeType::kVoxels:
+        for (const Voxel& v : shape.voxels) {
+          BoxPrim& b = add(s.boxes, shape, index);
+          b.c = shape.position + shape.rotation * v.centre;
+          b.h = Vector3d::Constant(v.size / 2);
+        }
+        break;
+    }
+  }
+  if (options.ground_height) {
+    PlanePrim ground;
+    ground.c = Vector3d(0.0, 0.0, *options.ground_height);
+    ground.shape = static_cast<int>(s.names.size());
+    s.names.push_back("ground");
+    s.planes.push_back(ground);
+  }
+
+  // Embree starts no threads of its own: the scene is built on this one,
+  // and the queries run on the callers'.
+  s.device = rtcNewDevice("threads=1");
+  if (!s.device) throw std::runtime_error("Scene: Embree could not create a device");
+  rtcSetDeviceErrorFunction(s.device, report_error, &s.error);
+  s.scene = rtcNewScene(s.device);
+  rtcSetSceneBuildQuality(s.scene, RTC_BUILD_QUALITY_HIGH);
+  s.add_user_geometry(s.boxes, Kind::kBoxes);
+  s.add_user_geometry(s.spheres, Kind::kSpheres);
+  s.add_user_geometry(s.cylinders, Kind::kCylinders);
+  for (std::size_t m = 0; m < s.meshes.size(); ++m) s.add_mesh(m);
+  rtcCommitScene(s.scene);
+  s.check("build the scene");
+}
+
+Scene::~Scene() = default;
+Scene::Scene(Scene&&) noexcept = default;
+Scene& Scene::operator=(Scene&&) noexcept = default;
+
+int Scene::shape_count() const { return static_cast<int>(impl_->names.size()); }
+
+const std::string& Scene::shape_name(int index) const {
+  if (index < 0 || index >= shape_count()) {
+    throw std::out_of_range("Scene: no shape " + std::to_string(index) + " (" + std::to_string(shape_count()) +
+                            " shapes)");
+  }
+  return impl_->names[index];
+}
+
+void Scene::cast_rays(const Eigen::Ref<const Rows3>& origins, const Eigen::Ref<const Rows3>& directions,
+                      double max_range, RayHits& out) const {
+  cast_rays(origins, directions, Eigen::VectorXd::Constant(origins.rows(), max_range), out);
+}
+
+void Scene::cast_rays(const Eigen::Ref<const Rows3>& origins, const Eigen::Ref<const Rows3>& directions,
+                      const Eigen::Ref<const Eigen::VectorXd>& max_range, RayHits& out) const {
+  const Eigen::Index n = origins.rows();
+  if (directions.rows() != n || max_range.size() != n) {
+    throw std::invalid_argument("Scene::cast_rays: " + std::to_string(n) + " origins, " +
+                                std::to_string(directions.rows()) + " directions and " +
+                                std::to_string(max_range.size()) + " ranges: they must be as many");
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto ray = [&](const std::string& why) {
+      return std::invalid_argument("Scene::cast_rays: ray " + std::to_string(i) + ": " + why);
+    };
+    if (!origins.row(i).allFinite()) throw ray("the origin is not finite");
+    if (!directions.row(i).allFinite()) throw ray("the direction is not finite");
+    if (!(std::abs(directions.row(i).squaredNorm() - 1.0) <= 2e-6)) {  // |d| within 1e-6 of 1
+      throw ray("the direction is not a unit vector (norm " + std::to_string(directions.row(i).norm()) + ")");
+    }
+    if (!(max_range(i) >= 0.0)) throw ray("the range must be >= 0, got " + std::to_string(max_range(i)));
+  }
+  out.distance.resize(n);
+  out.normal.resize(n, 3);
+  out.shape.resize(n);
+
+  const Impl& s = *impl_;
+  constexpr Eigen::Index kChunk = 256;
+  std::array<RTCRayHit, kChunk> rays;
+  std::array<Best, kChunk> best;
+  RayContext context;
+  rtcInitIntersectContext(&context.embree);
+  context.origin_stride = origins.outerStride();
+  context.direction_stride = directions.outerStride();
+  context.best = best.data();
+  for (Eigen::Index first = 0; first < n; first += kChunk) {
+    const auto m = static_cast<unsigned>(std::min(kChunk, n - first));
+    context.origins = origins.data() + first * origins.outerStride();
+    context.directions = directions.data() + first * directions.outerStride();
+    for (unsigned k = 0; k < m; ++k) {
+      const Vector3d o = context.origin(k), d = context.direction(k);
+      Best& b = best[k];
+      b = Best();
+      b.t = max_range(first + k);
+      for (const PlanePrim& p : s.planes) {
+        SurfaceHit hit;
+        if (hit_of(p, p.to_local(o), p.to_local_direction(d), hit) && b.beaten_by(hit.t, p.shape)) {
+          b.t = hit.t;
+          b.shape = p.shape;
+          b.n = p.to_world_direction(hit.n);
+        }
+      }
+      RTCRay& r = rays[k].ray;
+      r.org_x = static_cast<float>(o.x()), r.org_y = static_cast<float>(o.y()), r.org_z = static_cast<float>(o.z());
+      r.dir_x = static_cast<float>(d.x()), r.dir_y = static_cast<float>(d.y()), r.dir_z = static_cast<float>(d.z());
+      r.tnear = 0.0f;
+      r.tfar = round_up(b.t);
+      r.time = 0.0f;
+      r.mask = ~0u;
+      r.id = k;
+      r.flags = 0;
+      rays[k].hit.geomID = kInvalid;
+      rays[k].hit.primID = kInvalid;
+      rays[k].hit.instID[0] = kInvalid;
+    }
+    // One ray at a time: on random rays (bench/core_bench.cpp --raycast) this
+    // was 1.5 times as fast as rtcIntersect1M on the chunk, which goes through
+    // Embree's stream and N-wide callbacks, and as packets of 8.
+    for (unsigned k = 0; k < m; ++k) rtcIntersect1(s.scene, &context.embree, &rays[k]);
+    for (unsigned k = 0; k < m; ++k) {
+      Best& b = best[k];
+      const RTCHit& h = rays[k].hit;
+      if (h.geomID != kInvalid && s.geometries[h.geomID].kind == Kind::kMesh) {
+        // Embree's triangle, measured again in double against its plane.
+        const Mesh& mesh = s.meshes[s.geometries[h.geomID].mesh];
+        const auto& tri = mesh.triangles[h.primID];
+        Vector3d normal;
+        double t = geometry::ray_triangle_plane(context.origin(k), context.direction(k), mesh.vertices[tri[0]],
+                                                mesh.vertices[tri[1]], mesh.vertices[tri[2]], normal);
+        if (!(t >= 0.0 && t < kInf)) t = rays[k].ray.tfar;
+        if (t <= max_range(first + k) && b.beaten_by(t, mesh.shape)) {
+          b.t = t;
+          b.shape = mesh.shape;
+          b.n = normal;
+        }
+      }
+      const Eigen::Index i = first + k;
+      out.shape(i) = b.shape;
+      if (b.shape < 0) {
+        out.distance(i) = kInf;
+        out.normal.row(i).setZero();
+      } else {
+        out.distance(i) = b.t;
+        const Vector3d d = context.direction(k);
+        out.normal.row(i) = b.n.dot(d) > 0.0 ? Vector3d(-b.n) : b.n;  // unit: each closed form's is
+      }
+    }
+  }
+}
+
+SphereContact Scene::deepest_contact(const Eigen::Vector3d& centre, double radius) const {
+  if (!centre.allFinite()) throw std::invalid_argument("Scene::deepest_contact: the centre is not finite");
+  if (!(radius >= 0.0 && radius < kInf)) {
+    throw std::invalid_argument("Scene::deepest_contact: the radius must be finite and >= 0, got " +
+                                std::to_string(radius));
+  }
+  const Impl& s = *impl_;
+  SphereQuery query;
+  query.scene = &s;
+  query.centre = centre;
+  query.radius = radius;
+  for (const PlanePrim& p : s.planes) query.offer(p);
+  if (s.scene) {
+    alignas(16) RTCPointQuery q;
+    q.x = static_cast<float>(centre.x()), q.y = static_cast<float>(centre.y()), q.z = static_cast<float>(centre.z());
+    q.time = 0.0f;
+    // Wide enough for the centre's rounding to float.
+    q.radius = round_up(radius + 1e-6 * (1.0 + centre.cwiseAbs().maxCoeff()));
+    RTCPointQueryContext context;
+    rtcInitPointQueryContext(&context);
+    rtcPointQuery(s.scene, &q, &context, point_query, &query);
+  }
+  return query.best;
+}
+
+}  // namespace quadrotor_sim
