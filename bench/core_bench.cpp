@@ -1,16 +1,21 @@
 // quadrotor_sim_bench: how fast the vehicle runtime steps an airframe and
 // optionally a second one (the one with every aerodynamic term on), in the
-// same run, their runs alternating. Prints one figure per line,
-// `name value`. A benchmark, not a test.
+// same run, their runs alternating; with --raycast, how fast a world's
+// scene casts rays. Prints one figure per line, `name value`. A benchmark,
+// not a test.
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <functional>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "quadrotor_sim/core/config/config_error.hpp"
 #include "quadrotor_sim/core/dynamics/airframe.hpp"
+#include "quadrotor_sim/core/geometry/scene.hpp"
 #include "quadrotor_sim/core/runtime/world.hpp"
 
 namespace qs = quadrotor_sim;
@@ -53,11 +58,83 @@ double core_steps_per_second(const qs::Airframe& airframe, long steps, double dt
   return steps / std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+/// CPU seconds this thread has run: unlike the wall clock, not counting the
+/// time other processes take the core.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+/// Rays one thread casts per second of wall time and of its CPU time:
+/// `rays` rays from points inside the horizontal extent of the world's
+/// shapes' centres, 0.5 to 5 m over the ground (z = 0, in the scene as a
+/// sensor sees it) and 0.3 m or more from every shape (or where the 1,000th
+/// try falls), in uniformly random directions, 30 m of range, cast in batches
+/// of 1,024; the best of five passes over them.
+int raycast(const std::string& world_file, long rays) {
+  qs::WorldGeometry world;
+  try {
+    world = qs::load_world_geometry(world_file);
+  } catch (const qs::ConfigError& e) {
+    std::fprintf(stderr, "quadrotor_sim_bench: %s\n", e.what());
+    return 2;
+  }
+  qs::SceneOptions options;
+  options.ground_height = 0.0;
+  const qs::Scene scene(world, options);
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = -lo;
+  for (const qs::Shape& s : world.shapes) {
+    lo = lo.cwiseMin(s.position.head<2>());
+    hi = hi.cwiseMax(s.position.head<2>());
+  }
+  if (world.shapes.empty()) lo = Eigen::Vector2d::Constant(-10), hi = -lo;
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> g;
+  qs::Rows3 origins(rays, 3), directions(rays, 3);
+  for (long i = 0; i < rays; ++i) {
+    Eigen::Vector3d o;
+    int tries = 0;
+    do {
+      o = Eigen::Vector3d(lo.x() + (hi.x() - lo.x()) * u(rng), lo.y() + (hi.y() - lo.y()) * u(rng), 0.5 + 4.5 * u(rng));
+    } while (scene.deepest_contact(o, 0.3).shape >= 0 && ++tries < 1000);
+    origins.row(i) = o;
+    directions.row(i) = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+  }
+  constexpr long kBatch = 1024;
+  qs::RayHits hits;
+  double best = 0.0, best_cpu = 0.0;
+  long hit_count = 0;
+  for (int pass = 0; pass < 5; ++pass) {
+    hit_count = 0;
+    const auto start = Clock::now();
+    const double cpu_start = thread_cpu_seconds();
+    for (long first = 0; first < rays; first += kBatch) {
+      const long n = std::min(kBatch, rays - first);
+      scene.cast_rays(origins.middleRows(first, n), directions.middleRows(first, n), 30.0, hits);
+      hit_count += (hits.shape.array() >= 0).count();
+    }
+    best_cpu = std::max(best_cpu, rays / (thread_cpu_seconds() - cpu_start));
+    best = std::max(best, rays / std::chrono::duration<double>(Clock::now() - start).count());
+  }
+  std::fprintf(stderr, "# %d shapes, %.3f of the rays hit one within 30 m\n", scene.shape_count(),
+               static_cast<double>(hit_count) / rays);
+  std::printf("raycast_rays_per_second %.0f\n", best);
+  std::printf("raycast_rays_per_cpu_second %.0f\n", best_cpu);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc >= 3 && argc <= 4 && std::string(argv[1]) == "--raycast") {
+    return raycast(argv[2], argc > 3 ? std::stol(argv[3]) : 1000000);
+  }
   if (argc < 2 || argc > 4) {
-    std::fprintf(stderr, "usage: quadrotor_sim_bench AIRFRAME.yaml [steps [AERO_AIRFRAME.yaml]]\n");
+    std::fprintf(stderr,
+                 "usage: quadrotor_sim_bench AIRFRAME.yaml [steps [AERO_AIRFRAME.yaml]]\n"
+                 "       quadrotor_sim_bench --raycast WORLD.yaml [rays]\n");
     return 2;
   }
   std::vector<qs::Airframe> airframes;

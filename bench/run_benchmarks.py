@@ -11,6 +11,9 @@ Starts its own roscore on a free port and stops everything it started.
   core_aero_rk4_steps_per_second  the same with every aerodynamic term on (hummingbird_x_aero),
                                   alternating with the default airframe in the same run
   core_aero_speed_ratio           the aero figure over the first
+  core_raycast_rays_per_second    quadrotor_sim_bench --raycast: rays one thread casts a second in
+  core_raycast_rays_per_cpu_second  config/worlds/forest.yaml (with the ground), random directions,
+                                  30 m of range, batches of 1,024; per wall and per CPU second
   transport_round_trip_us         a bare RotorSpeeds -> Odometry ping-pong between two processes
   closed_loop_transport_limit     the lockstep loop's ceiling that round trip sets: one
                                   round trip per 4 ms control period
@@ -425,6 +428,11 @@ def main():
             figure("core_rk4_steps_per_second", value(out, "rk4_steps_per_second"))
             figure("core_aero_rk4_steps_per_second", value(out, "aero_rk4_steps_per_second"))
             figure("core_aero_speed_ratio", value(out, "aero_speed_ratio"), "%.2f")
+            out = output_of(["rosrun", "quadrotor_sim", "quadrotor_sim_bench", "--raycast",
+                             os.path.join(share, "config", "worlds", "forest.yaml"),
+                             "300000" if args.quick else "1000000"])
+            figure("core_raycast_rays_per_second", value(out, "raycast_rays_per_second"))
+            figure("core_raycast_rays_per_cpu_second", value(out, "raycast_rays_per_cpu_second"))
 
         if "python" in only:
             bench = os.path.join(os.path.dirname(os.path.abspath(__file__)), "python_batch_bench.py")
