@@ -391,21 +391,8 @@ ContactConfig read_contact(const Reader& in, const YAML::Node& node) {
 }  // namespace
 
 const char* shape_type_name(ShapeType type) {
-  switch (type) {
-    case ShapeType::kBox:
-      return "box";
-    case ShapeType::kSphere:
-      return "sphere";
-    case ShapeType::kCylinder:
-      return "cylinder";
-    case ShapeType::kPlane:
-      return "plane";
-    case ShapeType::kMesh:
-      return "mesh";
-    case ShapeType::kVoxels:
-      return "voxels";
-  }
-  return "?";
+  static const char* const kNames[] = {"box", "sphere", "cylinder", "plane", "mesh", "voxels"};  // ShapeType's order
+  return kNames[static_cast<int>(type)];
 }
 
 WorldGeometry parse_world_geometry(const std::string& yaml_text, const std::string& source,

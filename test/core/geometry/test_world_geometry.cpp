@@ -63,6 +63,8 @@ shapes:
   EXPECT_EQ(w.shapes[2].name, "cylinder2");
   EXPECT_EQ(w.shapes[2].height, 3.0);
   EXPECT_EQ(w.shapes[3].type, qs::ShapeType::kPlane);
+  EXPECT_STREQ(qs::shape_type_name(w.shapes[3].type), "plane");
+  EXPECT_STREQ(qs::shape_type_name(qs::ShapeType::kVoxels), "voxels");
   EXPECT_NEAR(w.shapes[3].rotation.col(2).dot(Eigen::Vector3d(0, -std::sin(0.5), std::cos(0.5))), 1.0, 1e-15);
 }
 
