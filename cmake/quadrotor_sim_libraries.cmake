@@ -119,6 +119,7 @@ set(QS_LIBRARY_TESTS
   test/core/runtime/test_shard.cpp
   test/core/runtime/test_worker_pool.cpp
   test/core/runtime/test_world.cpp
+  test/core/runtime/test_world_obstacles.cpp
   test/core/geometry/test_world_geometry.cpp
   test/core/geometry/test_scene.cpp
   test/control/test_controller.cpp

@@ -48,6 +48,8 @@
   <arg name="restart_on_failure" default=""/>
   <!-- false: no ground plane (free flight below it) -->
   <arg name="ground" default=""/>
+  <!-- a world file of obstacles (config/worlds/, docs/worlds.md) -->
+  <arg name="world" default=""/>
   <!-- false: no sensors at all -->
   <arg name="sensors" default=""/>
   <!-- false: every sensor exact (no noise, no bias) -->

@@ -10,6 +10,8 @@ uint64 commands_clamped     # accepted with speeds limited to [min_speed, max_sp
 uint64 command_timeouts     # times the rotors were spun down for want of commands
 uint64 inputs_rejected      # wind, pose, wrench and efficiency requests refused
 uint64 non_finite_resets    # times a non-finite state forced a reset
-uint64 collisions           # contacts with other vehicles (~collisions/enabled)
+uint64 collisions           # contacts with other vehicles (~collisions/enabled) and with the world's shapes
+uint64 crashes              # impacts at or above the world's crash_speed
 bool rotors_timed_out       # true while spun down for want of commands
 bool on_ground
+bool crashed                # crashed into the world: rotors stopped until `reset`

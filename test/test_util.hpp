@@ -19,6 +19,14 @@ inline Airframe shipped(const std::string& name) {
   return load_airframe(std::string(QS_AIRFRAME_DIR) + "/" + name + ".yaml");
 }
 
+/// A file's text ("" if it cannot be read).
+inline std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 /// A frozen airframe kept with the tests (test/config/airframes/NAME.yaml):
 /// hummingbird_x_drag_free is the default airframe with no aerodynamic term.
 inline Airframe frozen(const std::string& name) {

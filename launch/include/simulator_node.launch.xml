@@ -36,6 +36,7 @@
   <arg name="start_at_hover"/>
   <arg name="restart_on_failure"/>
   <arg name="ground"/>
+  <arg name="world"/>
   <arg name="sensors"/>
   <arg name="sensors_noise"/>
   <arg name="sensors_seed"/>
@@ -88,6 +89,7 @@
     <param if="$(eval start_at_hover != '')" name="start_at_hover" value="$(arg start_at_hover)"/>
     <param if="$(eval restart_on_failure != '')" name="restart_on_failure" value="$(arg restart_on_failure)"/>
     <param if="$(eval ground != '')" name="ground" value="$(arg ground)"/>
+    <param if="$(eval world != '')" name="world" value="$(arg world)"/>
     <param if="$(eval sensors != '')" name="sensors" value="$(arg sensors)"/>
     <param if="$(eval sensors_noise != '')" name="sensors_noise" value="$(arg sensors_noise)"/>
     <param if="$(eval sensors_seed != '')" name="sensors_seed" value="$(arg sensors_seed)"/>

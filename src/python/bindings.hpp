@@ -5,6 +5,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -37,6 +38,8 @@ class PyWorld {
   OutArray sensor(const std::string& name, const py::object& out) const;
   py::array_t<bool> sensor_fresh(const std::string& name) const;
   py::array_t<bool> failed() const;
+  /// One bool per vehicle.
+  py::array_t<bool> flags(const std::function<bool(const Vehicle&)>& flag) const;
 
   /// The vehicles' common rotor count, or ValueError naming `what`.
   py::ssize_t rotor_count(const std::string& what) const;

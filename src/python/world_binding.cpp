@@ -244,10 +244,14 @@ py::array_t<bool> PyWorld::sensor_fresh(const std::string& name) const {
   return a;
 }
 
-py::array_t<bool> PyWorld::failed() const {
+py::array_t<bool> PyWorld::flags(const std::function<bool(const Vehicle&)>& flag) const {
   py::array_t<bool> a(world_.size());
-  for (int i = 0; i < world_.size(); ++i) a.mutable_at(i) = world_.vehicle(i).last_step().failed;
+  for (int i = 0; i < world_.size(); ++i) a.mutable_at(i) = flag(world_.vehicle(i));
   return a;
+}
+
+py::array_t<bool> PyWorld::failed() const {
+  return flags([](const Vehicle& v) { return v.last_step().failed; });
 }
 
 void PyWorld::reset() {
@@ -260,7 +264,8 @@ void bind_world(py::module_& m) {
   m.attr("WORLD_OPTIONS") = option_rows(world_option_table());
   // Docstrings from the tables (kept for the module's lifetime).
   static const std::string world_doc =
-      "World(dt, odom_rate, imu_rate, status_rate, collisions, threads, collision_radius, collision_restitution), "
+      "World(dt, odom_rate, imu_rate, status_rate, collisions, threads, collision_radius, collision_restitution, "
+      "world), "
       "each optional, as keywords or in this order. Rates (Hz) at most 1/dt (ConfigError otherwise), sampled on "
       "the step grid:" +
       keyword_doc(world_option_table(), {});
@@ -309,6 +314,16 @@ raises ValueError and changes nothing.)")
       .def("sensor_fresh", &PyWorld::sensor_fresh, py::arg("name"),
            "Which vehicles got a new reading of the sensor in the last step (M bools).")
       .def("failed", &PyWorld::failed, "Which vehicles' last step was refused (non-finite state), M bools.")
+      .def(
+          "collided",
+          [](const PyWorld& w) {
+            return w.flags([](const Vehicle& v) { return v.last_step().touched_world; });
+          },
+          "Which vehicles touched the world's shapes in the last step, M bools.")
+      .def(
+          "crashed", [](const PyWorld& w) { return w.flags([](const Vehicle& v) { return v.crashed(); }); },
+          "Which vehicles are crashed (an impact at the world's crash_speed or faster; rotors stopped until "
+          "reset), M bools.")
       .def("reset", &PyWorld::reset, "Every vehicle back to its initial state and command; the time stays.")
       .def_property_readonly("size", [](const PyWorld& w) { return w.world().size(); })
       .def("__len__", [](const PyWorld& w) { return w.world().size(); })

@@ -48,6 +48,8 @@ const char* const kUsage =
     "  every odometry (--odom-rate, default 100 Hz) as controller_node does in lockstep.\n"
     "--wind: {mean: [x, y, z], turbulence: {intensity, scale_length, seed}, gusts: [...]},\n"
     "  the form of the simulator's ~wind parameter (m/s, m, s).\n"
+    "--world: a world file of obstacles (docs/worlds.md): the vehicle collides with its shapes, and\n"
+    "  two columns follow the commands: contacts (so far) and crashed (0 or 1).\n"
     "--sensors PREFIX: the airframe's sensors sampled and written, one CSV per sensor that is on,\n"
     "  PREFIX.imu.csv, PREFIX.gps.csv, ... (without it the sensors are off and their rates unchecked).\n";
 
@@ -89,6 +91,7 @@ struct Options {
   std::string rotor_speeds_schedule;
   std::string controller;
   std::string wind;
+  std::string world;
   std::string setpoints;
   double odom_rate = qs::WorldOptions().odom_rate;
   Eigen::Vector3d initial_position = Eigen::Vector3d::Zero();
@@ -137,6 +140,8 @@ Options parse_args(int argc, char** argv) {
       o.setpoints = val;
     } else if (opt == "--wind") {
       o.wind = val;
+    } else if (opt == "--world") {
+      o.world = val;
     } else if (opt == "--odom-rate") {
       o.odom_rate = parse_number(val, opt);
     } else if (opt == "--initial-position") {
@@ -195,8 +200,11 @@ Options parse_args(int argc, char** argv) {
   return o;
 }
 
-void write_row(std::ostream& out, double t, const qs::State& x, const qs::RotorVector& command,
-               qs::AttitudeModel model) {
+/// A row of the CSV: the state, the held command and, with a world, the
+/// contacts so far and the crash flag.
+void write_row(std::ostream& out, double t, const qs::Vehicle& vehicle, qs::AttitudeModel model, bool world) {
+  const qs::State& x = vehicle.state();
+  const qs::RotorVector& command = vehicle.held_command();
   qs::Euler e;
   if (model == qs::AttitudeModel::kEuler) {
     e = {qs::wrap_angle(x.euler.x()), qs::wrap_angle(x.euler.y()), qs::wrap_angle(x.euler.z())};
@@ -224,6 +232,7 @@ void write_row(std::ostream& out, double t, const qs::State& x, const qs::RotorV
   for (int k = 0; k < 3; ++k) put(x.body_rates(k));
   for (int k = 0; k < x.rotor_speeds.size(); ++k) put(x.rotor_speeds(k));
   for (int k = 0; k < command.size(); ++k) put(command(k));
+  if (world) out << ',' << vehicle.counters().collisions << ',' << (vehicle.crashed() ? 1 : 0);
   out << '\n';
 }
 
@@ -288,6 +297,7 @@ int run(const Options& o) {
   world_options.odom_rate = closed_loop ? o.odom_rate : 0.0;
   world_options.imu_rate = o.sensors.empty() ? 0.0 : -1.0;  // the airframe's own when written
   world_options.status_rate = 0.0;
+  world_options.world = o.world;  // throws ConfigError naming the file and the key
   qs::World world(world_options);  // throws ConfigError for a rate above the physics rate
 
   qs::VehicleOptions vehicle_options;
@@ -354,6 +364,7 @@ int run(const Options& o) {
   out << "t,x,y,z,qw,qx,qy,qz,roll,pitch,yaw,u,v,w,p,q,r";
   for (int i = 1; i <= n; ++i) out << ",rotor" << i;
   for (int i = 1; i <= n; ++i) out << ",cmd" << i;
+  if (!o.world.empty()) out << ",contacts,crashed";
   out << '\n';
 
   const long steps = std::lround(o.duration / o.dt);
@@ -369,7 +380,7 @@ int run(const Options& o) {
     row = i;
   };
   follow_schedule();
-  write_row(out, 0.0, vehicle.state(), vehicle.held_command(), o.attitude_model);
+  write_row(out, 0.0, vehicle, o.attitude_model, !o.world.empty());
   while (world.step_count() < steps) {
     qs::step_closed_loop(world, managers);
     if (vehicle.last_step().failed) {
@@ -381,7 +392,7 @@ int run(const Options& o) {
     follow_schedule();
     // Time as k dt, not a running sum, so rows stay on the step grid.
     if (world.step_count() % o.every == 0) {
-      write_row(out, world.time(), vehicle.state(), vehicle.held_command(), o.attitude_model);
+      write_row(out, world.time(), vehicle, o.attitude_model, !o.world.empty());
     }
   }
   out.flush();

@@ -41,7 +41,7 @@ TEST(StatusCounters, TheMessageCarriesTheTableInItsOrder) {
   QS_VEHICLE_STATUS_COUNTERS(QS_ROW)
 #undef QS_ROW
   const Rows message = message_counters();
-  ASSERT_EQ(message.size(), 8u);
+  ASSERT_EQ(message.size(), 9u);
   EXPECT_EQ(message, table);
 }
 

@@ -287,6 +287,29 @@ class BadInput(unittest.TestCase):
             self.assertIn(f.name, str(e.exception))
 
 
+class Obstacles(unittest.TestCase):
+    def test_a_world_file_stops_one_drone_and_crashes_the_faster(self):
+        """Two drones fall onto a box 1 m tall (rotors stopped): from 0.25 m above
+        its top (2.2 m/s) one lands; from 1.2 m (4.85 m/s) the other crashes."""
+        with tempfile.NamedTemporaryFile("w", suffix=".yaml") as f:
+            f.write("shapes:\n  - {type: box, size: [10, 10, 1], position: [0, 0, 0.5]}\n")
+            f.flush()
+            world = core.World(dt=0.001, world=f.name)
+            airframe = core.load_airframe(AIRFRAME)
+            world.add_vehicles(airframe, np.array([[0.0, 0.0, 1.5], [3.0, 0.0, 2.45]]), sensors=False)
+            touched = np.zeros(2, dtype=bool)
+            for _ in range(1000):
+                world.step()
+                touched |= world.collided()
+            self.assertTrue(np.all(touched))
+            np.testing.assert_array_equal(world.crashed(), [False, True])
+            np.testing.assert_allclose(world.states()[:, 2], 1.25, atol=1e-3)  # on the top, 0.25 m sphere
+            world.reset()
+            np.testing.assert_array_equal(world.crashed(), [False, False])
+        with self.assertRaisesRegex(core.ConfigError, "nonexistent.yaml"):
+            core.World(world="/nonexistent.yaml")
+
+
 class Options(unittest.TestCase):
     """World(...) and add_vehicles(...) take the rows of the core's option
     tables (WORLD_OPTIONS, VEHICLE_OPTIONS): their keywords, defaults, types

@@ -347,3 +347,30 @@ TEST(OfflineRunner, WindMovesTheDefaultAirframeAndABareOneSaysWhy) {
             std::string::npos)
       << bare.err;
 }
+
+TEST(OfflineRunner, AWorldFileStopsTheBodyOnABoxAndCountsTheContacts) {
+  // Free fall (rotors stopped) from 1.5 m onto a box 1 m tall: its 0.25 m
+  // sphere lands on the top after 0.25 m, at sqrt(2 g 0.25) = 2.2 m/s, below
+  // the default crash speed of 4 m/s.
+  const std::string world = write_file("box_world.yaml", "shapes:\n  - {type: box, size: [4, 4, 1], position: [0, 0, 0.5]}\n");
+  const Result r = run("--airframe " + airframe("hummingbird_x") + " --duration 2 --every 100 --rotor-speeds 0,0,0,0" +
+                       " --initial-position 0,0,1.5 --world " + world);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = csv(r.out);
+  ASSERT_EQ(rows.size(), 22u);
+  ASSERT_EQ(rows[0].size(), 27u);
+  EXPECT_EQ(rows[0][25], "contacts");
+  EXPECT_EQ(rows[0][26], "crashed");
+  EXPECT_EQ(rows[1][25], "0");
+  EXPECT_NEAR(std::stod(rows.back()[3]), 1.25, 1e-3);  // z on the box, its sphere's radius above it
+  EXPECT_GT(std::stoi(rows.back()[25]), 0);
+  EXPECT_EQ(rows.back()[26], "0");
+  // From 2.45 m: 1.2 m of fall, sqrt(2 g 1.2) = 4.85 m/s at the top, a crash.
+  const Result fast = run("--airframe " + airframe("hummingbird_x") + " --duration 2 --every 100 --rotor-speeds 0,0,0,0" +
+                          " --initial-position 0,0,2.45 --world " + world);
+  ASSERT_EQ(fast.exit_code, 0) << fast.err;
+  EXPECT_EQ(csv(fast.out).back()[26], "1");
+  expect_refused({{"--airframe " + airframe("hummingbird_x") + " --duration 1 --rotor-speeds 0,0,0,0 --world " +
+                       write_file("bad_world.yaml", "shapes:\n  - {type: box, sise: [1, 1, 1]}\n"),
+                   "did you mean 'size'?"}});
+}

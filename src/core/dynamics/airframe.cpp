@@ -15,8 +15,8 @@ namespace {
 
 // The top-level keys of an airframe file; each section beyond the physics
 // is parsed in its own file (sensors: sensor_config.cpp).
-const std::vector<std::string> kAirframeKeys = {"mass",   "inertia", "gravity", "drag",        "ground",
-                                                "rotors", "sensors", "battery", "aerodynamics"};
+const std::vector<std::string> kAirframeKeys = {"mass",   "inertia", "gravity", "drag",         "ground",
+                                                "rotors", "sensors", "battery", "aerodynamics", "collision"};
 
 }  // namespace
 
@@ -54,6 +54,13 @@ Airframe parse_airframe(const std::string& yaml_text, const std::string& source)
     in.check_keys(ground, "ground", {"enabled", "height"});
     if (const YAML::Node en = ground["enabled"]) a.ground_enabled = in.boolean(en, "ground.enabled");
     if (const YAML::Node h = ground["height"]) a.ground_height = in.number(h, "ground.height");
+  }
+
+  if (const YAML::Node collision = in.child(root, "collision", "collision", false)) {
+    if (!collision.IsMap()) in.fail("collision", "expected a mapping {radius: ..}");
+    in.check_keys(collision, "collision", {"radius"});
+    a.collision_radius = in.number(collision, "radius", "collision.radius");
+    in.positive(*a.collision_radius, "collision.radius");
   }
 
   const YAML::Node rotors = in.child(root, "rotors", "rotors", true);

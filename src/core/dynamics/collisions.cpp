@@ -49,7 +49,7 @@ std::vector<std::pair<int, int>> resolve_collisions(std::vector<CollisionBody>& 
 }
 
 double resolve_surface_contact(CollisionBody& body, const Eigen::Vector3d& n, double depth,
-                               const SurfaceContact& surface) {
+                               const ContactConfig& surface) {
   assert(surface.restitution >= 0.0 && surface.restitution <= 1.0 && surface.friction >= 0.0);
   if (depth > 0.0) {
     body.position += n * depth;

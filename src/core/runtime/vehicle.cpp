@@ -64,6 +64,7 @@ void Vehicle::reset() {
                    options_.start_at_hover);
   input_.rotor_speed_commands = command_.held();
   wrench_.clear();
+  crashed_ = false;
   // A fresh pack, under the load of the initial rotor speeds.
   battery_.restart(model(), state().rotor_speeds);
 }
@@ -77,6 +78,7 @@ VehicleCounters Vehicle::counters() const {
   c.steps = steps_;
   c.non_finite_resets = non_finite_resets_;
   c.collisions = collisions_;
+  c.crashes = crashes_;
   c.poses_rejected = poses_rejected_;
   c.front_end_rejected = front_end_rejected_;
   c.commands = command_.counters();
@@ -148,6 +150,7 @@ void Vehicle::step(long k, double dt) {
   report_ = StepReport();
   const double t = static_cast<double>(k) * dt;
   report_.timed_out = command_.apply(t, input_.rotor_speed_commands);
+  if (crashed_) input_.rotor_speed_commands.setZero();
   report_.battery_cut_off = battery_.apply(model(), state().rotor_speeds, dt, input_.rotor_speed_commands);
   wrench_.apply(t, input_.external_force, input_.external_torque);
   input_.wind = wind_.apply(t, dt, sim_.state(), airframe().ground_height);
@@ -164,6 +167,23 @@ void Vehicle::step(long k, double dt) {
       reset();
     }
   }
+}
+
+void Vehicle::touch_world(const SphereContact& contact, const ContactConfig& config) {
+  CollisionBody body = collision_body();
+  const double impact = resolve_surface_contact(body, contact.normal, contact.depth, config);
+  apply_collision(body);
+  ++collisions_;
+  report_.touched_world = true;
+  world_contact_ = {contact.shape, contact.point, contact.normal, impact};
+  if (crashed_ || impact < config.crash_speed) return;
+  // The propellers hit: the rotors stop at once and stay stopped.
+  crashed_ = true;
+  report_.crashed = true;
+  ++crashes_;
+  State x = sim_.state();
+  x.rotor_speeds.setZero();
+  sim_.set_state(x);
 }
 
 void Vehicle::configure_sensors(const SensorsConfig& config, const SensorSchedule& schedule) {

@@ -27,6 +27,8 @@ const std::vector<Option<WorldOptions>>& world_option_table() {
       {"collisions/restitution", T::kNumber, [](O& o) -> double& { return o.spheres.restitution; }, "",
        OptionRange::between(0.0, 1.0), "e: the share of the normal relative speed a contact keeps, reversed", "",
        "collision_restitution"},
+      {"world", T::kText, [](O& o) -> std::string& { return o.world; }, "", {},
+       "a world file of obstacles (docs/worlds.md): the vehicles collide with its shapes", "none"},
   };
   return table;
 }
@@ -40,6 +42,17 @@ World::World(WorldOptions options) : options_(options) {
     throw ConfigError("first_index: must be >= 0, got " + std::to_string(options_.first_index));
   }
   pool_ = std::make_unique<WorkerPool>(options_.threads);
+  if (!options_.world.empty()) {
+    geometry_ = load_world_geometry(options_.world);  // throws ConfigError naming the file and the key
+    scene_ = std::make_shared<const Scene>(geometry_);
+  }
+}
+
+void World::touch_world(Vehicle& v) const {
+  // The vehicle's sphere: the airframe's collision radius, else the World's.
+  const double r = v.airframe().collision_radius.value_or(options_.spheres.radius);
+  const SphereContact contact = scene_->deepest_contact(v.state().position, r);
+  if (contact.shape >= 0) v.touch_world(contact, geometry_.contact);
 }
 
 Vehicle& World::add_vehicle(const Airframe& airframe, VehicleOptions options) {
@@ -79,6 +92,7 @@ void World::step_with(const After& after) {
   const long k = k_;
   const double dt = options_.dt;
   const bool collide = options_.collisions && stepped_.size() > 1;
+  const bool obstacles = scene_ != nullptr;
   // Which vehicles sampled their IMU: only kept when one of them has one.
   const bool imu = imu_vehicles_ > 0;
   if (imu) imu_fresh_.resize(stepped_.size());  // each entry is written below
@@ -91,6 +105,7 @@ void World::step_with(const After& after) {
   pool_->run(size(), [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
       vehicles[i]->step(k, dt);
+      if (obstacles) touch_world(*vehicles[i]);
       if (collide) continue;
       sample(i);
       after(i);

@@ -231,6 +231,7 @@ void VehicleInterface::publish_status(const ros::Time& stamp, double sim_time, d
 #undef QS_STATUS_FIELD
   status_.rotors_timed_out = vehicle_.rotors_timed_out();
   status_.on_ground = vehicle_.on_ground();
+  status_.crashed = vehicle_.crashed();
   status_pub_.publish(status_);
 }
 

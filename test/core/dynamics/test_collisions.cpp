@@ -87,7 +87,7 @@ TEST(SurfaceContact, MovesOutAndReversesTheNormalSpeedByTheRestitution) {
   qs::CollisionBody b;
   b.position = Vector3d(1.0, 0.0, 0.0);
   b.velocity = Vector3d(-2.0, 0.0, 0.0);  // into a wall whose normal is +x
-  qs::SurfaceContact s;
+  qs::ContactConfig s;
   s.restitution = 0.25;
   s.friction = 0.0;
   const double impact = qs::resolve_surface_contact(b, Vector3d::UnitX(), 0.01, s);
@@ -99,7 +99,7 @@ TEST(SurfaceContact, MovesOutAndReversesTheNormalSpeedByTheRestitution) {
 
 TEST(SurfaceContact, FrictionTakesMuTimesTheNormalImpulseOffTheSlideAndNoMore) {
   const Vector3d n = Vector3d(0.0, 0.0, 1.0);
-  qs::SurfaceContact s;
+  qs::ContactConfig s;
   s.restitution = 0.0;
   s.friction = 0.5;
   qs::CollisionBody fast;

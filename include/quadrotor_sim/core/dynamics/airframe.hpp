@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <stdexcept>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,10 @@ struct Airframe {
   Eigen::Vector3d drag_quadratic = Eigen::Vector3d::Zero();  ///< N/(m/s)^2, body axes
   bool ground_enabled = true;
   double ground_height = 0.0;  ///< m, world z of the ground plane
+  /// m: the sphere the vehicle collides as, with other vehicles and the
+  /// world's shapes (`collision: {radius}`); none: the World's
+  /// collisions/radius.
+  std::optional<double> collision_radius;
   double thrust_coefficient = 0.0;  ///< k_f, N/(rad/s)^2
   double torque_coefficient = 0.0;  ///< k_m, N m/(rad/s)^2
   double time_constant = 0.0;       ///< tau_m, s (spin-up, if time_constant_down is set)

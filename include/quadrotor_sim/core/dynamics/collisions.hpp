@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "quadrotor_sim/core/dynamics/model.hpp"
+#include "quadrotor_sim/core/geometry/world_geometry.hpp"
 
 namespace quadrotor_sim {
 
@@ -35,15 +36,6 @@ struct CollisionBody {
 std::vector<std::pair<int, int>> resolve_collisions(std::vector<CollisionBody>& bodies,
                                                     const SphereCollisions& spheres);
 
-/// How a surface of the world answers a contact: restitution e in [0, 1]
-/// (the normal speed kept, reversed), Coulomb friction mu >= 0, and the
-/// impact speed above which the vehicle counts as crashed.
-struct SurfaceContact {
-  double restitution = 0.0;
-  double friction = 0.5;
-  double crash_speed = 4.0;  ///< m/s of normal speed into the surface
-};
-
 /// A body that reaches `depth` m into a fixed surface of outward unit normal
 /// n is moved out along n to touch it and, when it moves into it
 /// (v_n = v . n < 0), given the impulse of an impact with a fixed body:
@@ -53,7 +45,7 @@ struct SurfaceContact {
 /// restitution with Coulomb friction at a single contact). Returns the
 /// impact speed -v_n (0 when it was not moving into the surface).
 double resolve_surface_contact(CollisionBody& body, const Eigen::Vector3d& n, double depth,
-                               const SurfaceContact& surface);
+                               const ContactConfig& surface);
 
 /// A vehicle as a body, and a resolved body written back into its state
 /// (Simulator::set_state: its clock goes on).

@@ -17,6 +17,7 @@
 #include "quadrotor_sim/core/dynamics/airframe.hpp"
 #include "quadrotor_sim/core/dynamics/collisions.hpp"
 #include "quadrotor_sim/core/dynamics/model.hpp"
+#include "quadrotor_sim/core/geometry/scene.hpp"
 #include "quadrotor_sim/core/runtime/battery.hpp"
 #include "quadrotor_sim/core/runtime/verdict.hpp"
 #include "quadrotor_sim/core/runtime/vehicle_parts.hpp"
@@ -56,7 +57,8 @@ const std::vector<Option<VehicleOptions>>& vehicle_option_table();
 struct VehicleCounters {
   unsigned long steps = 0;
   unsigned long non_finite_resets = 0;
-  unsigned long collisions = 0;
+  unsigned long collisions = 0;  ///< contacts with other vehicles and with the world's shapes
+  unsigned long crashes = 0;
   unsigned long poses_rejected = 0;      ///< set_pose requests refused
   unsigned long front_end_rejected = 0;  ///< inputs a front end refused (refuse_input)
   CommandHold::Counters commands;
@@ -83,10 +85,21 @@ struct VehicleCounters {
   X(command_timeouts, c.commands.timeouts, "times the rotors were spun down for want of commands") \
   X(inputs_rejected, c.inputs_rejected(), "wind, pose, wrench and efficiency requests refused") \
   X(non_finite_resets, c.non_finite_resets, "times a non-finite state forced a reset")       \
-  X(collisions, c.collisions, "contacts with other vehicles (~collisions/enabled)")
+  X(collisions, c.collisions, "contacts with other vehicles (~collisions/enabled) and with the world's shapes") \
+  X(crashes, c.crashes, "impacts at or above the world's crash_speed")
+
+/// A vehicle's contact with the world's shapes (the last one).
+struct WorldContact {
+  int shape = -1;  ///< the World's scene().shape_name(shape)
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();   ///< world, m: the surface point touched
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< world, unit, from the surface towards the vehicle
+  double impact_speed = 0.0;  ///< m/s into the surface (0: resting on it)
+};
 
 /// What the last step did that a front end may want to tell its user.
 struct StepReport {
+  bool touched_world = false;  ///< a contact with the world's shapes in this step (Vehicle::world_contact)
+  bool crashed = false;        ///< the vehicle crashed in this step: rotors stopped until reset
   bool timed_out = false;  ///< the command timeout began in this step: rotors spinning down
   bool failed = false;     ///< the step was refused (see error)
   bool battery_cut_off = false;  ///< the pack fell below its cut-off in this step: rotors stopped
@@ -127,7 +140,7 @@ class Vehicle {
   }
 
   /// Step k: from sim time k dt to (k + 1) dt (the World calls this). In
-  /// this order: the held command (zero after the timeout), the battery's
+  /// this order: the held command (zero after the timeout or a crash), the battery's
   /// limit on it, the wrench, the wind, the physics; a refused step then
   /// restarts the vehicle (options().restart_on_failure) or keeps the last
   /// good state.
@@ -170,6 +183,14 @@ class Vehicle {
   CollisionBody collision_body() const { return quadrotor_sim::collision_body(sim_); }
   void apply_collision(const CollisionBody& body) { quadrotor_sim::apply_collision(body, sim_); }
   void count_collision() { ++collisions_; }
+  /// A contact with the world's shapes after the step (the World's, on the
+  /// vehicle's thread): moved out of the shape and given the impact
+  /// (resolve_surface_contact), counted; an impact at or above
+  /// contact.crash_speed crashes the vehicle.
+  void touch_world(const SphereContact& contact, const ContactConfig& config);
+  /// Crashed: the rotors stopped and commanded to zero until reset().
+  bool crashed() const { return crashed_; }
+  const WorldContact& world_contact() const { return world_contact_; }
 
  private:
   State initial_state() const;
@@ -186,6 +207,9 @@ class Vehicle {
   Input input_;  ///< what acts over the step (the parts' shares)
   double t_ = 0.0;  ///< sim time now (the end of the last step), s
   unsigned long steps_ = 0, non_finite_resets_ = 0, collisions_ = 0, poses_rejected_ = 0, front_end_rejected_ = 0;
+  unsigned long crashes_ = 0;
+  bool crashed_ = false;
+  WorldContact world_contact_;
   StepReport report_;
 };
 

@@ -17,6 +17,7 @@
 #include "quadrotor_sim/core/dynamics/collisions.hpp"
 #include "quadrotor_sim/core/config/config_error.hpp"
 #include "quadrotor_sim/core/config/options.hpp"
+#include "quadrotor_sim/core/geometry/scene.hpp"
 #include "quadrotor_sim/core/runtime/vehicle.hpp"
 #include "quadrotor_sim/core/runtime/worker_pool.hpp"
 
@@ -40,6 +41,9 @@ struct WorldOptions {
   /// swarm: its block's first): vehicle i draws wind stream and sensor seed
   /// first_index + i, so a vehicle's noise does not depend on the sharding.
   int first_index = 0;
+  /// A world file of obstacles (docs/worlds.md; "" for none): the vehicles
+  /// collide with its shapes, and the sensors that cast rays see them.
+  std::string world;
 };
 
 /// The World's options, one row each (core/config/options.hpp): the
@@ -99,6 +103,9 @@ class World {
   /// The pairs (vehicle indices, smaller first) that touched in the last step.
   const std::vector<std::pair<int, int>>& collisions() const { return touched_; }
   const WorldOptions& options() const { return options_; }
+  /// The obstacles of options().world, or nullptr without a world file.
+  const Scene* scene() const { return scene_.get(); }
+  const WorldGeometry& geometry() const { return geometry_; }
 
  private:
   WorldOptions options_;
@@ -114,6 +121,10 @@ class World {
   std::vector<std::pair<int, int>> touched_;
   std::vector<char> imu_fresh_;  ///< per vehicle, written by its own thread
   std::unique_ptr<WorkerPool> pool_;
+  WorldGeometry geometry_;
+  std::shared_ptr<const Scene> scene_;
+  /// Vehicle i against the scene after its step.
+  void touch_world(Vehicle& v) const;
   long k_ = 0;
 };
 
