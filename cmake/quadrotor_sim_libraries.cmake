@@ -49,6 +49,7 @@ set(QS_CORE_SOURCES
   src/core/aero/wind.cpp
   src/core/sensors/gps.cpp
   src/core/sensors/imu.cpp
+  src/core/sensors/sensor.cpp
   src/core/sensors/sensor_config.cpp
   src/core/sensors/sensor_suite.cpp
   src/core/sensors/magnetometer.cpp
@@ -99,9 +100,15 @@ set(QS_LIBRARY_TESTS
   test/core/dynamics/test_model.cpp
   test/core/aero/test_aerodynamics.cpp
   test/core/aero/test_wind.cpp
+  test/core/sensors/test_barometer.cpp
+  test/core/sensors/test_gps.cpp
   test/core/sensors/test_imu.cpp
+  test/core/sensors/test_magnetometer.cpp
+  test/core/sensors/test_noisy_odometry.cpp
+  test/core/sensors/test_rangefinder.cpp
   test/core/sensors/test_sensor_config.cpp
-  test/core/sensors/test_sensors.cpp
+  test/core/sensors/test_sensor_list.cpp
+  test/core/sensors/test_sensor_suite.cpp
   test/core/runtime/test_battery.cpp
   test/core/runtime/test_pacing.cpp
   test/core/runtime/test_shard.cpp

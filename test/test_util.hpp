@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -38,6 +39,12 @@ inline Input constant_rotors(const Airframe& a, double Omega) {
   Input u;
   u.rotor_speed_commands = RotorVector::Constant(a.rotor_count(), Omega);
   return u;
+}
+
+/// A path for a file of this test process alone (ctest runs the cases in
+/// parallel) in gtest's temporary folder.
+inline std::string scratch(const std::string& name) {
+  return testing::TempDir() + std::to_string(getpid()) + "_" + name;
 }
 
 /// What a program run by run_program did.

@@ -25,78 +25,10 @@ namespace {
 const Columns kPositionColumns = {"x", "y", "z"};
 const Columns kVectorColumns = {"x", "y", "z"};
 
-/// Position, attitude (qw, qx, qy, qz), velocity and rates as 13 numbers of a row.
-void write_pose_twist(const Eigen::Vector3d& p, const Eigen::Quaterniond& q, const Eigen::Vector3d& v,
-                      const Eigen::Vector3d& omega, double* row) {
-  for (int k = 0; k < 3; ++k) row[k] = p(k);
-  row[3] = q.w();
-  row[4] = q.x();
-  row[5] = q.y();
-  row[6] = q.z();
-  for (int k = 0; k < 3; ++k) row[7 + k] = v(k);
-  for (int k = 0; k < 3; ++k) row[10 + k] = omega(k);
-}
-
 /// A vehicle's state as a row of kStateColumns (world position, attitude
 /// body -> world, body velocity, body rates).
 void write_state(const State& x, double* row) {
   write_pose_twist(x.position, x.attitude, x.velocity, x.body_rates, row);
-}
-
-/// Each sensor's reading as a row: its time first, then its values.
-struct SensorRow {
-  const char* name;
-  Sensor sensor;
-  Columns columns;
-  void (*write)(const SensorSuite& s, double dt, double* row);
-};
-
-template <typename S>
-double stamp(const S& sample, double dt) {
-  return static_cast<double>(sample.step) * dt;
-}
-
-const std::vector<SensorRow>& sensor_rows() {
-  static const std::vector<SensorRow> rows = {
-      {"imu", Sensor::kImu, {"t", "ax", "ay", "az", "gx", "gy", "gz"},
-       [](const SensorSuite& s, double dt, double* r) {
-         r[0] = stamp(s.imu(), dt);
-         for (int k = 0; k < 3; ++k) r[1 + k] = s.imu().reading.linear_acceleration(k);
-         for (int k = 0; k < 3; ++k) r[4 + k] = s.imu().reading.angular_velocity(k);
-       }},
-      {"gps", Sensor::kGps, {"t", "latitude", "longitude", "altitude", "ve", "vn", "vu"},
-       [](const SensorSuite& s, double dt, double* r) {
-         const GpsReading& g = s.gps().reading;
-         r[0] = stamp(s.gps(), dt);
-         r[1] = g.latitude;
-         r[2] = g.longitude;
-         r[3] = g.altitude;
-         for (int k = 0; k < 3; ++k) r[4 + k] = g.velocity(k);
-       }},
-      {"magnetometer", Sensor::kMagnetometer, {"t", "bx", "by", "bz"},
-       [](const SensorSuite& s, double dt, double* r) {
-         r[0] = stamp(s.magnetic_field(), dt);
-         for (int k = 0; k < 3; ++k) r[1 + k] = s.magnetic_field().reading(k);
-       }},
-      {"barometer", Sensor::kBarometer, {"t", "pressure", "temperature"},
-       [](const SensorSuite& s, double dt, double* r) {
-         r[0] = stamp(s.barometer(), dt);
-         r[1] = s.barometer().reading.pressure;
-         r[2] = s.barometer().reading.temperature;
-       }},
-      {"rangefinder", Sensor::kRangefinder, {"t", "range"},
-       [](const SensorSuite& s, double dt, double* r) {
-         r[0] = stamp(s.range(), dt);
-         r[1] = s.range().reading.range;
-       }},
-      {"odometry", Sensor::kNoisyOdometry, {"t", "x", "y", "z", "qw", "qx", "qy", "qz", "u", "v", "w", "p", "q", "r"},
-       [](const SensorSuite& s, double dt, double* r) {
-         const OdometryReading& o = s.odometry().reading;
-         r[0] = stamp(s.odometry(), dt);
-         write_pose_twist(o.position, o.orientation, o.velocity, o.angular_velocity, r + 1);
-       }},
-  };
-  return rows;
 }
 
 }  // namespace

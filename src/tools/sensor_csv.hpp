@@ -1,5 +1,6 @@
 // The offline runner's sensor output: one CSV per sensor that is on, a row
-// per reading, stamped with the step it was measured at. No ROS.
+// per reading (the sensor's row of the core, sensor_rows()), stamped with
+// the step it was measured at. No ROS.
 #pragma once
 
 #include <fstream>
@@ -26,6 +27,7 @@ class SensorCsv {
  private:
   std::vector<std::unique_ptr<std::ofstream>> files_;  ///< by sensor; null: off
   std::vector<std::string> paths_;
+  std::vector<double> values_;  ///< the row being written
 };
 
 }  // namespace quadrotor_sim::cli

@@ -22,11 +22,7 @@ namespace qs = quadrotor_sim;
 namespace {
 
 using Result = quadrotor_sim::test::ProgramResult;
-
-/// A file of this test process alone: ctest runs the cases in parallel.
-std::string scratch(const std::string& name) {
-  return testing::TempDir() + std::to_string(getpid()) + "_" + name;
-}
+using quadrotor_sim::test::scratch;
 
 std::string airframe(const std::string& name) {
   return std::string(QS_AIRFRAME_DIR) + "/" + name + ".yaml";

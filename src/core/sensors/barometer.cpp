@@ -23,6 +23,32 @@ double isa_pressure(double H) {
   return isa::p0 * std::pow(isa_temperature(H) / isa::T0, isa::g0 * isa::M / (isa::R_star * isa::L));
 }
 
+// MS5611 (datasheet DA5611-01BA03, 2017): RMS resolution 0.012 mbar = 1.2 Pa
+// at OSR 4096; bias drift 0.1 Pa/sqrt(s), not a datasheet figure.
+BarometerConfig::BarometerConfig() {
+  rate = 50.0;
+  sigma = 1.2;
+  bias_random_walk = 0.1;
+}
+
+void BarometerSensor::read(const SensorYaml& s, BarometerConfig& b) {
+  s.read_sensor(b, {{"sigma", &b.sigma}, {"bias_random_walk", &b.bias_random_walk}});
+}
+
+void BarometerSensor::check(const SensorCheck& s, const BarometerConfig& b) {
+  s.non_negative(b.sigma, "sigma");
+  s.non_negative(b.bias_random_walk, "bias_random_walk");
+}
+
+BarometerReading BarometerSensor::sample(BarometerModel& m, const BarometerConfig& c, const BodyTruth& b) {
+  return m.measure(b.at(c.mounting).z());
+}
+
+void BarometerSensor::write(const BarometerReading& r, double* row) {
+  row[0] = r.pressure;
+  row[1] = r.temperature;
+}
+
 BarometerModel::BarometerModel(const BarometerConfig& c, double reference_altitude, NoiseStream stream)
     : stream_(stream),
       h0_(reference_altitude),

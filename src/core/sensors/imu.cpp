@@ -1,8 +1,80 @@
 #include "quadrotor_sim/core/sensors/imu.hpp"
 
 #include <cmath>
+#include <string>
+#include <vector>
+
+#include "quadrotor_sim/core/dynamics/attitude.hpp"
 
 namespace quadrotor_sim {
+namespace {
+
+constexpr double kDeg = kRadPerDeg;
+
+const std::vector<std::string> kAxisKeys = {"noise_density", "random_walk", "turn_on_bias_sigma",
+                                            "range",         "bias",        "bias_correlation_time"};
+
+void read_axis(const SensorYaml& imu, const char* name, ImuAxisConfig& a) {
+  const std::optional<SensorYaml> s = imu.mapping(name, kAxisKeys);
+  if (!s) return;
+  s->number("noise_density", a.noise_density);
+  s->number("random_walk", a.random_walk);
+  s->number("turn_on_bias_sigma", a.turn_on_bias_sigma);
+  s->number("range", a.range);
+  s->vector3("bias", a.bias);
+  s->number("bias_correlation_time", a.bias_correlation_time);
+}
+
+void check_axis(const SensorCheck& s, const ImuAxisConfig& a) {
+  s.non_negative(a.noise_density, "noise_density");
+  s.non_negative(a.random_walk, "random_walk");
+  s.non_negative(a.turn_on_bias_sigma, "turn_on_bias_sigma");
+  s.non_negative(a.range, "range");
+  s.finite(a.bias, "bias");
+  s.non_negative(a.bias_correlation_time, "bias_correlation_time");
+}
+
+}  // namespace
+
+// Defaults: the InvenSense MPU-6000 of the Pixhawk 1 (datasheet
+// PS-MPU-6000A-00 rev 3.4, 2013): gyro rate noise 0.005 deg/s/sqrt(Hz), accel
+// noise 400 ug/sqrt(Hz), full scales +-2000 deg/s and +-16 g. The datasheet
+// gives no bias instability: the random walks, the turn-on bias sigmas and
+// the correlation times are the defaults of RotorS's IMU plugin
+// (rotors_gazebo_plugins/gazebo_imu_plugin.h, after an ADIS16448), here with
+// Kalibr's pure random walk (no correlation time) by default.
+ImuConfig::ImuConfig() {
+  rate = 200.0;
+  gyroscope.noise_density = 0.005 * kDeg;  // 8.73e-5 rad/s/sqrt(Hz)
+  gyroscope.random_walk = 3.8785e-5;
+  gyroscope.turn_on_bias_sigma = 0.0087;
+  gyroscope.range = 2000.0 * kDeg;
+  accelerometer.noise_density = 400e-6 * 9.80665;  // 3.92e-3 m/s^2/sqrt(Hz)
+  accelerometer.random_walk = 6.0e-3;
+  accelerometer.turn_on_bias_sigma = 0.1960;
+  accelerometer.range = 16.0 * 9.80665;
+}
+
+void ImuSensor::read(const SensorYaml& s, ImuConfig& c) {
+  s.read_sensor(c, {}, {"gyroscope", "accelerometer"}, [&](const SensorYaml& t) {
+    read_axis(t, "gyroscope", c.gyroscope);
+    read_axis(t, "accelerometer", c.accelerometer);
+  });
+}
+
+void ImuSensor::check(const SensorCheck& s, const ImuConfig& c) {
+  check_axis(s.inner("gyroscope"), c.gyroscope);
+  check_axis(s.inner("accelerometer"), c.accelerometer);
+}
+
+ImuReading ImuSensor::sample(ImuModel& m, const ImuConfig&, const BodyTruth& b) {
+  return m.measure({b.f, b.omega, b.alpha});
+}
+
+void ImuSensor::write(const ImuReading& r, double* row) {
+  write_vector3(r.linear_acceleration, row);
+  write_vector3(r.angular_velocity, row + 3);
+}
 
 // Kalibr's IMU noise model (github.com/ethz-asl/kalibr/wiki/IMU-Noise-Model;
 // J. Rehder et al., "Extending kalibr", ICRA 2016; P. Furgale et al., IROS

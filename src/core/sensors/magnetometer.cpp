@@ -2,10 +2,47 @@
 
 #include <cmath>
 
+#include "quadrotor_sim/core/config/yaml_reader.hpp"
+#include "quadrotor_sim/core/dynamics/attitude.hpp"
+
 namespace quadrotor_sim {
 namespace {
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = kRadPerDeg;
 }  // namespace
+
+// The field at the PX4 SITL home from WMM2020 (rounded; no magnetic model
+// data ships in Debian): declination 3 deg E, inclination 63.5 deg, 48 uT.
+// Noise of an HMC5883L-class part: 2 mGauss = 0.2 uT (datasheet, 2013).
+MagnetometerConfig::MagnetometerConfig() {
+  rate = 100.0;
+  declination_deg = 3.0;
+  inclination_deg = 63.5;
+  strength = 48e-6;
+  sigma = 0.2e-6;
+}
+
+void MagnetometerSensor::read(const SensorYaml& s, MagnetometerConfig& m) {
+  s.read_sensor(m,
+                {{"declination_deg", &m.declination_deg},
+                 {"inclination_deg", &m.inclination_deg},
+                 {"strength", &m.strength},
+                 {"sigma", &m.sigma}},
+                {"bias"}, [&](const SensorYaml& t) { t.vector3("bias", m.bias); });
+}
+
+void MagnetometerSensor::check(const SensorCheck& s, const MagnetometerConfig& m) {
+  if (!(std::abs(m.inclination_deg) <= 90.0)) {
+    s.fail("inclination_deg", "must be in [-90, 90], got " + format_number(m.inclination_deg));
+  }
+  s.finite(m.declination_deg, "declination_deg");
+  s.non_negative(m.strength, "strength");
+  s.non_negative(m.sigma, "sigma");
+  s.finite(m.bias, "bias");
+}
+
+Eigen::Vector3d MagnetometerSensor::sample(MagnetometerModel& m, const MagnetometerConfig&, const BodyTruth& b) {
+  return m.measure(b.q.normalized());
+}
 
 Eigen::Vector3d magnetic_field_enu(double declination_deg, double inclination_deg, double F) {
   const double D = declination_deg * kDeg, I = inclination_deg * kDeg;

@@ -4,6 +4,44 @@
 
 namespace quadrotor_sim {
 
+// A motion-capture-like source: mm and mrad; off by default.
+NoisyOdometryConfig::NoisyOdometryConfig() {
+  enabled = false;
+  rate = 100.0;
+  position_sigma = 0.002;
+  orientation_sigma = 0.002;
+  velocity_sigma = 0.01;
+  angular_velocity_sigma = 0.005;
+}
+
+void NoisyOdometrySensor::read(const SensorYaml& s, NoisyOdometryConfig& o) {
+  s.read_sensor(o, {{"position_sigma", &o.position_sigma},
+                    {"orientation_sigma", &o.orientation_sigma},
+                    {"velocity_sigma", &o.velocity_sigma},
+                    {"angular_velocity_sigma", &o.angular_velocity_sigma},
+                    {"delay", &o.delay}});
+}
+
+void NoisyOdometrySensor::check(const SensorCheck& s, const NoisyOdometryConfig& o) {
+  s.non_negative(o.position_sigma, "position_sigma");
+  s.non_negative(o.orientation_sigma, "orientation_sigma");
+  s.non_negative(o.velocity_sigma, "velocity_sigma");
+  s.non_negative(o.angular_velocity_sigma, "angular_velocity_sigma");
+  s.non_negative(o.delay, "delay");
+}
+
+OdometryReading NoisyOdometrySensor::sample(NoisyOdometryModel& model, const NoisyOdometryConfig& c,
+                                            const BodyTruth& b) {
+  const Mounting& m = c.mounting;
+  const Eigen::Matrix3d R_sb = m.rotation().transpose();
+  OdometryReading exact;
+  exact.position = b.at(m);
+  exact.orientation = Eigen::Quaterniond(b.R * m.rotation()).normalized();
+  exact.velocity = R_sb * (b.v + b.omega.cross(m.position));
+  exact.angular_velocity = R_sb * b.omega;
+  return model.measure(exact);
+}
+
 NoisyOdometryModel::NoisyOdometryModel(const NoisyOdometryConfig& c, NoiseStream stream) : stream_(stream) {
   if (c.noise) sigmas_ = {c.position_sigma, c.orientation_sigma, c.velocity_sigma, c.angular_velocity_sigma};
 }

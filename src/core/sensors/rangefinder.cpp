@@ -3,7 +3,44 @@
 #include <cmath>
 #include <limits>
 
+#include "quadrotor_sim/core/config/yaml_reader.hpp"
+#include "quadrotor_sim/core/dynamics/attitude.hpp"
+
 namespace quadrotor_sim {
+
+// A Benewake TFmini-class lidar (datasheet SJ-PM-TFmini-01, 2017): 0.3 m to
+// 12 m, 2.3 deg beam, 1 % noise taken as 0.02 m; off by default.
+RangefinderConfig::RangefinderConfig() {
+  enabled = false;
+  rate = 100.0;
+  min_range = 0.3;
+  max_range = 12.0;
+  field_of_view = 2.3 * kRadPerDeg;
+  sigma = 0.02;
+  mounting.rpy = Eigen::Vector3d(0.0, M_PI / 2.0, 0.0);  // the beam (sensor +x) along body -z
+}
+
+void RangefinderSensor::read(const SensorYaml& s, RangefinderConfig& r) {
+  s.read_sensor(r, {{"min_range", &r.min_range},
+                    {"max_range", &r.max_range},
+                    {"field_of_view", &r.field_of_view},
+                    {"sigma", &r.sigma}});
+}
+
+void RangefinderSensor::check(const SensorCheck& s, const RangefinderConfig& r) {
+  s.non_negative(r.min_range, "min_range");
+  s.positive(r.max_range, "max_range");
+  if (r.min_range >= r.max_range) {
+    s.fail("max_range", "must be greater than " + s.key("min_range") + " (" + format_number(r.min_range) + ")");
+  }
+  s.non_negative(r.field_of_view, "field_of_view");
+  s.non_negative(r.sigma, "sigma");
+}
+
+RangeReading RangefinderSensor::sample(RangefinderModel& m, const RangefinderConfig& c, const BodyTruth& b) {
+  // The beam: the sensor frame's +x (sensor_msgs/Range).
+  return m.measure(b.at(c.mounting), b.R * c.mounting.rotation().col(0));
+}
 
 RangefinderModel::RangefinderModel(const RangefinderConfig& c, double ground_height, bool ground,
                                    NoiseStream stream)

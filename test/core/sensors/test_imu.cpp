@@ -1,7 +1,7 @@
 // The IMU model: exact without noise, seeded noise repeatable, Kalibr's
 // noise density and random walk recovered from the Allan deviation of a
 // long stationary run, RotorS's Gauss-Markov bias, the lever arm and
-// mounting, and the deprecated per-sample sigma's mapping.
+// mounting, the deprecated per-sample sigma's mapping, and its row.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +11,7 @@
 
 #include "quadrotor_sim/core/sensors/imu.hpp"
 #include "quadrotor_sim/core/sensors/sensor_suite.hpp"
+#include "sensor_test_util.hpp"
 
 namespace qs = quadrotor_sim;
 using Eigen::Vector3d;
@@ -192,4 +193,19 @@ TEST(Imu, DeprecatedPerSampleSigmaMapsToItsNoiseDensity) {
   const Vector3d mean = sum / n;
   EXPECT_LT((mean - Vector3d(0.1, 0.0, -0.3)).cwiseAbs().maxCoeff(), 3e-3);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(std::sqrt(sum2(i) / n - mean(i) * mean(i)), 0.2, 0.004);
+}
+
+// Sampled in the suite: the step's specific force and rates, exact without
+// noise; the row: t, the specific force (ax, ay, az), the rates (gx, gy, gz).
+TEST(Imu, ItsRowIsTheTimeThenTheSpecificForceAndTheRates) {
+  qs::SensorSuite suite = qs::test::alone<qs::ImuSensor>(quiet_imu());
+  qs::State x;
+  x.body_rates = Vector3d(0.1, -0.2, 0.3);
+  qs::SensorTruth truth;
+  truth.state = &x;
+  truth.specific_force = Vector3d(0.5, 0.0, 9.81);
+  suite.sample(6, truth);
+  ASSERT_TRUE(suite.fresh(qs::Sensor::kImu));
+  EXPECT_EQ(qs::test::row_of<qs::ImuSensor>(suite, qs::test::kAloneDt),
+            (std::vector<double>{6 * qs::test::kAloneDt, 0.5, 0.0, 9.81, 0.1, -0.2, 0.3}));
 }

@@ -1,8 +1,10 @@
 // A vehicle's sensors on the World's step clock: which fall due on which
 // step (each rate's Cadence on the step grid), their delays, the truth each
 // measures at its mounting, and the latest readings for a front end to
-// publish. The World samples them after every step, so every front end gets
-// the same samples. No ROS.
+// publish, each also as a row of numbers (Python's world.sensor(), the
+// offline runner's CSVs). The World samples them after every step, so every
+// front end gets the same samples. Each sensor of the list (sensor_list.hpp)
+// has its storage and accessors here. No ROS.
 #pragma once
 
 #include <Eigen/Core>
@@ -11,22 +13,13 @@
 #include <deque>
 #include <optional>
 #include <string>
+#include <vector>
 
-#include "quadrotor_sim/core/runtime/cadence.hpp"
-#include "quadrotor_sim/core/sensors/gps.hpp"
-#include "quadrotor_sim/core/sensors/imu.hpp"
 #include "quadrotor_sim/core/dynamics/model.hpp"
-#include "quadrotor_sim/core/sensors/barometer.hpp"
-#include "quadrotor_sim/core/sensors/magnetometer.hpp"
-#include "quadrotor_sim/core/sensors/noisy_odometry.hpp"
-#include "quadrotor_sim/core/sensors/rangefinder.hpp"
+#include "quadrotor_sim/core/runtime/cadence.hpp"
+#include "quadrotor_sim/core/sensors/sensor_config.hpp"
 
 namespace quadrotor_sim {
-
-enum class Sensor { kImu, kGps, kMagnetometer, kBarometer, kRangefinder, kNoisyOdometry };
-constexpr int kSensorCount = 6;
-/// The sensor's key under `sensors:` ("imu", "gps", ...).
-const char* sensor_key(Sensor s);
 
 /// What a front end may change of an airframe's sensors.
 struct SensorOverrides {
@@ -58,6 +51,13 @@ struct SensorSchedule {
 /// the step grid (Cadence); a delay is rounded up to whole steps.
 SensorSchedule schedule_sensors(const SensorsConfig& config, double dt, const std::string& source);
 
+/// What the sensors see of a vehicle after a step.
+struct SensorTruth {
+  const State* state = nullptr;
+  Eigen::Vector3d specific_force = Eigen::Vector3d::Zero();        ///< body, at the centre of mass
+  Eigen::Vector3d angular_acceleration = Eigen::Vector3d::Zero();  ///< body
+};
+
 /// A reading and the step it was measured at (its time: step dt).
 template <typename Reading>
 struct Sample {
@@ -65,12 +65,32 @@ struct Sample {
   Reading reading;
 };
 
-/// Readings held back by a delay of whole steps.
-template <typename Reading>
-class DelayLine {
+/// One sensor of a suite, S its traits: its model and its latest reading,
+/// held back by its delay of whole steps.
+template <typename S>
+class SensorSlot {
  public:
-  void push(long step, const Reading& r) { pending_.push_back({step, r}); }
-  /// Releases what was measured `delay` or more steps before k; true if any.
+  using Reading = typename S::Reading;
+  SensorSlot() = default;
+  SensorSlot(const typename S::Config& c, const SensorWorld& world, NoiseStream stream)
+      : model_(S::make(c, world, stream)) {}
+
+  /// At step k: samples the truth `b` if `due`, and releases what was
+  /// measured `delay` or more steps before; true if a reading came out.
+  bool sample(long k, bool due, long delay, const typename S::Config& c, const BodyTruth& b) {
+    if (due) {
+      if (delay == 0) {
+        last_ = {k, S::sample(model_, c, b)};
+        return true;
+      }
+      pending_.push_back({k, S::sample(model_, c, b)});
+    }
+    return delay > 0 && release(k, delay);
+  }
+  const Sample<Reading>& last() const { return last_; }
+  const typename S::Model& model() const { return model_; }
+
+ private:
   bool release(long k, long delay) {
     bool released = false;
     while (!pending_.empty() && pending_.front().step + delay <= k) {
@@ -80,18 +100,10 @@ class DelayLine {
     }
     return released;
   }
-  const Sample<Reading>& last() const { return last_; }
 
- private:
+  typename S::Model model_;
   std::deque<Sample<Reading>> pending_;
   Sample<Reading> last_;
-};
-
-/// What the sensors see of a vehicle after a step.
-struct SensorTruth {
-  const State* state = nullptr;
-  Eigen::Vector3d specific_force = Eigen::Vector3d::Zero();        ///< body, at the centre of mass
-  Eigen::Vector3d angular_acceleration = Eigen::Vector3d::Zero();  ///< body
 };
 
 class SensorSuite {
@@ -120,39 +132,59 @@ class SensorSuite {
     }
     return false;
   }
-  const Sample<ImuReading>& imu() const { return imu_; }
-  const Sample<GpsReading>& gps() const { return gps_.last(); }
-  const Sample<Eigen::Vector3d>& magnetic_field() const { return magnetic_field_; }
-  const Sample<BarometerReading>& barometer() const { return barometer_; }
-  const Sample<RangeReading>& range() const { return range_; }
-  const Sample<OdometryReading>& odometry() const { return odometry_.last(); }
+  /// The sensor whose traits are S: its model and its latest reading.
+  template <typename S>
+  const SensorSlot<S>& slot() const;
+  // Each sensor's latest reading and its model by its key: imu(),
+  // imu_model(), gps(), gps_model(), ...
+#define QS_SENSOR_ACCESSORS(Type, key)                                       \
+  const Sample<Type##Sensor::Reading>& key() const { return key##_.last(); } \
+  const Type##Sensor::Model& key##_model() const { return key##_.model(); }
+  QS_SENSORS(QS_SENSOR_ACCESSORS)
+#undef QS_SENSOR_ACCESSORS
 
   const SensorsConfig& config() const { return config_; }
   const SensorSchedule& schedule() const { return schedule_; }
-  const ImuModel& imu_model() const { return imu_model_; }
-  const GpsModel& gps_model() const { return gps_model_; }
-  const MagnetometerModel& magnetometer_model() const { return magnetometer_model_; }
-  const NoisyOdometryModel& odometry_model() const { return odometry_model_; }
 
  private:
+  template <typename S>
+  SensorSlot<S>& mutable_slot();
   long delay(Sensor s) const { return schedule_.delay[static_cast<int>(s)]; }
 
   SensorsConfig config_;
   SensorSchedule schedule_;
   bool any_on_ = false;  ///< some sensor has a rate (fixed by the schedule)
   std::array<bool, kSensorCount> fresh_{};
-  ImuModel imu_model_;
-  GpsModel gps_model_;
-  MagnetometerModel magnetometer_model_;
-  BarometerModel barometer_model_;
-  RangefinderModel rangefinder_model_;
-  NoisyOdometryModel odometry_model_;
-  Sample<ImuReading> imu_;
-  Sample<Eigen::Vector3d> magnetic_field_;
-  Sample<BarometerReading> barometer_;
-  Sample<RangeReading> range_;
-  DelayLine<GpsReading> gps_;
-  DelayLine<OdometryReading> odometry_;
+#define QS_SENSOR_SLOT(Type, key) SensorSlot<Type##Sensor> key##_;
+  QS_SENSORS(QS_SENSOR_SLOT)
+#undef QS_SENSOR_SLOT
 };
+
+#define QS_SENSOR_SLOT_OF(Type, key)                                               \
+  template <>                                                                      \
+  inline const SensorSlot<Type##Sensor>& SensorSuite::slot<Type##Sensor>() const { \
+    return key##_;                                                                 \
+  }                                                                                \
+  template <>                                                                      \
+  inline SensorSlot<Type##Sensor>& SensorSuite::mutable_slot<Type##Sensor>() {     \
+    return key##_;                                                                 \
+  }
+QS_SENSORS(QS_SENSOR_SLOT_OF)
+#undef QS_SENSOR_SLOT_OF
+
+/// A sensor's latest reading as a row of numbers, t first (s, when it was
+/// measured), then its traits' write(): quadrotor_sim.core's
+/// world.sensor(name) with SENSOR_COLUMNS[name] = columns, and the offline
+/// runner's PREFIX.<key>.csv with the header csv_columns.
+struct SensorRow {
+  const char* name;  ///< world.sensor's (the traits' kRow)
+  Sensor sensor;
+  std::vector<const char*> columns;
+  std::vector<const char*> csv_columns;
+  void (*write)(const SensorSuite& suite, double dt, double* row);
+};
+
+/// A row for each sensor of the list, in its order.
+const std::vector<SensorRow>& sensor_rows();
 
 }  // namespace quadrotor_sim

@@ -1,5 +1,6 @@
-// A vehicle's sensor readings on ROS: one publisher and one conversion per
-// sensor (sensor_msgs semantics: SI units, covariances from the model), the
+// A vehicle's sensor readings on ROS: a publisher for each sensor of the
+// core's list (sensor_list.hpp), its topics and the conversion of its
+// reading (sensor_msgs semantics: SI units, covariances from the model), the
 // static transforms body -> sensor frame, and the simulator node's
 // deprecated ~imu/* parameters. The core samples; this only converts.
 #pragma once
@@ -7,6 +8,7 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <ros/ros.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -30,6 +32,7 @@ class SensorPublishers {
  public:
   /// Advertises, relative to `nh`, the topics of the vehicle's enabled sensors.
   SensorPublishers(ros::NodeHandle nh, const Vehicle& vehicle, std::string world_frame, std::string body_frame);
+  ~SensorPublishers();
 
   /// Publishes every reading the last step made fresh, stamped
   /// origin + step dt (the step it was measured at).
@@ -38,20 +41,13 @@ class SensorPublishers {
   std::vector<geometry_msgs::TransformStamped> static_transforms() const;
 
  private:
-  void publish_imu(const ros::Time& stamp);
-  void publish_gps(const ros::Time& stamp);
-  void publish_magnetic_field(const ros::Time& stamp);
-  void publish_air_pressure(const ros::Time& stamp);
-  void publish_range(const ros::Time& stamp);
-  void publish_noisy_odometry(const ros::Time& stamp);
+  struct Topics;  ///< each sensor's publisher (sensor_publishers.cpp)
   const SensorSuite& suite() const { return vehicle_.sensors(); }
-  const std::string& frame(Sensor s) const { return frames_[static_cast<int>(s)]; }
 
   const Vehicle& vehicle_;
   std::string world_frame_, body_frame_;
-  std::vector<std::string> frames_;
-  ListenedPublisher imu_pub_, gps_pub_, ground_speed_pub_, mag_pub_, pressure_pub_, temperature_pub_, range_pub_,
-      noisy_odom_pub_;
+  std::vector<std::string> frames_;  ///< by sensor
+  std::unique_ptr<Topics> topics_;
 };
 
 }  // namespace quadrotor_sim
