@@ -40,8 +40,8 @@ void MagnetometerSensor::check(const SensorCheck& s, const MagnetometerConfig& m
   s.finite(m.bias, "bias");
 }
 
-Eigen::Vector3d MagnetometerSensor::sample(MagnetometerModel& m, const MagnetometerConfig&, const BodyTruth& b) {
-  return m.measure(b.q.normalized());
+MagnetometerReading MagnetometerSensor::sample(MagnetometerModel& m, const MagnetometerConfig&, const BodyTruth& b) {
+  return {m.measure(b.q.normalized())};
 }
 
 Eigen::Vector3d magnetic_field_enu(double declination_deg, double inclination_deg, double F) {

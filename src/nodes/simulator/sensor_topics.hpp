@@ -118,7 +118,7 @@ struct Publisher<MagnetometerSensor> {
   void publish(const Context& c) const {
     sensor_msgs::MagneticField m;
     m.header = header(c.stamp, c.frame);
-    m.magnetic_field = to_vector3_msg(c.suite.magnetometer().reading);  // T
+    m.magnetic_field = to_vector3_msg(c.suite.magnetometer().reading.magnetic_field);  // T
     diagonal(m.magnetic_field_covariance, 0, 3, c.suite.magnetometer_model().variance());
     field.publish(m);
   }

@@ -36,7 +36,8 @@ TEST(Magnetometer, SamplesTheBodysAttitudeAndItsRowIsTheField) {
   c.sigma = 0.0;
   c.bias = Vector3d(1e-6, 0.0, 0.0);
   qs::SensorSuite suite = qs::test::alone<qs::MagnetometerSensor>(c);
-  const Vector3d m = qs::test::sample<qs::MagnetometerSensor>(suite, qs::test::level_at(Vector3d::Zero(), M_PI), 4);
+  const Vector3d m =
+      qs::test::sample<qs::MagnetometerSensor>(suite, qs::test::level_at(Vector3d::Zero(), M_PI), 4).magnetic_field;
   const Vector3d world = qs::magnetic_field_enu(3.0, 63.5, 48e-6);
   EXPECT_NEAR((m - Vector3d(world.x() + 1e-6, -world.y(), -world.z())).norm(), 0.0, 1e-18);
   EXPECT_EQ(qs::test::row_of<qs::MagnetometerSensor>(suite, 0.5), (std::vector<double>{2.0, m.x(), m.y(), m.z()}));

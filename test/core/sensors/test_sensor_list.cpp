@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstring>
+#include <new>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -142,6 +144,35 @@ TEST(SensorList, EveryRowFillsEachOfItsColumns) {
   EXPECT_EQ(values[0], static_cast<double>(v.sensors().imu().step) * w.dt());
   EXPECT_EQ(values[3], v.sensors().imu().reading.linear_acceleration.z());
   EXPECT_EQ(values[4], v.sensors().imu().reading.angular_velocity.x());
+}
+
+// Before its first reading a sensor's row holds a default-made reading:
+// zeros, and the odometry's identity attitude (qw = 1), never what the
+// memory held (each reading is made here on memory filled with 0xab).
+TEST(SensorList, BeforeTheFirstReadingEveryRowIsZero) {
+  qs::for_each_sensor([](auto tag) {
+    using S = typename decltype(tag)::Traits;
+    using Reading = typename S::Reading;
+    alignas(Reading) unsigned char memory[sizeof(Reading)];
+    std::memset(memory, 0xab, sizeof memory);
+    const Reading* r = new (memory) Reading;
+    std::vector<double> values(S::kColumns.size(), -1.0);
+    S::write(*r, values.data() + 1);
+    for (std::size_t i = 1; i < values.size(); ++i) {
+      EXPECT_EQ(values[i], std::string(S::kColumns[i]) == "qw" ? 1.0 : 0.0) << S::kRow << " " << S::kColumns[i];
+    }
+    r->~Reading();
+  });
+  // And a suite's rows before it samples: t = 0, the same values.
+  const qs::SensorsConfig c = qs::parse_airframe(every_sensor_on(), "every_sensor.yaml").sensors;
+  const qs::SensorSuite suite(c, qs::schedule_sensors(c, 0.001, "test"), 0.0, true);
+  for (const qs::SensorRow& row : qs::sensor_rows()) {
+    std::vector<double> values(row.columns.size());
+    row.write(suite, 0.001, values.data());
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      EXPECT_EQ(values[i], std::string(row.columns[i]) == "qw" ? 1.0 : 0.0) << row.name << " " << row.columns[i];
+    }
+  }
 }
 
 // The offline runner writes PREFIX.<key>.csv for each sensor that is on,

@@ -41,7 +41,7 @@ std::vector<double> record(std::uint32_t seed, long steps) {
       out.push_back(s.gps().reading.latitude);
       EXPECT_EQ(s.gps().step + 200, w.step_count());  // 0.2 s late
     }
-    if (s.fresh(qs::Sensor::kMagnetometer)) out.push_back(s.magnetometer().reading.x());
+    if (s.fresh(qs::Sensor::kMagnetometer)) out.push_back(s.magnetometer().reading.magnetic_field.x());
     if (s.fresh(qs::Sensor::kBarometer)) out.push_back(s.barometer().reading.pressure);
     if (s.fresh(qs::Sensor::kRangefinder)) out.push_back(s.rangefinder().reading.range);
     if (s.fresh(qs::Sensor::kNoisyOdometry)) out.push_back(s.noisy_odometry().reading.position.x());

@@ -21,6 +21,10 @@ struct MagnetometerConfig : SensorCommon {
   MagnetometerConfig();
 };
 
+struct MagnetometerReading {
+  Eigen::Vector3d magnetic_field = Eigen::Vector3d::Zero();  ///< T, sensor frame
+};
+
 /// The earth's field in the world frame (ENU), T, from its declination D
 /// (east of north), inclination I (below the horizontal) and strength F.
 Eigen::Vector3d magnetic_field_enu(double declination_deg, double inclination_deg, double strength);
@@ -44,7 +48,7 @@ class MagnetometerModel {
 struct MagnetometerSensor {
   using Config = MagnetometerConfig;
   using Model = MagnetometerModel;
-  using Reading = Eigen::Vector3d;  ///< the field, T, sensor frame
+  using Reading = MagnetometerReading;
   /// Its row (world.sensor("magnetometer"), PREFIX.magnetometer.csv): t, the field.
   static constexpr const char* kRow = "magnetometer";
   static constexpr std::array kColumns{"t", "bx", "by", "bz"};
@@ -55,7 +59,7 @@ struct MagnetometerSensor {
   static double delay(const Config&) { return 0.0; }
   static Model make(const Config& c, const SensorWorld&, NoiseStream stream) { return Model(c, stream); }
   static Reading sample(Model& m, const Config& c, const BodyTruth& b);
-  static void write(const Reading& r, double* row) { write_vector3(r, row); }
+  static void write(const Reading& r, double* row) { write_vector3(r.magnetic_field, row); }
 };
 
 }  // namespace quadrotor_sim
