@@ -3,8 +3,6 @@
 #include <cmath>
 #include <string_view>
 
-#include "quadrotor_sim/core/config/config_error.hpp"
-
 namespace quadrotor_sim {
 
 SensorsConfig apply_overrides(SensorsConfig c, const SensorOverrides& o, double imu_rate) {
