@@ -154,6 +154,27 @@ class Sensors(unittest.TestCase):
         np.testing.assert_allclose(imu[:, 1:4], [[0.0, 0.0, airframe.gravity]] * 2, atol=1e-9)
         np.testing.assert_allclose(imu[:, 4:], 0.0, atol=1e-12)
 
+    def test_every_sensor_writes_its_columns_t_first(self):
+        """SENSOR_COLUMNS comes from the core's list of sensors: each name's
+        row has its columns, t first, and with every sensor on (the test
+        airframe) each gives readings, stamped within the run."""
+        self.assertEqual(sorted(core.SENSOR_COLUMNS),
+                         ["barometer", "gps", "imu", "magnetometer", "odometry", "rangefinder"])
+        airframe = core.load_airframe(os.path.join(REPO, "test", "config", "all_sensors_airframe.yaml"))
+        world = core.World(dt=DT)
+        world.add_vehicles(airframe, np.array([[0.0, 0.0, 1.0], [2.0, 0.0, 1.5]]), start_at_hover=True)
+        fresh = {name: np.zeros(2, dtype=int) for name in core.SENSOR_COLUMNS}
+        for _ in range(1000):
+            world.step()
+            for name in core.SENSOR_COLUMNS:
+                fresh[name] += world.sensor_fresh(name).astype(int)
+        for name, columns in core.SENSOR_COLUMNS.items():
+            self.assertEqual(columns[0], "t", name)
+            row = world.sensor(name)
+            self.assertEqual(row.shape, (2, len(columns)), name)
+            self.assertTrue(np.all(fresh[name] > 0), name)
+            self.assertTrue(np.all((row[:, 0] > 0.5) & (row[:, 0] <= 1.0)), "%s: %s" % (name, row[:, 0]))
+
 
 class StepGrid(unittest.TestCase):
     def test_every_shipped_airframe_at_steps_that_divide_no_rate(self):
