@@ -30,6 +30,7 @@ set(YAML_CPP_LIBRARIES yaml-cpp)
 catkin_python_setup()
 
 add_message_files(FILES
+  Collision.msg
   ControllerStatus.msg
   RotorSpeeds.msg
   SimulatorStatus.msg

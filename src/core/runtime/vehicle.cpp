@@ -147,6 +147,7 @@ Verdict Vehicle::set_pose(const Eigen::Vector3d& position, const Eigen::Quaterni
 }
 
 void Vehicle::step(long k, double dt) {
+  was_touching_ = report_.touched_world;
   report_ = StepReport();
   const double t = static_cast<double>(k) * dt;
   report_.timed_out = command_.apply(t, input_.rotor_speed_commands);
@@ -169,13 +170,15 @@ void Vehicle::step(long k, double dt) {
   }
 }
 
-void Vehicle::touch_world(const SphereContact& contact, const ContactConfig& config) {
+void Vehicle::touch_world(const SphereContact& contact, const ContactConfig& config,
+                          const std::string* shape_name) {
   CollisionBody body = collision_body();
   const double impact = resolve_surface_contact(body, contact.normal, contact.depth, config);
   apply_collision(body);
   ++collisions_;
   report_.touched_world = true;
-  world_contact_ = {contact.shape, contact.point, contact.normal, impact};
+  report_.contact_began = !was_touching_;
+  world_contact_ = {contact.shape, shape_name, contact.point, contact.normal, impact};
   if (crashed_ || impact < config.crash_speed) return;
   // The propellers hit: the rotors stop at once and stay stopped.
   crashed_ = true;

@@ -52,7 +52,7 @@ void World::touch_world(Vehicle& v) const {
   // The vehicle's sphere: the airframe's collision radius, else the World's.
   const double r = v.airframe().collision_radius.value_or(options_.spheres.radius);
   const SphereContact contact = scene_->deepest_contact(v.state().position, r);
-  if (contact.shape >= 0) v.touch_world(contact, geometry_.contact);
+  if (contact.shape >= 0) v.touch_world(contact, geometry_.contact, &scene_->shape_name(contact.shape));
 }
 
 Vehicle& World::add_vehicle(const Airframe& airframe, VehicleOptions options) {

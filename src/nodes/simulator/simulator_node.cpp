@@ -171,7 +171,7 @@ void SimulatorNode::run() {
     // Each vehicle's report and sensor messages on the thread that stepped it.
     world.step([this, &world, dt = world.dt()](int i) {
       if (!VehicleInterface::stepped_news(world.vehicle(i))) return;
-      vehicles_[i]->report_step(*timeouts_);
+      vehicles_[i]->report_step(*timeouts_, origin_);
       vehicles_[i]->publish_sensors(origin_, dt);
     });
     timeouts_->flush(vehicles_);

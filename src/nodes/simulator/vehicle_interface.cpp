@@ -1,5 +1,7 @@
 #include "quadrotor_sim/nodes/simulator/vehicle_interface.hpp"
 
+#include "quadrotor_sim/Collision.h"
+
 #include <nav_msgs/Odometry.h>
 #include <std_msgs/Header.h>
 
@@ -24,6 +26,7 @@ VehicleInterface::VehicleInterface(ros::NodeHandle nh, Vehicle& vehicle, int ind
   wind_actual_pub_ = ListenedPublisher::advertise<geometry_msgs::Vector3Stamped>(nh, "wind/actual", 10);
   rotor_pub_ = ListenedPublisher::advertise<RotorSpeeds>(nh, "rotor_speeds", 10);
   status_pub_ = ListenedPublisher::advertise<SimulatorStatus>(nh, "status", 10);
+  collision_pub_ = ListenedPublisher::advertise<Collision>(nh, "collisions", 10);
   // Tells controllers that the vehicle went back to its initial state.
   reset_pub_ = ListenedPublisher::advertise<std_msgs::Header>(nh, "reset_events", 10);
   const int queue = options.command_queue_size;
@@ -169,9 +172,29 @@ void TimeoutLog::flush(const std::vector<std::unique_ptr<VehicleInterface>>& veh
   }
 }
 
-void VehicleInterface::report_step(TimeoutLog& timeouts) {
+void VehicleInterface::report_step(TimeoutLog& timeouts, const ros::Time& origin) {
   const StepReport& r = vehicle_.last_step();
   if (r.timed_out) timeouts.add(index_);
+  if (r.contact_began) {
+    const WorldContact& c = vehicle_.world_contact();
+    const std::string& other = c.shape_name ? *c.shape_name : std::string();
+    if (r.crashed) {
+      ROS_WARN("%s: crashed into '%s' at %.2f m/s: rotors stopped until %s", label_.c_str(), other.c_str(),
+               c.impact_speed, reset_srv_.getService().c_str());
+    }
+    if (collision_pub_.listened()) {
+      const Collision::Ptr msg = boost::make_shared<Collision>();
+      msg->header.stamp = origin + ros::Duration(vehicle_.time());
+      msg->header.frame_id = frames_.world;
+      msg->vehicle = name();
+      msg->other = other;
+      msg->position = to_point_msg(c.point);
+      msg->normal = to_vector3_msg(c.normal);
+      msg->impact_speed = c.impact_speed;
+      msg->crashed = r.crashed;
+      collision_pub_.publish(msg);
+    }
+  }
   if (r.failed) {
     ROS_ERROR("%s: the simulation failed (%s); resetting to the initial state", label_.c_str(), r.error.c_str());
     gate_.forget(index_);

@@ -54,11 +54,14 @@ TEST(WorldObstacles, AtTwoMetresASecondTheDroneStopsAtTheWallLessItsRadius) {
   Flight f(world_file("wall", kWallAndTree), Vector3d(0.0, 0.0, 1.0), Vector3d(2.0, 0.0, 0.0));
   const double r = f.world.options().spheres.radius;  // the airframe gives none
   double deepest = 0.0;
+  int began = 0;
   for (int k = 0; k < 2000; ++k) {
     f.world.step();
+    began += f.v->last_step().contact_began;
     deepest = std::max(deepest, f.v->state().position.x() - (2.0 - r));
   }
   EXPECT_LE(deepest, 1e-3);  // never more than 1 mm into the wall
+  EXPECT_EQ(began, 1);        // one contact, resting on the wall after it
   EXPECT_NEAR(f.v->state().position.x(), 2.0 - r, 1e-3);
   EXPECT_LT(std::abs(f.v->state().world_velocity().x()), 1e-3);
   EXPECT_FALSE(f.v->crashed());
@@ -67,6 +70,7 @@ TEST(WorldObstacles, AtTwoMetresASecondTheDroneStopsAtTheWallLessItsRadius) {
   EXPECT_EQ(c.crashes, 0u);
   const qs::WorldContact& contact = f.v->world_contact();
   EXPECT_EQ(f.world.scene()->shape_name(contact.shape), "wall");
+  EXPECT_EQ(*contact.shape_name, "wall");
   EXPECT_NEAR(contact.normal.x(), -1.0, 1e-9);
   EXPECT_NEAR(contact.point.x(), 2.0, 1e-9);
 }

@@ -91,6 +91,7 @@ struct VehicleCounters {
 /// A vehicle's contact with the world's shapes (the last one).
 struct WorldContact {
   int shape = -1;  ///< the World's scene().shape_name(shape)
+  const std::string* shape_name = nullptr;  ///< that name, valid for the World's lifetime
   Eigen::Vector3d point = Eigen::Vector3d::Zero();   ///< world, m: the surface point touched
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< world, unit, from the surface towards the vehicle
   double impact_speed = 0.0;  ///< m/s into the surface (0: resting on it)
@@ -99,6 +100,7 @@ struct WorldContact {
 /// What the last step did that a front end may want to tell its user.
 struct StepReport {
   bool touched_world = false;  ///< a contact with the world's shapes in this step (Vehicle::world_contact)
+  bool contact_began = false;  ///< touched_world, and the step before did not
   bool crashed = false;        ///< the vehicle crashed in this step: rotors stopped until reset
   bool timed_out = false;  ///< the command timeout began in this step: rotors spinning down
   bool failed = false;     ///< the step was refused (see error)
@@ -187,7 +189,7 @@ class Vehicle {
   /// vehicle's thread): moved out of the shape and given the impact
   /// (resolve_surface_contact), counted; an impact at or above
   /// contact.crash_speed crashes the vehicle.
-  void touch_world(const SphereContact& contact, const ContactConfig& config);
+  void touch_world(const SphereContact& contact, const ContactConfig& config, const std::string* shape_name);
   /// Crashed: the rotors stopped and commanded to zero until reset().
   bool crashed() const { return crashed_; }
   const WorldContact& world_contact() const { return world_contact_; }
@@ -209,6 +211,7 @@ class Vehicle {
   unsigned long steps_ = 0, non_finite_resets_ = 0, collisions_ = 0, poses_rejected_ = 0, front_end_rejected_ = 0;
   unsigned long crashes_ = 0;
   bool crashed_ = false;
+  bool was_touching_ = false;  ///< the step before touched the world's shapes
   WorldContact world_contact_;
   StepReport report_;
 };

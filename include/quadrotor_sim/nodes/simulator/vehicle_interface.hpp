@@ -59,8 +59,10 @@ class VehicleInterface {
   std::vector<geometry_msgs::TransformStamped> sensor_transforms() const { return sensors_.static_transforms(); }
   void publish_status(const ros::Time& stamp, double sim_time, double real_time_factor);
   /// Logs what the last step did: a refused step here, the command timeout
-  /// into `timeouts` (logged once for every vehicle that timed out with it).
-  void report_step(TimeoutLog& timeouts);
+  /// into `timeouts` (logged once for every vehicle that timed out with it);
+  /// publishes a contact with the world's shapes that began (on
+  /// `collisions`, stamped origin + the vehicle's time) and logs a crash.
+  void report_step(TimeoutLog& timeouts, const ros::Time& origin);
   /// The topic the vehicle's rotor-speed commands came on last
   /// (command/rotor_speeds until one comes), and their timeout (s).
   std::string command_topic() const { return last_command_sub_->getTopic(); }
@@ -74,7 +76,7 @@ class VehicleInterface {
   /// nothing, and each interface looked at cost a cache miss or two.
   static bool stepped_news(const Vehicle& vehicle) {
     const StepReport& r = vehicle.last_step();
-    return r.timed_out || r.failed || vehicle.sensors().any_fresh();
+    return r.timed_out || r.failed || r.contact_began || vehicle.sensors().any_fresh();
   }
 
   const std::string& name() const { return vehicle_.options().name; }
@@ -117,7 +119,7 @@ class VehicleInterface {
   const ros::Subscriber* last_command_sub_ = &command_sub_;
   std::string label_;
   SensorPublishers sensors_;
-  ListenedPublisher odom_pub_, rotors_odom_pub_, rotor_pub_, status_pub_, reset_pub_, wind_actual_pub_;
+  ListenedPublisher odom_pub_, rotors_odom_pub_, rotor_pub_, status_pub_, reset_pub_, wind_actual_pub_, collision_pub_;
   ros::ServiceServer reset_srv_, set_pose_srv_, wrench_srv_, efficiency_srv_;
 };
 
