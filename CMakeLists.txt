@@ -76,6 +76,7 @@ target_link_libraries(quadrotor_sim_params quadrotor_sim_core ${catkin_LIBRARIES
 
 add_library(quadrotor_sim_nodes
   src/nodes/simulator/vehicle_interface.cpp
+  src/nodes/simulator/vehicle_reports.cpp
   src/nodes/simulator/battery_publisher.cpp
   src/nodes/simulator/sensor_publishers.cpp
   src/nodes/simulator/simulator_node.cpp
@@ -211,7 +212,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/packaging/docs.test)
   # The benchmark's drone-count search (bench/run_benchmarks.py).
   add_rostest(test/bench/drone_search.test)
-  foreach(t basics lockstep timeout processes swarm swarm_timeout rotors wind sensors step_grid)
+  foreach(t basics lockstep timeout processes swarm swarm_timeout rotors wind sensors step_grid world)
     add_rostest(test/nodes/simulator/sim_${t}.test DEPENDENCIES simulator_node)
   endforeach()
   add_rostest(test/nodes/simulator/sim_battery.test DEPENDENCIES simulator_node)

@@ -131,6 +131,7 @@ set(QS_LIBRARY_TESTS
   test/core/geometry/test_scene.cpp
   test/control/test_controller.cpp
   test/control/test_flight_manager.cpp
+  test/control/test_flight_manager_tracking.cpp
   test/control/test_min_snap.cpp
   test/control/test_stages.cpp
   test/identification/test_identification.cpp
