@@ -82,6 +82,7 @@ add_library(quadrotor_sim_nodes
   src/nodes/simulator/lockstep_wait.cpp
   src/nodes/simulator/simulator_params.cpp
   src/nodes/simulator/shard_link.cpp
+  src/nodes/simulator/world_markers.cpp
 )
 target_include_directories(quadrotor_sim_nodes PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(quadrotor_sim_nodes quadrotor_sim_core quadrotor_sim_params ${catkin_LIBRARIES})
@@ -211,7 +212,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/packaging/docs.test)
   # The benchmark's drone-count search (bench/run_benchmarks.py).
   add_rostest(test/bench/drone_search.test)
-  foreach(t basics lockstep timeout processes swarm swarm_timeout rotors wind sensors step_grid)
+  foreach(t basics lockstep timeout processes swarm swarm_timeout rotors wind sensors step_grid world_markers)
     add_rostest(test/nodes/simulator/sim_${t}.test DEPENDENCIES simulator_node)
   endforeach()
   add_rostest(test/nodes/simulator/sim_battery.test DEPENDENCIES simulator_node)

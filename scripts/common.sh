@@ -27,7 +27,7 @@ QS_DEBIAN_PACKAGES=(
   ros-core rosbash python3-setuptools
   # the Python side of the messages (the -dev packages bring only C++)
   python3-std-msgs python3-std-srvs python3-geometry-msgs python3-nav-msgs
-  python3-sensor-msgs python3-rosgraph-msgs python3-tf2-msgs python3-trajectory-msgs python3-genpy
+  python3-sensor-msgs python3-visualization-msgs python3-rosgraph-msgs python3-tf2-msgs python3-trajectory-msgs python3-genpy
   python3-nodelet
 )
 

@@ -10,6 +10,7 @@
 #include "quadrotor_sim/core/runtime/vehicle_list.hpp"
 #include "quadrotor_sim/core/aero/wind.hpp"
 #include "quadrotor_sim/nodes/common/param_reader.hpp"
+#include "quadrotor_sim/nodes/simulator/world_markers.hpp"
 
 namespace quadrotor_sim {
 
@@ -50,6 +51,8 @@ SimulatorNode::SimulatorNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
     clock_.advertise(nh, faster ? loop_.clock_wall_rate : 0.0);
   }
   paused_ = setup.node.start_paused && one_clock;
+  if (one_clock && !world.world.empty())
+    world_markers_ = publish_world_markers(nh, world_->geometry(), setup.node.world_frame);  // once, latched
   params.reject_unknown();
   if (one_clock) pause_srv_ = nh.advertiseService("pause", &SimulatorNode::on_pause, this);
   if (one_clock) unpause_srv_ = nh.advertiseService("unpause", &SimulatorNode::on_unpause, this);

@@ -133,6 +133,7 @@ class SimulatorNode {
   WallThrottle collision_log_;
   ClockPublisher clock_;
   ros::ServiceServer pause_srv_, unpause_srv_;
+  ros::Publisher world_markers_;  ///< latched, the world file's shapes (shard 0's)
   bool paused_ = false;
   ros::Time origin_;
   Pacer pacer_;
