@@ -165,6 +165,7 @@ install(DIRECTORY config launch rviz
 )
 catkin_install_python(PROGRAMS
   scripts/demo_mission.py
+  scripts/forest_path.py
   scripts/multi_rviz.py
   scripts/plot_flight.py
   scripts/reproduce_seed001.py

@@ -2,18 +2,25 @@
 """sim.launch passes its arguments on and starts clean: `odom_rate:=abc`
 is refused with a message naming the parameter and the value given,
 `dt:=0.002` steps at 2 ms (the parameter, and /clock's steps), and a
-parameter left on the master by an earlier launch does not break the next."""
+parameter left on the master by an earlier launch does not break the next.
+forest.launch runs headless: the forest's 600 trunks on world/markers, a
+path on command/waypoints whose legs clear every trunk by 0.6 m, and the
+drone flies into the forest along it touching none."""
 import subprocess
 import threading
 import time
 import unittest
 
+import numpy as np
+
 import rospy
 import rostest
-from nav_msgs.msg import Odometry
+from nav_msgs.msg import Odometry, Path
 from rosgraph_msgs.msg import Clock
+from visualization_msgs.msg import Marker, MarkerArray
 
 from quadrotor_sim import processes
+from quadrotor_sim.msg import Collision
 
 
 def wait_until(predicate, timeout, what):
@@ -42,8 +49,8 @@ class LaunchRuns(unittest.TestCase):
     def setUpClass(cls):
         rospy.init_node("test_launch_runs")
 
-    def launch(self, *args):
-        return processes.start(["roslaunch", "quadrotor_sim", "sim.launch", "rviz:=false", "output:=screen"] +
+    def launch(self, *args, file="sim.launch"):
+        return processes.start(["roslaunch", "quadrotor_sim", file, "rviz:=false", "output:=screen"] +
                                list(args), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                universal_newlines=True)
 
@@ -95,6 +102,42 @@ class LaunchRuns(unittest.TestCase):
             sub.unregister()
             processes.stop(proc)
         self.assertNotIn("fast", out.text)
+
+    def test_4_forest_flies_its_path_between_the_trees(self):
+        got = {"markers": [], "paths": [], "odom": [], "collisions": []}
+        subs = [rospy.Subscriber("/world/markers", MarkerArray, got["markers"].append),
+                rospy.Subscriber("/command/waypoints", Path, got["paths"].append),
+                rospy.Subscriber("/odom", Odometry, got["odom"].append, queue_size=100),
+                rospy.Subscriber("/collisions", Collision, got["collisions"].append, queue_size=100)]
+        # In lockstep as fast as it goes: the flight takes a few wall seconds.
+        proc = self.launch("visualizer:=false", "lockstep:=true", "real_time_factor:=0", file="forest.launch")
+        out = Output(proc)
+        try:
+            wait_until(lambda: got["paths"], 90.0, "the forest's path")
+            wait_until(lambda: got["odom"] and got["odom"][-1].pose.pose.position.x > 20.0, 120.0,
+                       "the drone 16 m into the forest")
+            self.assertIsNone(proc.poll(), out.text[-2000:])
+        finally:
+            for s in subs:
+                s.unregister()
+            processes.stop(proc)
+        trunks = [m for m in got["markers"][0].markers if m.type == Marker.CYLINDER]
+        self.assertEqual(len(trunks), 600)
+        trees = np.array([(m.pose.position.x, m.pose.position.y, m.scale.x / 2) for m in trunks])
+        self.assertGreaterEqual(trees[:, 0].min() + 0.35, 4.0)
+        poses = got["paths"][0].poses
+        self.assertGreater(len(poses), 15)
+        for p in poses:
+            self.assertEqual(p.pose.position.z, 1.75)
+        xy = np.array([(p.pose.position.x, p.pose.position.y) for p in poses])
+        self.assertGreater(xy[-1, 0], 30.0)
+        for a, b in zip(xy, xy[1:]):
+            d = b - a
+            s = np.clip((trees[:, :2] - a) @ d / (d @ d), 0.0, 1.0)
+            gap = np.linalg.norm(trees[:, :2] - a - np.outer(s, d), axis=1) - trees[:, 2]
+            self.assertGreaterEqual(gap.min(), 0.6, (a, b))
+        self.assertEqual(got["collisions"], [])
+        self.assertIn("forest_path: %d waypoints" % len(poses), out.text)
 
 
 if __name__ == "__main__":
