@@ -4,7 +4,9 @@
 # argument). Needs the workspace built (scripts/build.sh). The default
 # mission, path, shows the planned path and the reference moving along it.
 # MISSION `multi` takes multi.launch count:=5 instead, uav4 and uav5 sent to
-# goals as their 2D Nav Goal tools would (docs/multi_rviz.png).
+# goals as their 2D Nav Goal tools would (docs/multi_rviz.png). MISSION
+# `forest` takes forest.launch: the drone on its path through the trees
+# (docs/forest_rviz.png).
 #   scripts/screenshot_rviz.sh [OUT.png] [SECONDS_INTO_THE_FLIGHT] [MISSION]
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
@@ -23,6 +25,8 @@ export DISPLAY="${display}" LIBGL_ALWAYS_SOFTWARE=1
 export ROS_MASTER_URI="http://localhost:${port}"
 if [ "${mission}" = multi ]; then
   roslaunch -p "${port}" quadrotor_sim multi.launch count:=5 >"${log_dir}/multi.log" 2>&1 &
+elif [ "${mission}" = forest ]; then
+  roslaunch -p "${port}" quadrotor_sim forest.launch >"${log_dir}/forest.log" 2>&1 &
 else
   roslaunch -p "${port}" quadrotor_sim demo.launch rviz:=true mission:="${mission}" >"${log_dir}/demo.log" 2>&1 &
 fi
