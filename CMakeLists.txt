@@ -205,6 +205,10 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_nodes_clock_listeners test/nodes/test_clock_listeners.cpp)
   target_link_libraries(test_nodes_clock_listeners ${catkin_LIBRARIES} GTest::gtest_main)
   qs_library_test_setup(test_nodes_clock_listeners)
+  # The world's shapes as rviz markers (nodes/simulator/world_markers.hpp).
+  catkin_add_gtest(test_nodes_world_markers test/nodes/test_world_markers.cpp)
+  target_link_libraries(test_nodes_world_markers quadrotor_sim_nodes ${catkin_LIBRARIES} GTest::gtest_main)
+  qs_library_test_setup(test_nodes_world_markers)
 
   find_package(rostest REQUIRED)
   # The set-up scripts' package list brings every module and program used.
