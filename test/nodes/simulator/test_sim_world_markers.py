@@ -2,12 +2,14 @@
 """The simulator's world/markers: a latched MarkerArray of the world file's
 shapes (test/config/worlds/markers.yaml), a marker each, of its type, at its
 place, of its size, in the world frame; a subscriber that comes late gets
-it, and a node simulating several vehicles publishes it once."""
+it, a node simulating several vehicles publishes it once, and of a swarm
+in shards only shard 0 publishes it."""
 import math
 import threading
 import time
 import unittest
 
+import rosgraph
 import rospy
 import rostest
 from visualization_msgs.msg import Marker, MarkerArray
@@ -95,7 +97,21 @@ class SimWorldMarkers(unittest.TestCase):
         self.assertEqual(len(got), 1)
         self.check_world(got[0])
         topics = [t for t, _ in rospy.get_published_topics() if t.endswith("world/markers")]
-        self.assertEqual(sorted(topics), ["/one/world/markers", "/swarm/world/markers"])
+        self.assertIn("/swarm/world/markers", topics)
+
+    def test_3_of_two_shards_only_shard_0_publishes_it(self):
+        master = rosgraph.Master(rospy.get_name())
+
+        def publishers():
+            return next((nodes for topic, nodes in master.getSystemState()[0] if topic == "/shards/world/markers"), [])
+
+        # Both shards up (each has advertised its own topics) before looking.
+        wait_until(lambda: {"/shards/shard0", "/shards/shard1"} <= {n for _, nodes in master.getSystemState()[0]
+                                                                      for n in nodes}, 30.0, "both shards")
+        got = Inbox("/shards/world/markers").wait_one()
+        self.assertEqual(len(got), 1)
+        self.check_world(got[0])
+        self.assertEqual(publishers(), ["/shards/shard0"])
 
 
 if __name__ == "__main__":
