@@ -100,16 +100,51 @@ def as_path(points, altitude, frame):
     return msg
 
 
+# ~parameter: (default, least value or None, whether the least is excluded)
+PARAMETERS = {
+    "altitude": (1.75, 0.0, True),
+    "start_x": (1.0, None, False),
+    "end_x": (34.0, None, False),
+    "station_spacing": (1.5, 0.0, True),
+    "max_y": (6.0, 0.0, True),
+    "max_step": (1.0, 0.0, True),
+    "clearance": (0.6, 0.0, False),
+}
+
+
+def read_parameters():
+    """The private parameters, each a finite number in its range; a wrong
+    one or an unknown key ends the node with a message naming it."""
+    ns = rospy.get_name() + "/"
+    unknown = sorted(n[len(ns):] for n in rospy.get_param_names()
+                     if n.startswith(ns) and n[len(ns):] not in PARAMETERS and n[len(ns):] != "frame")
+    if unknown:
+        raise ValueError("unknown parameter ~%s (known: %s)" % (unknown[0], ", ".join(sorted(PARAMETERS) + ["frame"])))
+    out = {}
+    for name, (default, least, strict) in PARAMETERS.items():
+        v = rospy.get_param("~" + name, default)
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise ValueError("parameter ~%s must be a finite number, got %r" % (name, v))
+        if least is not None and (v <= least if strict else v < least):
+            raise ValueError("parameter ~%s must be %s %g, got %g" % (name, ">" if strict else ">=", least, v))
+        out[name] = float(v)
+    if out["end_x"] <= out["start_x"]:
+        raise ValueError("parameter ~end_x must be above ~start_x, got %g <= %g" % (out["end_x"], out["start_x"]))
+    frame = rospy.get_param("~frame", "world")
+    if not isinstance(frame, str) or not frame:
+        raise ValueError("parameter ~frame must be a frame name, got %r" % (frame,))
+    return out, frame
+
+
 def main():
     rospy.init_node("forest_path")
-    altitude = float(rospy.get_param("~altitude", 1.75))
-    start_x = float(rospy.get_param("~start_x", 1.0))
-    end_x = float(rospy.get_param("~end_x", 34.0))
-    spacing = float(rospy.get_param("~station_spacing", 1.5))
-    max_y = float(rospy.get_param("~max_y", 6.0))
-    max_step = float(rospy.get_param("~max_step", 1.0))
-    clearance = float(rospy.get_param("~clearance", 0.6))
-    frame = rospy.get_param("~frame", "world")
+    try:
+        p, frame = read_parameters()
+    except ValueError as e:
+        rospy.logfatal("forest_path: %s", e)
+        raise SystemExit(1)
+    altitude, start_x, end_x = p["altitude"], p["start_x"], p["end_x"]
+    spacing, max_y, max_step, clearance = p["station_spacing"], p["max_y"], p["max_step"], p["clearance"]
     pub = rospy.Publisher("command/waypoints", Path, queue_size=1, latch=True)
 
     markers = rospy.wait_for_message("world/markers", MarkerArray)
@@ -136,4 +171,7 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except rospy.ROSInterruptException:  # shut down before the path went out
+        pass
