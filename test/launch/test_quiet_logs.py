@@ -103,6 +103,10 @@ class QuietLogs(unittest.TestCase):
     def test_swarm_in_two_shards_in_lockstep(self):
         self.quiet(["swarm.launch", "count:=20", "shards:=2", "lockstep:=true"], FLYING, 20, timeout=120.0)
 
+    def test_forest(self):
+        # Interrupted on its path between the trees.
+        self.quiet(["forest.launch", "rviz:=false"], "forest_path: ", settle=5.0)
+
     def test_rotors_sim(self):
         self.quiet(["rotors_sim.launch"], "simulating base_link", settle=3.0)
 
