@@ -83,6 +83,7 @@ add_library(quadrotor_sim_nodes
   src/nodes/simulator/lockstep_wait.cpp
   src/nodes/simulator/simulator_params.cpp
   src/nodes/simulator/shard_link.cpp
+  src/nodes/simulator/world_markers.cpp
 )
 target_include_directories(quadrotor_sim_nodes PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(quadrotor_sim_nodes quadrotor_sim_core quadrotor_sim_params ${catkin_LIBRARIES})
@@ -165,6 +166,7 @@ install(DIRECTORY config launch rviz
 )
 catkin_install_python(PROGRAMS
   scripts/demo_mission.py
+  scripts/forest_path.py
   scripts/multi_rviz.py
   scripts/plot_flight.py
   scripts/reproduce_seed001.py
@@ -204,6 +206,10 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_nodes_clock_listeners test/nodes/test_clock_listeners.cpp)
   target_link_libraries(test_nodes_clock_listeners ${catkin_LIBRARIES} GTest::gtest_main)
   qs_library_test_setup(test_nodes_clock_listeners)
+  # The world's shapes as rviz markers (nodes/simulator/world_markers.hpp).
+  catkin_add_gtest(test_nodes_world_markers test/nodes/test_world_markers.cpp)
+  target_link_libraries(test_nodes_world_markers quadrotor_sim_nodes ${catkin_LIBRARIES} GTest::gtest_main)
+  qs_library_test_setup(test_nodes_world_markers)
 
   find_package(rostest REQUIRED)
   # The set-up scripts' package list brings every module and program used.
@@ -212,7 +218,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/packaging/docs.test)
   # The benchmark's drone-count search (bench/run_benchmarks.py).
   add_rostest(test/bench/drone_search.test)
-  foreach(t basics lockstep timeout processes swarm swarm_timeout rotors wind sensors step_grid world)
+  foreach(t basics lockstep timeout processes swarm swarm_timeout rotors wind sensors step_grid world world_markers)
     add_rostest(test/nodes/simulator/sim_${t}.test DEPENDENCIES simulator_node)
   endforeach()
   add_rostest(test/nodes/simulator/sim_battery.test DEPENDENCIES simulator_node)
