@@ -64,6 +64,10 @@ set(QS_CORE_SOURCES
   src/core/sensors/barometer.cpp
   src/core/sensors/rangefinder.cpp
   src/core/sensors/noisy_odometry.cpp
+  src/core/sensors/rays/ray_cast.cpp
+  src/core/sensors/rays/depth_camera.cpp
+  src/core/sensors/rays/lidar.cpp
+  src/core/sensors/rays/laser_scan.cpp
   src/core/runtime/battery.cpp
   src/core/runtime/cadence.cpp
   src/core/runtime/shard.cpp
@@ -118,6 +122,9 @@ set(QS_LIBRARY_TESTS
   test/core/sensors/test_magnetometer.cpp
   test/core/sensors/test_noisy_odometry.cpp
   test/core/sensors/test_rangefinder.cpp
+  test/core/sensors/rays/test_depth_camera.cpp
+  test/core/sensors/rays/test_laser_scan.cpp
+  test/core/sensors/rays/test_lidar.cpp
   test/core/sensors/test_sensor_config.cpp
   test/core/sensors/test_sensor_list.cpp
   test/core/sensors/test_sensor_suite.cpp

@@ -189,8 +189,9 @@ void Vehicle::touch_world(const SphereContact& contact, const ContactConfig& con
   sim_.set_state(x);
 }
 
-void Vehicle::configure_sensors(const SensorsConfig& config, const SensorSchedule& schedule) {
-  sensors_ = SensorSuite(config, schedule, airframe().ground_height, options_.simulator.ground && airframe().ground_enabled);
+void Vehicle::configure_sensors(const SensorsConfig& config, const SensorSchedule& schedule, const Scene* scene) {
+  sensors_ = SensorSuite(config, schedule, airframe().ground_height,
+                         options_.simulator.ground && airframe().ground_enabled, scene);
 }
 
 void Vehicle::sample_sensors(long k) {

@@ -62,7 +62,7 @@ Vehicle& World::add_vehicle(const Airframe& airframe, VehicleOptions options) {
   const SensorSchedule schedule = schedule_sensors(sensors, options_.dt, airframe.source);
   vehicles_.emplace_back(airframe, std::move(options));
   Vehicle& vehicle = vehicles_.back();
-  vehicle.configure_sensors(sensors, schedule);
+  vehicle.configure_sensors(sensors, schedule, scene_.get());
   stepped_.push_back(&vehicle);
   if (schedule.on(Sensor::kImu)) ++imu_vehicles_;
   return vehicle;

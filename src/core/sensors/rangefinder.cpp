@@ -28,11 +28,7 @@ void RangefinderSensor::read(const SensorYaml& s, RangefinderConfig& r) {
 }
 
 void RangefinderSensor::check(const SensorCheck& s, const RangefinderConfig& r) {
-  s.non_negative(r.min_range, "min_range");
-  s.positive(r.max_range, "max_range");
-  if (r.min_range >= r.max_range) {
-    s.fail("max_range", "must be greater than " + s.key("min_range") + " (" + format_number(r.min_range) + ")");
-  }
+  s.range_limits(r.min_range, r.max_range);
   s.non_negative(r.field_of_view, "field_of_view");
   s.non_negative(r.sigma, "sigma");
 }
@@ -42,25 +38,24 @@ RangeReading RangefinderSensor::sample(RangefinderModel& m, const RangefinderCon
   return m.measure(b.at(c.mounting), b.R * c.mounting.rotation().col(0));
 }
 
-RangefinderModel::RangefinderModel(const RangefinderConfig& c, double ground_height, bool ground,
-                                   NoiseStream stream)
-    : stream_(stream),
-      min_(c.min_range),
-      max_(c.max_range),
-      sigma_(c.noise ? c.sigma : 0.0),
-      ground_height_(ground_height),
-      ground_(ground) {}
+RangefinderModel::RangefinderModel(const RangefinderConfig& c, const SensorWorld& world, NoiseStream stream)
+    : stream_(stream), min_(c.min_range), max_(c.max_range), sigma_(c.noise ? c.sigma : 0.0), world_(world) {}
 
 RangeReading RangefinderModel::measure(const Eigen::Vector3d& p, const Eigen::Vector3d& d) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   RangeReading r;
-  // The ray p + s d meets the plane z = h at s = (p_z - h) / (-d_z): at
-  // height h above the ground and tilt phi, s = h / cos(phi).
-  if (!ground_ || d.z() >= 0.0) {
-    r.range = kInf;  // no ground along the beam
+  double s = ground_distance(world_, p, d);
+  if (world_.scene != nullptr) {
+    // The world's shapes at any distance: the noise may bring a hit past
+    // max_range back within it, as it does the ground's.
+    Eigen::VectorXd distance;
+    rays_.cast(world_, p, Rows3(d.transpose()), Eigen::VectorXd::Constant(1, kInf), distance);
+    s = distance(0);
+  }
+  if (s == kInf) {
+    r.range = kInf;  // nothing along the beam
     return r;
   }
-  double s = (p.z() - ground_height_) / -d.z();
   if (sigma_ > 0.0) s += sigma_ * stream_.normal();
   // REP 117: +Inf beyond the maximum, -Inf below the minimum.
   r.range = s > max_ ? kInf : s < min_ ? -kInf : s;

@@ -34,6 +34,18 @@ void SensorYaml::boolean(const char* name, bool& out) const {
   if (const YAML::Node n = map_[name]) out = Reader(source_).boolean(n, key(name));
 }
 
+void SensorYaml::integer(const char* name, int& out) const {
+  const YAML::Node n = map_[name];
+  if (!n) return;
+  const double x = Reader(source_).number(n, key(name));
+  if (x != std::floor(x) || std::abs(x) > 1e9) Reader(source_).fail(key(name), "expected a whole number, got " + format_number(x));
+  out = static_cast<int>(x);
+}
+
+void SensorYaml::numbers(const char* name, std::vector<double>& out) const {
+  if (const YAML::Node n = map_[name]) out = Reader(source_).numbers(n, key(name));
+}
+
 std::optional<SensorYaml> SensorYaml::mapping(const char* name, const std::vector<std::string>& known) const {
   const YAML::Node n = map_[name];
   if (!n) return std::nullopt;
@@ -79,6 +91,14 @@ void SensorCheck::non_negative(double x, const std::string& name) const { Reader
 
 void SensorCheck::finite(double x, const std::string& name) const {
   if (!std::isfinite(x)) fail(name, "must be finite");
+}
+
+void SensorCheck::range_limits(double min_range, double max_range) const {
+  non_negative(min_range, "min_range");
+  positive(max_range, "max_range");
+  if (min_range >= max_range) {
+    fail("max_range", "must be greater than " + key("min_range") + " (" + format_number(min_range) + ")");
+  }
 }
 
 void SensorCheck::finite(const Eigen::Vector3d& v, const std::string& name) const {

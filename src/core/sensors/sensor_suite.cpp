@@ -42,11 +42,12 @@ SensorSchedule schedule_sensors(const SensorsConfig& c, double dt, const std::st
   return s;
 }
 
-SensorSuite::SensorSuite(const SensorsConfig& c, const SensorSchedule& schedule, double ground_height, bool ground)
+SensorSuite::SensorSuite(const SensorsConfig& c, const SensorSchedule& schedule, double ground_height, bool ground,
+                         const Scene* scene)
     : config_(c), schedule_(schedule) {
   // What a sensor may need of the world: the origin's altitude (from
-  // sensors.gps.reference) and the ground plane.
-  const SensorWorld world{c.gps.altitude_m, ground_height, ground};
+  // sensors.gps.reference), the ground plane and the world's shapes.
+  const SensorWorld world{c.gps.altitude_m, ground_height, ground, scene};
   for_each_sensor([&](auto tag) {
     using S = typename decltype(tag)::Traits;
     // One stream per sensor, from the one seed: the list's i-th draws stream i + 1.
@@ -89,6 +90,9 @@ const std::vector<SensorRow>& sensor_rows() {
     std::vector<SensorRow> out;
     for_each_sensor([&](auto tag) {
       using S = typename decltype(tag)::Traits;
+      if constexpr (S::kColumns.size() == 0) {
+        return;  // no row: an image (the depth camera)
+      } else {
       static_assert(std::string_view(S::kColumns[0]) == "t" && std::string_view(S::kCsvColumns[0]) == "t",
                     "a sensor's row starts with its time, t");
       static_assert(S::kColumns.size() == S::kCsvColumns.size(), "the CSV has a column for each of the row's");
@@ -97,6 +101,7 @@ const std::vector<SensorRow>& sensor_rows() {
                      {S::kColumns.begin(), S::kColumns.end()},
                      {S::kCsvColumns.begin(), S::kCsvColumns.end()},
                      &write_row<S>});
+      }
     });
     return out;
   }();

@@ -32,15 +32,17 @@ Config exact() {
 constexpr double kAloneDt = 0.001;
 
 /// A suite with only the sensor whose traits are S on, configured as `c`
-/// (its delay too), sampling every step of kAloneDt.
+/// (its delay too), sampling every step of kAloneDt; `scene`: the world's
+/// shapes it sees (nullptr: none).
 template <typename S>
-SensorSuite alone(const typename S::Config& c, double ground_height = 0.0, bool ground = true) {
+SensorSuite alone(const typename S::Config& c, double ground_height = 0.0, bool ground = true,
+                  const Scene* scene = nullptr) {
   SensorsConfig sensors;
   for (int i = 0; i < kSensorCount; ++i) sensor_common(sensors, static_cast<Sensor>(i)).enabled = false;
   config_of<S>(sensors) = c;
   config_of<S>(sensors).enabled = true;
   config_of<S>(sensors).rate = 1.0 / kAloneDt;
-  return SensorSuite(sensors, schedule_sensors(sensors, kAloneDt, "test"), ground_height, ground);
+  return SensorSuite(sensors, schedule_sensors(sensors, kAloneDt, "test"), ground_height, ground, scene);
 }
 
 /// Samples `suite` at step k in state x (at rest otherwise) and returns S's

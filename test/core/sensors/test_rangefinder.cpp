@@ -1,4 +1,5 @@
-// The rangefinder: the beam against the ground plane, REP 117's infinities,
+// The rangefinder: the beam against the ground plane and the world's
+// shapes (the nearer), REP 117's infinities,
 // and its row.
 #include <gtest/gtest.h>
 
@@ -6,6 +7,7 @@
 #include <limits>
 #include <vector>
 
+#include "quadrotor_sim/core/geometry/scene.hpp"
 #include "quadrotor_sim/core/sensors/rangefinder.hpp"
 #include "sensor_test_util.hpp"
 
@@ -33,4 +35,28 @@ TEST(Rangefinder, WithoutGroundReadsPlusInfinityAndItsRowIsTheRange) {
   const qs::RangeReading r = qs::test::sample<qs::RangefinderSensor>(suite, qs::test::level_at(Vector3d(0, 0, 2.0)), 9);
   EXPECT_EQ(r.range, std::numeric_limits<double>::infinity());
   EXPECT_EQ(qs::test::row_of<qs::RangefinderSensor>(suite, 0.002), (std::vector<double>{9 * 0.002, r.range}));
+}
+
+// Over a box 1 m tall on the ground the beam reads the box's top; beside
+// it, the ground; under the box's top but for min_range, -Inf (REP 117).
+TEST(Rangefinder, OverABoxReadsItsTop) {
+  qs::WorldGeometry w;
+  qs::Shape box;
+  box.type = qs::ShapeType::kBox;
+  box.name = "box";
+  box.position = Vector3d(0.0, 0.0, 0.5);
+  box.size = Vector3d(2.0, 2.0, 1.0);
+  w.shapes = {box};
+  w.entries = 1;
+  const qs::Scene scene(w);
+  qs::SensorSuite suite =
+      qs::test::alone<qs::RangefinderSensor>(qs::test::exact<qs::RangefinderConfig>(), 0.0, true, &scene);
+  const auto range = [&](const Vector3d& p, double roll = 0.0) {
+    return qs::test::sample<qs::RangefinderSensor>(suite, qs::test::level_at(p, roll)).range;
+  };
+  EXPECT_NEAR(range(Vector3d(0.3, -0.4, 3.0)), 2.0, 1e-12);
+  EXPECT_NEAR(range(Vector3d(0.3, -0.4, 3.0), 0.3), 2.0 / std::cos(0.3), 1e-12);
+  EXPECT_NEAR(range(Vector3d(5.0, 0.0, 3.0)), 3.0, 1e-12);  // beside it: the ground
+  EXPECT_EQ(range(Vector3d(0.0, 0.0, 1.1)), -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(range(Vector3d(0.0, 0.0, 3.0), 2.0), std::numeric_limits<double>::infinity());  // up: nothing
 }

@@ -64,10 +64,17 @@ const Known kKnown[] = {
 
 TEST(SensorList, EachSensorHasItsKeyItsPlaceAndARowWithTheTimeFirst) {
   const std::vector<qs::SensorRow>& rows = qs::sensor_rows();
-  ASSERT_EQ(static_cast<int>(rows.size()), qs::kSensorCount);
-  ASSERT_GE(qs::kSensorCount, 6);
+  // Every sensor has a row but those whose readings have no fixed size
+  // (the depth camera's image, the lidar's points, the laser's scan),
+  // which come after the others.
+  int rowless = 0;
+  qs::for_each_sensor([&](auto tag) { rowless += decltype(tag)::Traits::kColumns.empty() ? 1 : 0; });
+  ASSERT_EQ(rowless, 3);
+  ASSERT_EQ(static_cast<int>(rows.size()), qs::kSensorCount - rowless);
+  EXPECT_GE(static_cast<int>(qs::Sensor::kDepthCamera), static_cast<int>(rows.size()));
+  ASSERT_GE(qs::kSensorCount, 7);
   std::set<std::string> keys, names;
-  for (int i = 0; i < qs::kSensorCount; ++i) {
+  for (int i = 0; i < static_cast<int>(rows.size()); ++i) {
     const qs::Sensor s = static_cast<qs::Sensor>(i);
     const qs::SensorRow& row = rows[i];
     EXPECT_EQ(row.sensor, s) << i;
@@ -153,6 +160,7 @@ TEST(SensorList, BeforeTheFirstReadingEveryRowIsZero) {
   qs::for_each_sensor([](auto tag) {
     using S = typename decltype(tag)::Traits;
     using Reading = typename S::Reading;
+    if constexpr (S::kColumns.size() == 0) return;  // no row
     alignas(Reading) unsigned char memory[sizeof(Reading)];
     std::memset(memory, 0xab, sizeof memory);
     const Reading* r = new (memory) Reading;

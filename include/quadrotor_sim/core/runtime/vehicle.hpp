@@ -150,7 +150,8 @@ class Vehicle {
   /// The sensors, sampled on the World's schedule (the World calls these;
   /// configure_sensors only when it adds the vehicle, as it keeps count of
   /// the vehicles with an IMU on).
-  void configure_sensors(const SensorsConfig& config, const SensorSchedule& schedule);
+  /// `scene`: the World's shapes the ray sensors see (nullptr: none).
+  void configure_sensors(const SensorsConfig& config, const SensorSchedule& schedule, const Scene* scene = nullptr);
   void sample_sensors(long k);
   /// The latest readings and which of them the last step made fresh.
   const SensorSuite& sensors() const { return sensors_; }

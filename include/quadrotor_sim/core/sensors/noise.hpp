@@ -19,6 +19,8 @@ class NoiseStream {
     generator_.seed(sequence);
   }
   double normal() { return normal_(generator_); }
+  /// A uniform draw in [0, 1).
+  double uniform() { return uniform_(generator_); }
   Eigen::Vector3d normal3() {
     const double x = normal(), y = normal(), z = normal();
     return {x, y, z};
@@ -27,6 +29,7 @@ class NoiseStream {
  private:
   std::mt19937 generator_;
   std::normal_distribution<double> normal_{0.0, 1.0};
+  std::uniform_real_distribution<double> uniform_{0.0, 1.0};
 };
 
 /// A first-order Gauss-Markov process of standard deviation sigma and time

@@ -1,5 +1,5 @@
-// The rangefinder: the beam along the sensor's +x against the ground plane,
-// plus seeded noise (REP 117 for out of range); its keys under
+// The rangefinder: the beam along the sensor's +x against the world's
+// shapes and the ground plane (the nearer), plus seeded noise (REP 117 for out of range); its keys under
 // sensors.rangefinder and its row. No ROS.
 #pragma once
 
@@ -7,6 +7,7 @@
 #include <array>
 
 #include "quadrotor_sim/core/sensors/noise.hpp"
+#include "quadrotor_sim/core/sensors/rays/ray_cast.hpp"
 #include "quadrotor_sim/core/sensors/sensor.hpp"
 
 namespace quadrotor_sim {
@@ -25,15 +26,16 @@ struct RangeReading {
 class RangefinderModel {
  public:
   RangefinderModel() = default;
-  RangefinderModel(const RangefinderConfig& config, double ground_height, bool ground, NoiseStream stream);
+  RangefinderModel(const RangefinderConfig& config, const SensorWorld& world, NoiseStream stream);
   /// The beam (sensor +x) from the sensor at p (world) along the unit d
-  /// (world) against the ground plane.
+  /// (world) against the world's shapes and the ground plane.
   RangeReading measure(const Eigen::Vector3d& p, const Eigen::Vector3d& d);
 
  private:
   NoiseStream stream_{0, 0};
-  double min_ = 0.0, max_ = 0.0, sigma_ = 0.0, ground_height_ = 0.0;
-  bool ground_ = true;
+  double min_ = 0.0, max_ = 0.0, sigma_ = 0.0;
+  SensorWorld world_;
+  RayBatch rays_;
 };
 
 /// The rangefinder in the sensor list (sensor_list.hpp).
@@ -51,7 +53,7 @@ struct RangefinderSensor {
   static void check(const SensorCheck& s, const Config& c);
   static double delay(const Config&) { return 0.0; }
   static Model make(const Config& c, const SensorWorld& w, NoiseStream stream) {
-    return Model(c, w.ground_height, w.ground, stream);
+    return Model(c, w, stream);
   }
   static Reading sample(Model& m, const Config& c, const BodyTruth& b);
   static void write(const Reading& r, double* row) { row[0] = r.range; }

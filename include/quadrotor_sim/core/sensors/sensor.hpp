@@ -16,6 +16,8 @@
 
 namespace quadrotor_sim {
 
+class Scene;
+
 /// A sensor frame's pose in the body frame (FLU): position, m, and roll,
 /// pitch, yaw, rad (R_bs = Rz(yaw) Ry(pitch) Rx(roll), sensor -> body).
 struct Mounting {
@@ -37,6 +39,9 @@ struct SensorWorld {
   double origin_altitude = 0.0;  ///< m above the WGS84 ellipsoid of the world origin (sensors.gps.reference)
   double ground_height = 0.0;    ///< world z of the ground plane, m
   bool ground = true;            ///< false: no ground plane
+  /// The world file's obstacles the ray sensors see besides the ground
+  /// plane (the World's scene(), which outlives its vehicles); nullptr: none.
+  const Scene* scene = nullptr;
 };
 
 /// A step's truth as a sensor samples it (SensorSuite::sample makes it of
@@ -80,6 +85,10 @@ class SensorYaml {
   void number(const char* name, double& out) const;
   void vector3(const char* name, Eigen::Vector3d& out) const;
   void boolean(const char* name, bool& out) const;
+  /// A whole number (an image's width, a lidar's channels).
+  void integer(const char* name, int& out) const;
+  /// A list of numbers.
+  void numbers(const char* name, std::vector<double>& out) const;
   /// The mapping under key `name`, its keys checked against `known`, if given.
   std::optional<SensorYaml> mapping(const char* name, const std::vector<std::string>& known) const;
   /// The mapping under key `name`, unchecked (defined or not).
@@ -106,6 +115,8 @@ class SensorCheck {
   void non_negative(double x, const std::string& name) const;
   void finite(double x, const std::string& name) const;
   void finite(const Eigen::Vector3d& v, const std::string& name) const;
+  /// A range sensor's min_range >= 0 and max_range > min_range.
+  void range_limits(double min_range, double max_range) const;
   [[noreturn]] void fail(const std::string& name, const std::string& what) const;
   /// The checks of the mapping `name` inside this one.
   SensorCheck inner(const std::string& name) const;

@@ -3,7 +3,7 @@
 // of SensorsConfig and their parsing (sensor_config.hpp), the suite's
 // storage and sampling, and the rows of Python's world.sensor() and of the
 // offline runner's --sensors CSVs (sensor_suite.hpp). Each sensor's own
-// header (<key>.hpp, included here) gives its <Type>Sensor: its Config,
+// header (<key>.hpp, rays/<key>.hpp for those that cast rays, included here) gives its <Type>Sensor: its Config,
 // Model and Reading, its keys' reading and checks, its sampling and its row.
 // No ROS.
 #pragma once
@@ -14,6 +14,9 @@
 #include "quadrotor_sim/core/sensors/magnetometer.hpp"
 #include "quadrotor_sim/core/sensors/noisy_odometry.hpp"
 #include "quadrotor_sim/core/sensors/rangefinder.hpp"
+#include "quadrotor_sim/core/sensors/rays/depth_camera.hpp"
+#include "quadrotor_sim/core/sensors/rays/laser_scan.hpp"
+#include "quadrotor_sim/core/sensors/rays/lidar.hpp"
 
 // X(Type, key) for each sensor: Type##Sensor its traits, Sensor::k##Type
 // its enum, `key` its key under `sensors:` and its member of SensorsConfig.
@@ -26,6 +29,9 @@
   X(Barometer, barometer)          \
   X(Rangefinder, rangefinder)      \
   X(NoisyOdometry, noisy_odometry) \
+  X(DepthCamera, depth_camera)     \
+  X(Lidar, lidar)                  \
+  X(LaserScan, laser_scan)         \
   /* a new sensor: above this line */
 
 namespace quadrotor_sim {

@@ -109,8 +109,10 @@ class SensorSlot {
 class SensorSuite {
  public:
   SensorSuite() = default;  ///< no sensors
-  /// `ground_height`, `ground`: the airframe's ground plane (rangefinder).
-  SensorSuite(const SensorsConfig& config, const SensorSchedule& schedule, double ground_height, bool ground);
+  /// `ground_height`, `ground`: the airframe's ground plane; `scene`: the
+  /// world's shapes, nullptr for none (the ray sensors see both).
+  SensorSuite(const SensorsConfig& config, const SensorSchedule& schedule, double ground_height, bool ground,
+              const Scene* scene = nullptr);
 
   bool due(Sensor s, long k) const { return schedule_.cadence[static_cast<int>(s)].due(k); }
   /// Whether the sensor's mounting has a lever arm (the IMU then needs the
@@ -184,7 +186,8 @@ struct SensorRow {
   void (*write)(const SensorSuite& suite, double dt, double* row);
 };
 
-/// A row for each sensor of the list, in its order.
+/// A row for each sensor of the list that has one (not the depth
+/// camera's image), in its order.
 const std::vector<SensorRow>& sensor_rows();
 
 }  // namespace quadrotor_sim
