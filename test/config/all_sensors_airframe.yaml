@@ -23,3 +23,6 @@ sensors:
   gps: {delay: 0.1, mounting: {position: [0.0, 0.0, 0.05]}}
   rangefinder: {enabled: true}
   noisy_odometry: {enabled: true, delay: 0.02}
+  depth_camera: {enabled: true, rate: 10.0, width: 8, height: 6, horizontal_fov: 1.2, noise: false, mounting: {rpy: [0.0, 1.5707963267948966, 0.0]}}
+  lidar: {enabled: true, rate: 10.0, channels: 2, vertical_fov: [-0.5, -0.3], horizontal_samples: 8, noise: false}
+  laser_scan: {enabled: true, rate: 20.0, samples: 5, angle_min: -0.5, angle_max: 0.5, noise: false, mounting: {rpy: [0.0, 1.5707963267948966, 0.0]}}

@@ -4,6 +4,7 @@
 
 #include "quadrotor_sim/nodes/common/conversions.hpp"
 #include "quadrotor_sim/nodes/common/param_reader.hpp"
+#include "ray_topics.hpp"
 #include "sensor_topics.hpp"
 
 namespace quadrotor_sim {
@@ -77,6 +78,14 @@ std::vector<geometry_msgs::TransformStamped> SensorPublishers::static_transforms
     tf.transform.translation = to_vector3_msg(m.position);
     tf.transform.rotation = to_quaternion_msg(Eigen::Quaterniond(m.rotation()));
     out.push_back(tf);
+    if (s == Sensor::kDepthCamera) {
+      // The image's optical frame beside the camera's (REP 103).
+      tf.header.frame_id = frames_[i];
+      tf.child_frame_id = sensor_topics::optical_frame(frames_[i]);
+      tf.transform.translation = to_vector3_msg(Eigen::Vector3d::Zero());
+      tf.transform.rotation = to_quaternion_msg(sensor_topics::optical_in_sensor());
+      out.push_back(tf);
+    }
   }
   return out;
 }

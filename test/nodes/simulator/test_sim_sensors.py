@@ -15,7 +15,8 @@ import rospkg
 from geometry_msgs.msg import TwistStamped
 from nav_msgs.msg import Odometry
 from std_srvs.srv import Empty
-from sensor_msgs.msg import FluidPressure, Imu, MagneticField, NavSatFix, Range, Temperature
+from sensor_msgs.msg import (CameraInfo, FluidPressure, Image, Imu, LaserScan, MagneticField, NavSatFix, PointCloud2,
+                             Range, Temperature)
 from tf2_msgs.msg import TFMessage
 
 from quadrotor_sim.processes import start, stop
@@ -23,7 +24,8 @@ from sim_test_util import LockstepController, wait_until
 
 AIRFRAME = os.path.join(rospkg.RosPack().get_path("quadrotor_sim"), "test", "config", "all_sensors_airframe.yaml")
 TOPICS = {"imu": Imu, "gps": NavSatFix, "ground_speed": TwistStamped, "magnetic_field": MagneticField,
-          "air_pressure": FluidPressure, "temperature": Temperature, "range": Range, "odom/noisy": Odometry}
+          "air_pressure": FluidPressure, "temperature": Temperature, "range": Range, "odom/noisy": Odometry,
+          "depth/image_raw": Image, "depth/camera_info": CameraInfo, "lidar/points": PointCloud2, "scan": LaserScan}
 
 
 def start_simulator(ns, *params):
@@ -100,9 +102,11 @@ class SimSensors(unittest.TestCase):
     def test_1_lockstep_twice_publishes_byte_identical_sensor_messages(self):
         a, b = self.runs
         # 2 s: IMU 200 Hz, GPS 10 Hz (from 0.1 s, its delay), magnetometer 100,
-        # barometer 50, rangefinder 100, noisy odometry 100 Hz.
+        # barometer 50, rangefinder 100, noisy odometry 100 Hz, depth camera
+        # and lidar 10, laser scan 20 Hz.
         expected = {"imu": 400, "gps": 20, "ground_speed": 20, "magnetic_field": 200, "air_pressure": 100,
-                    "temperature": 100, "range": 200, "odom/noisy": 200}
+                    "temperature": 100, "range": 200, "odom/noisy": 200, "depth/image_raw": 20,
+                    "depth/camera_info": 20, "lidar/points": 20, "scan": 40}
         for topic, n in expected.items():
             # The runs differ in their namespace only, which the frame names
             # carry (as long in both): run_b's named as run_a's.
@@ -147,11 +151,62 @@ class SimSensors(unittest.TestCase):
         self.assertAlmostEqual(odom.pose.covariance[21], 0.002 ** 2, delta=1e-15)
         self.assertAlmostEqual(odom.pose.pose.position.z, 2.0, delta=0.1)
 
+    def test_2b_ray_sensors_publish_an_image_its_camera_info_a_cloud_and_a_scan(self):
+        raw = self.runs[0]
+        # The depth camera looks down at the ground 2 m below: every pixel's
+        # z-depth 2 m (a plane square to the optical axis), 32FC1 row-major.
+        image = raw.decoded("depth/image_raw")[-1]
+        self.assertEqual(image.header.frame_id, "run_a/depth_optical_frame")
+        self.assertEqual((image.width, image.height, image.encoding, image.step), (8, 6, "32FC1", 32))
+        self.assertFalse(image.is_bigendian)
+        depth = struct.unpack("<48f", image.data)
+        for z in depth:
+            self.assertAlmostEqual(z, 2.0, delta=0.1)
+        info = raw.decoded("depth/camera_info")[-1]
+        self.assertEqual(info.header, image.header)
+        f = 4.0 / math.tan(0.6)  # (width / 2) / tan(horizontal_fov / 2)
+        for got, want in zip(info.K, [f, 0, 3.5, 0, f, 2.5, 0, 0, 1]):
+            self.assertAlmostEqual(got, want, delta=1e-9)
+        self.assertEqual(list(info.P), [info.K[0], 0, info.K[2], 0, 0, info.K[4], info.K[5], 0, 0, 0, 1, 0])
+        self.assertEqual((info.distortion_model, list(info.D)), ("plumb_bob", [0.0] * 5))
+        # The lidar's two rings below the horizon meet the ground: 16 points
+        # 2 m below it, rings 0 and 1.
+        cloud = raw.decoded("lidar/points")[-1]
+        self.assertEqual(cloud.header.frame_id, "run_a/lidar_link")
+        self.assertEqual([(f.name, f.offset, f.datatype) for f in cloud.fields],
+                         [("x", 0, 7), ("y", 4, 7), ("z", 8, 7), ("intensity", 12, 7), ("ring", 16, 4)])
+        self.assertEqual((cloud.width, cloud.height, cloud.point_step), (16, 1, 18))
+        points = [struct.unpack_from("<ffffH", cloud.data, 18 * i) for i in range(16)]
+        for x, y, z, intensity, ring in points:
+            self.assertAlmostEqual(z, -2.0, delta=0.1)
+            self.assertIn(ring, (0, 1))
+            self.assertGreater(intensity, 0.0)
+        self.assertEqual(sorted(p[4] for p in points), [0] * 8 + [1] * 8)
+        # The scan pitched down, its beams in the body's y-z plane: the
+        # middle one straight down, 2 m; the first 0.5 rad off, 2 / cos(0.5).
+        scan = raw.decoded("scan")[-1]
+        self.assertEqual(scan.header.frame_id, "run_a/laser_link")
+        self.assertEqual(len(scan.ranges), 5)
+        self.assertAlmostEqual(scan.angle_increment, 0.25, delta=1e-6)
+        self.assertAlmostEqual(scan.ranges[2], 2.0, delta=0.1)
+        self.assertAlmostEqual(scan.ranges[0], 2.0 / math.cos(0.5), delta=0.15)
+
     def test_3_sensor_frames_are_static_children_of_the_body(self):
         wait_until(lambda: any(t.child_frame_id == "run_b/range_link" for t in self.static), 10.0, "/tf_static")
         frames = {t.child_frame_id: t for t in self.static if t.header.frame_id == "run_a/base_link"}
-        for name in ("imu_link", "gps_link", "mag_link", "baro_link", "range_link", "odom_sensor_link"):
+        for name in ("imu_link", "gps_link", "mag_link", "baro_link", "range_link", "odom_sensor_link", "depth_link",
+                     "lidar_link", "laser_link"):
             self.assertIn("run_a/" + name, frames)
+        # The depth image's optical frame (REP 103) below the camera's: z
+        # forward (the camera's x), x right (its -y), y down (its -z).
+        optical = [t for t in self.static if t.child_frame_id == "run_a/depth_optical_frame"]
+        self.assertEqual([t.header.frame_id for t in optical], ["run_a/depth_link"])
+        q = optical[0].transform.rotation
+        for got, want in zip((q.x, q.y, q.z, q.w), (-0.5, 0.5, -0.5, 0.5)):
+            self.assertAlmostEqual(abs(got), abs(want), delta=1e-12)
+        self.assertAlmostEqual(q.x * q.w, -0.25, delta=1e-12)
+        self.assertAlmostEqual(q.y * q.w, 0.25, delta=1e-12)
+        self.assertAlmostEqual(q.z * q.w, -0.25, delta=1e-12)
         imu = frames["run_a/imu_link"].transform
         self.assertAlmostEqual(imu.translation.x, 0.02, delta=1e-12)
         self.assertAlmostEqual(imu.rotation.z, math.sin(0.05), delta=1e-12)
