@@ -134,3 +134,28 @@ TEST(WorldObstacles, TheAirframeKeyIsReadAndChecked) {
   EXPECT_THROW(qs::parse_airframe(text + "\ncollision: {radius: -1}\n", "c.yaml"), qs::AirframeError);
   EXPECT_THROW(qs::parse_airframe(text + "\ncollision: {radus: 1}\n", "c.yaml"), qs::AirframeError);
 }
+
+// The World gives its vehicles' sensors its shapes: a rangefinder pointing
+// down over a box 1.5 m tall reads its height above the box's top; beside
+// the box, above the airframe's ground (z = 0).
+TEST(WorldObstacles, TheRangefinderSeesTheWorldsShapesAndTheGround) {
+  qs::WorldOptions o;
+  o.world = world_file("pedestal", "shapes:\n  - {type: box, name: pedestal, size: [2, 2, 1.5], position: [0, 0, 0.75]}\n");
+  qs::World world(o);
+  qs::Airframe a = qs::test::frozen("hummingbird_x_drag_free");
+  for (int i = 0; i < qs::kSensorCount; ++i) qs::sensor_common(a.sensors, static_cast<qs::Sensor>(i)).enabled = false;
+  a.sensors.rangefinder.enabled = true;
+  a.sensors.rangefinder.noise = false;
+  const auto range_at = [&](const Vector3d& p) {
+    qs::VehicleOptions vo;
+    vo.initial_position = p;
+    vo.start_at_hover = true;
+    vo.command_timeout = 1e300;
+    qs::Vehicle& v = world.add_vehicle(a, vo);
+    for (int k = 0; k < 20; ++k) world.step();
+    EXPECT_GT(v.sensors().rangefinder().step, 0);
+    return v.sensors().rangefinder().reading.range;
+  };
+  EXPECT_NEAR(range_at(Vector3d(0.2, 0.1, 4.0)), 4.0 - 1.5, 1e-2);
+  EXPECT_NEAR(range_at(Vector3d(6.0, 0.0, 4.0)), 4.0, 1e-2);
+}
