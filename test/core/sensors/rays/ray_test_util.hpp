@@ -46,13 +46,18 @@ inline Scene scene_of(std::vector<Shape> shapes) {
   return Scene(w);
 }
 
-/// The error of the test airframe with `sensors:\n  <key>: <section>`
-/// ("" if it loads).
+/// The default airframe with `sensors:\n  <key>: <section>`, as test.yaml.
+inline Airframe with_sensor(const std::string& key, const std::string& section) {
+  return parse_airframe(
+      read_text_file<AirframeError>(std::string(QS_AIRFRAME_DIR) + "/hummingbird_x.yaml", "airframe file") +
+          "sensors:\n  " + key + ": " + section + "\n",
+      "test.yaml");
+}
+
+/// with_sensor's error ("" if it loads).
 inline std::string sensor_error(const std::string& key, const std::string& section) {
   try {
-    parse_airframe(read_text_file<AirframeError>(std::string(QS_AIRFRAME_DIR) + "/hummingbird_x.yaml", "airframe file") +
-                       "sensors:\n  " + key + ": " + section + "\n",
-                   "test.yaml");
+    with_sensor(key, section);
   } catch (const AirframeError& e) {
     return e.what();
   }

@@ -187,10 +187,8 @@ TEST(DepthCamera, KeysAreStrictAndChecked) {
       << error_of("{height: 0}");
   EXPECT_NE(error_of("{dropout: 1.5}").find("sensors.depth_camera.dropout"), std::string::npos);
   EXPECT_NE(error_of("{fx: -1}").find("sensors.depth_camera.fx"), std::string::npos);
-  const qs::Airframe a = qs::parse_airframe(
-      qs::read_text_file<qs::AirframeError>(std::string(QS_AIRFRAME_DIR) + "/hummingbird_x.yaml", "airframe file") +
-          "sensors:\n  depth_camera: {enabled: true, width: 8, height: 6, fx: 5, cy: 2.5, sigma_coefficient: 0.02}\n",
-      "test.yaml");
+  const qs::Airframe a =
+      qs::test::with_sensor("depth_camera", "{enabled: true, width: 8, height: 6, fx: 5, cy: 2.5, sigma_coefficient: 0.02}");
   EXPECT_EQ(a.sensors.depth_camera.width, 8);
   EXPECT_EQ(a.sensors.depth_camera.height, 6);
   const qs::PinholeIntrinsics k = qs::intrinsics(a.sensors.depth_camera);
@@ -199,8 +197,5 @@ TEST(DepthCamera, KeysAreStrictAndChecked) {
   EXPECT_EQ(k.cx, 3.5);
   EXPECT_EQ(k.cy, 2.5);
   EXPECT_EQ(a.sensors.depth_camera.sigma_coefficient, 0.02);
-  EXPECT_FALSE(qs::parse_airframe(qs::read_text_file<qs::AirframeError>(
-                                      std::string(QS_AIRFRAME_DIR) + "/hummingbird_x.yaml", "airframe file"),
-                                  "test.yaml")
-                   .sensors.depth_camera.enabled);
+  EXPECT_FALSE(qs::test::with_sensor("depth_camera", "{}").sensors.depth_camera.enabled);  // off by default
 }

@@ -86,10 +86,7 @@ TEST(Lidar, KeysAreStrictAndChecked) {
             "test.yaml: key 'sensors.lidar.vertical_fov': expected 2 numbers [lowest, highest], got 1");
   EXPECT_NE(error_of("{vertical_angles: [0.2, 0.1]}").find("sensors.lidar.vertical_angles"), std::string::npos);
   EXPECT_NE(error_of("{horizontal_samples: 0}").find("sensors.lidar.horizontal_samples"), std::string::npos);
-  const qs::Airframe a = qs::parse_airframe(
-      qs::read_text_file<qs::AirframeError>(std::string(QS_AIRFRAME_DIR) + "/hummingbird_x.yaml", "airframe file") +
-          "sensors:\n  lidar: {vertical_angles: [-0.2, 0.0, 0.1]}\n",
-      "test.yaml");
+  const qs::Airframe a = qs::test::with_sensor("lidar", "{vertical_angles: [-0.2, 0.0, 0.1]}");
   EXPECT_EQ(a.sensors.lidar.channels, 3);
   EXPECT_EQ(a.sensors.lidar.elevations(), (std::vector<double>{-0.2, 0.0, 0.1}));
 }
