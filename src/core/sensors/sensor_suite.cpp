@@ -90,17 +90,16 @@ const std::vector<SensorRow>& sensor_rows() {
     std::vector<SensorRow> out;
     for_each_sensor([&](auto tag) {
       using S = typename decltype(tag)::Traits;
-      if constexpr (S::kColumns.size() == 0) {
-        return;  // no row: an image (the depth camera)
-      } else {
-      static_assert(std::string_view(S::kColumns[0]) == "t" && std::string_view(S::kCsvColumns[0]) == "t",
-                    "a sensor's row starts with its time, t");
-      static_assert(S::kColumns.size() == S::kCsvColumns.size(), "the CSV has a column for each of the row's");
-      out.push_back({S::kRow,
-                     tag.kSensor,
-                     {S::kColumns.begin(), S::kColumns.end()},
-                     {S::kCsvColumns.begin(), S::kCsvColumns.end()},
-                     &write_row<S>});
+      // Readings of no fixed size (the ray sensors' images, clouds and scans) have no row.
+      if constexpr (!S::kColumns.empty()) {
+        static_assert(std::string_view(S::kColumns[0]) == "t" && std::string_view(S::kCsvColumns[0]) == "t",
+                      "a sensor's row starts with its time, t");
+        static_assert(S::kColumns.size() == S::kCsvColumns.size(), "the CSV has a column for each of the row's");
+        out.push_back({S::kRow,
+                       tag.kSensor,
+                       {S::kColumns.begin(), S::kColumns.end()},
+                       {S::kCsvColumns.begin(), S::kCsvColumns.end()},
+                       &write_row<S>});
       }
     });
     return out;

@@ -186,8 +186,8 @@ struct SensorRow {
   void (*write)(const SensorSuite& suite, double dt, double* row);
 };
 
-/// A row for each sensor of the list that has one (not the depth
-/// camera's image), in its order.
+/// A row for each sensor of the list that has one (not the ray sensors'
+/// images, clouds and scans: their readings have no fixed size), in its order.
 const std::vector<SensorRow>& sensor_rows();
 
 }  // namespace quadrotor_sim
