@@ -59,6 +59,10 @@ std::string default_text(const Eigen::Vector3d& x) {
 std::string default_text(const std::optional<bool>& x) { return x ? default_text(*x) : ""; }
 std::string default_text(const std::optional<std::uint32_t>& x) { return x ? std::to_string(*x) : ""; }
 
+void check_finite(const std::string& where, const std::string& name, const Eigen::Vector3d& x) {
+  if (!x.allFinite()) throw ConfigError(where + name + " must be finite");
+}
+
 void check_number(const std::string& where, const std::string& name, const OptionRange& range, double x) {
   if (range.contains(x)) return;
   const std::string wanted = range.text().empty() ? "a finite number" : range.text();

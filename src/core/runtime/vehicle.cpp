@@ -35,14 +35,22 @@ const std::vector<Option<VehicleOptions>>& vehicle_option_table() {
   return table;
 }
 
+namespace {
+
+/// The options, checked by their table before any part is built of them.
+VehicleOptions checked(VehicleOptions options) {
+  check_options(vehicle_option_table(), options, "");
+  return options;
+}
+
+}  // namespace
+
 Vehicle::Vehicle(const Airframe& airframe, VehicleOptions options)
-    : options_(std::move(options)),
+    : options_(checked(std::move(options))),
       sim_(airframe, options_.simulator),
       command_(options_.command_timeout),
       battery_(airframe.battery),
       wind_(options_.wind, options_.wind_stream) {
-  if (!options_.initial_position.allFinite()) throw ConfigError("initial_position must be finite");
-  check_options(vehicle_option_table(), options_, "");
   reset();
 }
 

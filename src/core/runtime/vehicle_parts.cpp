@@ -1,9 +1,9 @@
 #include "quadrotor_sim/core/runtime/vehicle_parts.hpp"
 
+#include <cassert>
 #include <cmath>
 #include <sstream>
 
-#include "quadrotor_sim/core/config/config_error.hpp"
 
 namespace quadrotor_sim {
 namespace {
@@ -19,7 +19,8 @@ std::string number(double x) {
 // --- CommandHold ---
 
 CommandHold::CommandHold(double timeout) : timeout_(timeout) {
-  if (!(timeout > 0.0)) throw ConfigError("command_timeout must be > 0 s, got " + number(timeout));
+  // The vehicle's option table checks it (command_timeout > 0).
+  assert(timeout > 0.0);
 }
 
 Verdict CommandHold::refuse(std::string why) {

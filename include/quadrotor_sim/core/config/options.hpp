@@ -79,6 +79,8 @@ std::string default_text(const std::string& x);
 std::string default_text(const Eigen::Vector3d& x);
 std::string default_text(const std::optional<bool>& x);
 std::string default_text(const std::optional<std::uint32_t>& x);
+/// Throws ConfigError "<where><name> must be finite" unless every component is.
+void check_finite(const std::string& where, const std::string& name, const Eigen::Vector3d& x);
 /// Throws ConfigError "<where><name> must be <range>, got <x>".
 void check_number(const std::string& where, const std::string& name, const OptionRange& range, double x);
 }  // namespace options_detail
@@ -124,6 +126,8 @@ void check_options(const std::vector<Option<Options>>& table, const Options& che
       options_detail::check_number(where, by_keyword ? row.keyword() : row.name, row.range, (*f)(options));
     } else if (auto g = std::get_if<int& (*)(Options&)>(&row.field)) {
       options_detail::check_number(where, by_keyword ? row.keyword() : row.name, row.range, (*g)(options));
+    } else if (auto v = std::get_if<Eigen::Vector3d& (*)(Options&)>(&row.field)) {
+      options_detail::check_finite(where, by_keyword ? row.keyword() : row.name, (*v)(options));
     }
   }
 }

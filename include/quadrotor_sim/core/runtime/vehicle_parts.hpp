@@ -28,7 +28,7 @@ class CommandHold {
     unsigned long timeouts = 0;  ///< times the rotors were spun down for want of commands
   };
 
-  /// Throws ConfigError unless timeout > 0 (s; 1e300 for never).
+  /// timeout > 0 s (1e300 for never), as the vehicle's option table checks.
   explicit CommandHold(double timeout);
 
   /// Checks speeds (one finite value per rotor of `model`), limits them to
