@@ -30,15 +30,9 @@ inline std::string optical_frame(const std::string& sensor_frame) {
   return sensor_frame + "_optical_frame";
 }
 
-/// The optical frame's attitude in the sensor frame (x forward, y left,
-/// z up): its x is the sensor's -y, its y the sensor's -z, its z the sensor's x.
-inline Eigen::Quaterniond optical_in_sensor() {
-  Eigen::Matrix3d R;
-  R.col(0) = -Eigen::Vector3d::UnitY();
-  R.col(1) = -Eigen::Vector3d::UnitZ();
-  R.col(2) = Eigen::Vector3d::UnitX();
-  return Eigen::Quaterniond(R);
-}
+/// The optical frame's attitude in the sensor frame, as the core's
+/// optical_in_sensor (depth_camera.hpp) turns it, for /tf_static.
+inline Eigen::Quaterniond optical_in_sensor() { return Eigen::Quaterniond(quadrotor_sim::optical_in_sensor()); }
 
 template <>
 struct Publisher<DepthCameraSensor> {

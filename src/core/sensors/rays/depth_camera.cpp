@@ -26,6 +26,14 @@ DepthCameraConfig::DepthCameraConfig() {
   dropout = 0.0;
 }
 
+Eigen::Matrix3d optical_in_sensor() {
+  Eigen::Matrix3d R_so;
+  R_so.col(0) = -Eigen::Vector3d::UnitY();  // optical x: right
+  R_so.col(1) = -Eigen::Vector3d::UnitZ();  // optical y: down
+  R_so.col(2) = Eigen::Vector3d::UnitX();   // optical z: the optical axis
+  return R_so;
+}
+
 PinholeIntrinsics intrinsics(const DepthCameraConfig& c) {
   PinholeIntrinsics k;
   // Gazebo's depth camera: f = (W / 2) / tan(hfov / 2), square pixels.
@@ -87,15 +95,15 @@ DepthCameraModel::DepthCameraModel(const DepthCameraConfig& c, const SensorWorld
       dropout_(c.noise ? c.dropout : 0.0),
       world_(world) {
   const PinholeIntrinsics k = intrinsics(c);
+  const Eigen::Matrix3d R_so = optical_in_sensor();
   const Eigen::Index n = static_cast<Eigen::Index>(width_) * height_;
   directions_.resize(n, 3);
   cos_.resize(n);
   for (int v = 0; v < height_; ++v) {
     for (int u = 0; u < width_; ++u) {
       // The pinhole's ray of pixel (u, v) in the optical frame is
-      // ((u - cx) / fx, (v - cy) / fy, 1); in the sensor frame (x the
-      // optical axis, y = -optical x, z = -optical y):
-      const Eigen::Vector3d d(1.0, -(u - k.cx) / k.fx, -(v - k.cy) / k.fy);
+      // ((u - cx) / fx, (v - cy) / fy, 1), turned into the sensor frame.
+      const Eigen::Vector3d d = R_so * Eigen::Vector3d((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
       const Eigen::Index i = static_cast<Eigen::Index>(v) * width_ + u;
       directions_.row(i) = d.normalized().transpose();
       cos_(i) = 1.0 / d.norm();

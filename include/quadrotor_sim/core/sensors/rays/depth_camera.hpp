@@ -38,6 +38,12 @@ struct DepthCameraConfig : SensorCommon {
 struct PinholeIntrinsics {
   double fx = 0.0, fy = 0.0, cx = 0.0, cy = 0.0;
 };
+/// The camera's optical frame (REP 103: z forward, x right, y down) in its
+/// sensor frame (x the optical axis, y left, z up): the columns are the
+/// optical axes. The one place this turn is written: the pixel rays and the
+/// node's optical frame both use it.
+Eigen::Matrix3d optical_in_sensor();
+
 /// The configuration's K, its defaults filled in.
 PinholeIntrinsics intrinsics(const DepthCameraConfig& c);
 
