@@ -71,7 +71,10 @@ double thread_cpu_seconds() {
 /// shapes' centres, 0.5 to 5 m over the ground (z = 0, in the scene as a
 /// sensor sees it) and 0.3 m or more from every shape (or where the 1,000th
 /// try falls), in uniformly random directions, 30 m of range, cast in batches
-/// of 1,024; the best of five passes over them.
+/// of 1,024; the best of five passes over them. The same rays go through a
+/// second scene whose Embree kernels are the CPU's widest (SceneOptions::
+/// max_isa ""), the two scenes' passes alternating: the `_widest_isa`
+/// figures, against which the default (AVX2 at most) is chosen.
 int raycast(const std::string& world_file, long rays) {
   qs::WorldGeometry world;
   try {
@@ -83,6 +86,8 @@ int raycast(const std::string& world_file, long rays) {
   qs::SceneOptions options;
   options.ground_height = 0.0;
   const qs::Scene scene(world, options);
+  options.max_isa = "";
+  const qs::Scene widest(world, options);
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = -lo;
   for (const qs::Shape& s : world.shapes) {
     lo = lo.cwiseMin(s.position.head<2>());
@@ -104,24 +109,38 @@ int raycast(const std::string& world_file, long rays) {
   }
   constexpr long kBatch = 1024;
   qs::RayHits hits;
-  double best = 0.0, best_cpu = 0.0;
-  long hit_count = 0;
-  for (int pass = 0; pass < 5; ++pass) {
-    hit_count = 0;
+  struct Figures {
+    double best = 0.0, best_cpu = 0.0;
+    long hit_count = 0;
+  };
+  const auto pass = [&](const qs::Scene& s, Figures& f) {
+    f.hit_count = 0;
     const auto start = Clock::now();
     const double cpu_start = thread_cpu_seconds();
     for (long first = 0; first < rays; first += kBatch) {
       const long n = std::min(kBatch, rays - first);
-      scene.cast_rays(origins.middleRows(first, n), directions.middleRows(first, n), 30.0, hits);
-      hit_count += (hits.shape.array() >= 0).count();
+      s.cast_rays(origins.middleRows(first, n), directions.middleRows(first, n), 30.0, hits);
+      f.hit_count += (hits.shape.array() >= 0).count();
     }
-    best_cpu = std::max(best_cpu, rays / (thread_cpu_seconds() - cpu_start));
-    best = std::max(best, rays / std::chrono::duration<double>(Clock::now() - start).count());
+    f.best_cpu = std::max(f.best_cpu, rays / (thread_cpu_seconds() - cpu_start));
+    f.best = std::max(f.best, rays / std::chrono::duration<double>(Clock::now() - start).count());
+  };
+  Figures chosen, wide;
+  for (int k = 0; k < 5; ++k) {
+    pass(scene, chosen);
+    pass(widest, wide);
+  }
+  if (chosen.hit_count != wide.hit_count) {
+    std::fprintf(stderr, "quadrotor_sim_bench: the two scenes' rays hit %ld and %ld shapes\n", chosen.hit_count,
+                 wide.hit_count);
+    return 1;
   }
   std::fprintf(stderr, "# %d shapes, %.3f of the rays hit one within 30 m\n", scene.shape_count(),
-               static_cast<double>(hit_count) / rays);
-  std::printf("raycast_rays_per_second %.0f\n", best);
-  std::printf("raycast_rays_per_cpu_second %.0f\n", best_cpu);
+               static_cast<double>(chosen.hit_count) / rays);
+  std::printf("raycast_rays_per_second %.0f\n", chosen.best);
+  std::printf("raycast_rays_per_cpu_second %.0f\n", chosen.best_cpu);
+  std::printf("raycast_rays_per_second_widest_isa %.0f\n", wide.best);
+  std::printf("raycast_rays_per_cpu_second_widest_isa %.0f\n", wide.best_cpu);
   return 0;
 }
 

@@ -18,6 +18,9 @@ Starts its own roscore on a free port and stops everything it started.
   core_raycast_rays_per_second    (world) quadrotor_sim_bench --raycast: rays one thread casts a second
   core_raycast_rays_per_cpu_second  in config/worlds/forest.yaml (with the ground), random directions,
                                   30 m of range, batches of 1,024; per wall and per CPU second
+  core_raycast_rays_per_cpu_second_widest_isa  the same rays through a scene on Embree's widest
+                                  kernels for the CPU (SceneOptions::max_isa ""), passes alternating
+  core_raycast_isa_ratio          the default (AVX2 at most) per CPU second over the widest
   depth_640x480_frames_per_second_one_core  (world) quadrotor_sim_world_bench depth: frames a second
   depth_640x480_frames_per_cpu_second_one_core  of a 640x480 depth camera (horizontal_fov 1.5 rad,
                                   0.1 to 10 m, noise on) of a drone hovering inside the forest, the
@@ -466,6 +469,9 @@ def world(args):
                      "300000" if args.quick else "1000000"])
     figure("core_raycast_rays_per_second", value(out, "raycast_rays_per_second"))
     figure("core_raycast_rays_per_cpu_second", value(out, "raycast_rays_per_cpu_second"))
+    widest = value(out, "raycast_rays_per_cpu_second_widest_isa")
+    figure("core_raycast_rays_per_cpu_second_widest_isa", widest)
+    figure("core_raycast_isa_ratio", value(out, "raycast_rays_per_cpu_second") / widest, "%.3f")
     out = output_of(["rosrun", "quadrotor_sim", "quadrotor_sim_world_bench", "depth", forest, airframe,
                      "30" if args.quick else "60"])
     figure("depth_640x480_frames_per_second_one_core", value(out, "depth_frames_per_second"), "%.1f")

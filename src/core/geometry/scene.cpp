@@ -14,6 +14,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -206,6 +207,11 @@ Scene::Scene(const WorldGeometry& world, SceneOptions options) : impl_(std::make
   if (options.ground_height && !std::isfinite(*options.ground_height)) {
     throw ConfigError("Scene: the ground height must be finite");
   }
+  constexpr std::array<const char*, 6> kIsas = {"", "sse2", "sse4.2", "avx", "avx2", "avx512"};
+  if (std::find(kIsas.begin(), kIsas.end(), options.max_isa) == kIsas.end()) {
+    throw ConfigError("Scene: max_isa must be \"sse2\", \"sse4.2\", \"avx\", \"avx2\", \"avx512\" or \"\", got \"" +
+                      options.max_isa + "\"");
+  }
   Impl& s = *impl_;
   for (std::size_t i = 0; i < world.shapes.size(); ++i) {
     const Shape& shape = world.shapes[i];
@@ -253,8 +259,16 @@ Scene::Scene(const WorldGeometry& world, SceneOptions options) : impl_(std::make
   }
 
   // Embree starts no threads of its own: the scene is built on this one,
-  // and the queries run on the callers'.
-  s.device = rtcNewDevice("threads=1");
+  // and the queries run on the callers'. Its kernels are capped at
+  // options.max_isa: on an AMD EPYC with AVX-512, its AVX2 kernels cast
+  // 1.08 times the random rays a CPU second of its AVX-512 ones (10.1 to
+  // 10.3 million against 9.3 to 9.5 in the forest, bench/core_bench.cpp
+  // --raycast, side by side), and the depth camera's packets as many
+  // frames (43.9 to 44.1 a CPU second either way). The hits are the same
+  // whichever kernels ran (test/core/geometry/test_scene.cpp).
+  std::string config = "threads=1";
+  if (!options.max_isa.empty()) config += ",max_isa=" + options.max_isa;
+  s.device = rtcNewDevice(config.c_str());
   if (!s.device) throw std::runtime_error("Scene: Embree could not create a device");
   rtcSetDeviceErrorFunction(s.device, report_error, &s.error);
   s.scene = rtcNewScene(s.device);
@@ -361,9 +375,10 @@ void Scene::cast_rays(const Eigen::Ref<const Rows3>& origins, const Eigen::Ref<c
       // The planes after Embree's search rather than as the bound of it:
       // the same nearest hit (Best keeps the nearest, ties to the lower
       // shape, whatever the order), and on random rays in the forest with
-      // the ground (bench/core_bench.cpp --raycast) 9.22 to 9.24 million
-      // rays per CPU second against 8.76 to 8.82 with the search cut at
-      // each ray's ground hit, measured in turns.
+      // the ground (bench/core_bench.cpp --raycast) 10.0 to 10.1 million
+      // rays per CPU second against 9.45 to 9.50 with the search cut at
+      // each ray's ground hit, measured in turns (9.22 against 8.8 on
+      // Embree's AVX-512 kernels).
       const Vector3d o = context.origin(k), d = context.direction(k);
       for (const PlanePrim& p : s.planes) {
         SurfaceHit hit;

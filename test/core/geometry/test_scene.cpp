@@ -411,6 +411,52 @@ shapes:
   EXPECT_LT(hit_count, n);
 }
 
+TEST(Scene, EveryKernelWidthFindsTheSameHitsBitForBit) {
+  // Embree's search is in float and its kernels differ with the instruction
+  // set; the hits are the closed forms' in double whichever it used, single
+  // rays and packets alike. An unknown width is refused by name.
+  TempFolder folder;
+  const qs::WorldGeometry w = world_of(folder, R"(
+shapes:
+  - {type: forest, area: [[-15, -15], [15, 15]], count: 150, trunk_radius: [0.1, 0.4], height: [2, 9], seed: 5}
+  - {type: box, position: [3, 2, 1], size: [1, 2, 0.5], rpy: [0.3, 0.2, 0.1]}
+  - {type: sphere, position: [-2, 4, 2], radius: 0.8}
+)");
+  std::mt19937 rng(31);
+  std::normal_distribution<double> g;
+  const int n = 4096;
+  qs::Rows3 o(n, 3), d(n, 3);
+  for (int i = 0; i < n; ++i) {
+    // The first half random rays from random points, the second from one point (packets).
+    o.row(i) = i < n / 2 ? Vector3d(8 * g(rng), 8 * g(rng), 1 + std::abs(g(rng))) : Vector3d(0.05, 0.1, 1.5);
+    d.row(i) = i < n / 2 ? Vector3d(g(rng), g(rng), g(rng)).normalized()
+                         : Vector3d(std::cos(0.01 * i), std::sin(0.01 * i), 0.2 * std::sin(0.003 * i)).normalized();
+  }
+  qs::SceneOptions options;
+  options.ground_height = 0.0;
+  const qs::Scene chosen(w, options);
+  qs::RayHits reference;
+  chosen.cast_rays(o, d, 30.0, reference);
+  EXPECT_GT((reference.shape.array() >= 0).count(), n / 2);
+  EXPECT_GT((reference.shape.array() < 0).count(), n / 20);
+  for (const char* isa : {"", "sse2", "sse4.2", "avx", "avx2", "avx512"}) {
+    options.max_isa = isa;
+    qs::RayHits hits;
+    qs::Scene(w, options).cast_rays(o, d, 30.0, hits);
+    EXPECT_EQ(hits.shape, reference.shape) << "max_isa \"" << isa << "\"";
+    EXPECT_EQ(hits.distance, reference.distance) << "max_isa \"" << isa << "\"";
+    EXPECT_EQ(hits.normal, reference.normal) << "max_isa \"" << isa << "\"";
+  }
+  options.max_isa = "avx3";
+  try {
+    qs::Scene bad(w, options);
+    ADD_FAILURE() << "max_isa avx3 was taken";
+  } catch (const qs::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("max_isa must be"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("\"avx3\""), std::string::npos) << e.what();
+  }
+}
+
 TEST(Scene, RefusesBadRays) {
   const qs::Scene scene(world_with({box({1, 0, 0}, {2, 4, 6})}));
   qs::Rows3 o = qs::Rows3::Zero(3, 3), d(3, 3);
