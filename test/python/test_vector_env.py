@@ -164,6 +164,24 @@ class Episodes(unittest.TestCase):
             env.step(np.array([[0.0] * 4, [0.0, np.nan, 0.0, 0.0]]))
         with self.assertRaises(ValueError):
             env.step(np.zeros((3, 4)))
+        # A flat array of the right count, or rows of another width, are not M x 4 either.
+        with self.assertRaisesRegex(ValueError, r"step: the actions must be 2 x 4, got \(8,\)"):
+            env.step(np.zeros(8))
+        with self.assertRaisesRegex(ValueError, r"step: the actions must be 2 x 4, got \(4, 2\)"):
+            env.step(np.zeros((4, 2)))
+
+    def test_the_forest_task_takes_an_airframe_path_relative_to_the_working_folder(self):
+        here = os.getcwd()
+        repo = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+        try:
+            os.chdir(os.path.join(repo, "config"))
+            env = VectorEnv(task="forest", num_envs=1, action_level="velocity", seed=0,
+                            airframe=os.path.join("airframes", "hummingbird_x.yaml"))
+        finally:
+            os.chdir(here)
+        obs, _ = env.reset(seed=0)
+        self.assertEqual(obs["depth"].shape[0], 1)
+        self.assertEqual(env.airframe.mass, 0.716)
 
 
 class Randomised(unittest.TestCase):

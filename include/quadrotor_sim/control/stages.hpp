@@ -159,7 +159,8 @@ class MixerStage {
   RotorVector update(const Wrench& w);
   /// Allocate for rotor i giving efficiency(i) of its thrust (a fault
   /// detector's finding; 1 each: healthy): Allocation's efficiency
-  /// constructor, which gives up yaw when it must.
+  /// constructor, which gives up yaw when it must (and throws
+  /// std::invalid_argument for a bad vector, the allocation then unchanged).
   void set_rotor_efficiency(const RotorVector& efficiency) { allocation_ = Allocation(airframe_, efficiency); }
   double roll_pitch_kept() const { return roll_pitch_kept_; }
   double yaw_kept() const { return yaw_kept_; }

@@ -5,6 +5,8 @@
 #include <Eigen/QR>
 #include <cassert>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace quadrotor_sim {
@@ -63,7 +65,16 @@ Allocation::Allocation(const Airframe& airframe) {
 }
 
 Allocation::Allocation(const Airframe& airframe, const RotorVector& efficiency) : Allocation(airframe) {
-  assert(efficiency.size() == A_.cols());
+  if (efficiency.size() != A_.cols()) {
+    throw std::invalid_argument("Allocation: " + std::to_string(efficiency.size()) + " efficiencies for " +
+                                std::to_string(A_.cols()) + " rotors");
+  }
+  for (int i = 0; i < efficiency.size(); ++i) {
+    if (!(efficiency(i) >= 0.0 && efficiency(i) <= 1.0)) {
+      throw std::invalid_argument("Allocation: rotor " + std::to_string(i + 1) +
+                                  "'s efficiency must be in [0, 1], got " + std::to_string(efficiency(i)));
+    }
+  }
   // Rotor i gives eta_i of its thrust and torque: column i times eta_i.
   A_ = A_ * efficiency.asDiagonal();
   const double lo = airframe.min_speed * airframe.min_speed;

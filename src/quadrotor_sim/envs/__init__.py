@@ -18,6 +18,9 @@ start (tasks.py) and, for an airframe file with distributions
 for the episode from the environment's seed, the vehicle's index and its
 episode (reset(seed=s) starts the episodes' draws again from s).
 """
+import json
+import os
+
 import numpy as np
 import rospkg
 
@@ -38,7 +41,6 @@ __all__ = ["VectorEnv", "LEVELS", "TASKS"]
 
 
 def _repo_file(*parts):
-    import os
     return os.path.join(rospkg.RosPack().get_path("quadrotor_sim"), *parts)
 
 
@@ -135,7 +137,10 @@ class VectorEnv(_Base):
         """(observations, rewards, terminations, truncations, infos) after
         one control step of every vehicle; a vehicle that finished at the
         last step starts again instead (next-step autoreset)."""
-        actions = np.asarray(actions, dtype=float).reshape(self.num_envs, self.actions.size)
+        actions = np.asarray(actions, dtype=float)
+        if actions.shape != (self.num_envs, self.actions.size):
+            raise ValueError("step: the actions must be %d x %d, got %s"
+                             % (self.num_envs, self.actions.size, tuple(actions.shape)))
         if not np.all(np.isfinite(actions)):
             raise ValueError("step: the actions must be finite (row %d is not)"
                              % int(np.flatnonzero(~np.all(np.isfinite(actions), axis=1))[0]))
@@ -212,14 +217,15 @@ class VectorEnv(_Base):
 
 
 def _cores():
-    import os
     return len(os.sched_getaffinity(0))
 
 
 def _camera_variant(airframe_path, camera):
-    """The airframe with a forward depth camera (a `base:` variant as text)."""
+    """The airframe with a forward depth camera (a `base:` variant as text,
+    its base the file's absolute path, quoted: the variant's own folder is
+    the file's)."""
     return ("base: %s\nsensors:\n  depth_camera: {enabled: true, rate: %s, width: %d, height: %d, "
-            "mounting: {position: [0.1, 0.0, 0.0]}}\n" % (airframe_path, camera["rate"], camera["width"],
+            "mounting: {position: [0.1, 0.0, 0.0]}}\n" % (json.dumps(os.path.abspath(airframe_path)), camera["rate"], camera["width"],
                                                            camera["height"]))
 
 

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "quadrotor_sim/core/dynamics/allocation.hpp"
@@ -129,6 +132,27 @@ TEST(Allocation, HealthyEfficienciesGiveTheHealthyInverse) {
     EXPECT_LT((same.inverse() - healthy.inverse()).cwiseAbs().maxCoeff(),
               1e-9 * healthy.inverse().cwiseAbs().maxCoeff()) << name;
   }
+}
+
+TEST(Allocation, RefusesEfficienciesOfTheWrongCountOrOutsideZeroToOne) {
+  const qs::Airframe a = shipped("firefly");
+  const auto message = [&](const qs::RotorVector& eta) {
+    try {
+      qs::Allocation(a, eta);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message(qs::RotorVector::Ones(4)).find("4 efficiencies for 6 rotors"), std::string::npos)
+      << message(qs::RotorVector::Ones(4));
+  qs::RotorVector eta = qs::RotorVector::Ones(6);
+  for (const double bad : {std::nan(""), -0.1, 1.5, std::numeric_limits<double>::infinity()}) {
+    eta(2) = bad;
+    EXPECT_NE(message(eta).find("rotor 3's efficiency must be in [0, 1]"), std::string::npos) << bad;
+  }
+  eta(2) = 0.0;
+  EXPECT_EQ(message(eta), "");
 }
 
 namespace {

@@ -35,7 +35,9 @@ class Allocation {
   /// it asks for has a squared speed outside [min_speed^2, max_speed^2]),
   /// yaw is given up (yaw_given_up()): thrust, roll and pitch are allocated
   /// alone, and yaw only through the rank-4 inverse's yaw column, if any,
-  /// for the desaturation to keep as far as the rotors allow.
+  /// for the desaturation to keep as far as the rotors allow. Throws
+  /// std::invalid_argument for a count other than the rotors' or an entry
+  /// outside [0, 1] (NaN among them).
   Allocation(const Airframe& airframe, const RotorVector& efficiency);
 
   /// Column i is what rotor i gives per (rad/s)^2:
