@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_util.hpp"
 #include "quadrotor_sim/core/config/config_error.hpp"
 #include "quadrotor_sim/core/dynamics/airframe.hpp"
 #include "quadrotor_sim/core/geometry/scene.hpp"
@@ -58,14 +59,6 @@ double core_steps_per_second(const qs::Airframe& airframe, long steps, double dt
   return steps / std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-/// CPU seconds this thread has run: unlike the wall clock, not counting the
-/// time other processes take the core.
-double thread_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-
 /// Rays one thread casts per second of wall time and of its CPU time:
 /// `rays` rays from points inside the horizontal extent of the world's
 /// shapes' centres, 0.5 to 5 m over the ground (z = 0, in the scene as a
@@ -88,12 +81,8 @@ int raycast(const std::string& world_file, long rays) {
   const qs::Scene scene(world, options);
   options.max_isa = "";
   const qs::Scene widest(world, options);
-  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = -lo;
-  for (const qs::Shape& s : world.shapes) {
-    lo = lo.cwiseMin(s.position.head<2>());
-    hi = hi.cwiseMax(s.position.head<2>());
-  }
-  if (world.shapes.empty()) lo = Eigen::Vector2d::Constant(-10), hi = -lo;
+  Eigen::Vector2d lo, hi;
+  qs::bench::extent(world, lo, hi);
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::normal_distribution<double> g;
@@ -116,13 +105,13 @@ int raycast(const std::string& world_file, long rays) {
   const auto pass = [&](const qs::Scene& s, Figures& f) {
     f.hit_count = 0;
     const auto start = Clock::now();
-    const double cpu_start = thread_cpu_seconds();
+    const double cpu_start = qs::bench::thread_cpu_seconds();
     for (long first = 0; first < rays; first += kBatch) {
       const long n = std::min(kBatch, rays - first);
       s.cast_rays(origins.middleRows(first, n), directions.middleRows(first, n), 30.0, hits);
       f.hit_count += (hits.shape.array() >= 0).count();
     }
-    f.best_cpu = std::max(f.best_cpu, rays / (thread_cpu_seconds() - cpu_start));
+    f.best_cpu = std::max(f.best_cpu, rays / (qs::bench::thread_cpu_seconds() - cpu_start));
     f.best = std::max(f.best, rays / std::chrono::duration<double>(Clock::now() - start).count());
   };
   Figures chosen, wide;

@@ -65,7 +65,7 @@ Starts its own roscore on a free port and stops everything it started.
   vector_env_steps_per_second_m4096  bench/vector_env_bench.py: quadrotor_sim.envs.VectorEnv's
   vector_env_steps_per_second_m1     environment steps per second (a controller update and ten
   vector_env_python_share_m4096      1 kHz physics steps each, rate actions at 100 Hz, every core)
-  vector_env_python_share_m1         at 4,096 vehicles and at one; the share outside the C++ calls
+  vector_env_python_share_m1         at 4,096 vehicles and at one; the share outside apply and the physics
   swarm_rtf_shards_1              real-time factor of a swarm of 400 drones in one shard (one
                                   simulator process, ~threads 1), the shard barrier on, unpaced,
                                   1 kHz physics, odometry and TF at 50 Hz, sensors off
@@ -599,7 +599,7 @@ def main():
             # search launches swarms of thousands, each minutes of start-up
             # (their topics' registrations): only when asked for by name; the
             # whole run reports the unpaced estimate.
-            paced = "drones" in (args.only or "").split(",")
+            paced = bool(args.only)  # drones named in --only (the whole run names none)
             cores = os.cpu_count() or 1
             all_cores = drones(args, cores, True, paced)
             one = drones(args, 1, False, paced)

@@ -2,9 +2,10 @@
 """quadrotor_sim.envs.VectorEnv's throughput: environment steps per wall
 second (each a controller update and ten physics steps at 1 kHz, actions
 at 100 Hz, rate-and-thrust actions on hummingbird_x.yaml, every core), at
-M = 4,096 vehicles and at M = 1, and the share of the step that Python
-spends outside the core's calls (the observations, the rewards, the
-autoreset), measured in the same run.
+M = 4,096 vehicles and at M = 1, and the share of the step's wall time
+outside the action level's apply (its scaling and the controllers' update)
+and the physics steps: the observations, the rewards and the autoreset
+(whose World calls are counted in it), measured in the same run.
 
     bench/vector_env_bench.py [--quick]
 
@@ -12,8 +13,9 @@ Prints `name value` lines:
   vector_env_steps_per_second_m4096   environment steps per wall second, M = 4,096
   vector_env_steps_per_cpu_second_m4096  per CPU second of the process's threads (what
                                       the machine's other work does not change)
-  vector_env_python_share_m4096       the share of that time outside the C++ calls
+  vector_env_python_share_m4096       the share of that time outside apply and the physics steps
   vector_env_steps_per_second_m1      the same with one vehicle
+  vector_env_steps_per_cpu_second_m1
   vector_env_python_share_m1
 """
 import argparse

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_util.hpp"
 #include "quadrotor_sim/core/config/config_error.hpp"
 #include "quadrotor_sim/core/dynamics/airframe.hpp"
 #include "quadrotor_sim/core/runtime/world.hpp"
@@ -40,12 +41,6 @@ double process_cpu_seconds() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
-double thread_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
 /// The airframe with its depth camera as given and every other sensor off.
@@ -80,16 +75,6 @@ Eigen::Vector3d free_point(const qs::Scene* scene, const Eigen::Vector3d& wanted
     }
   }
   return wanted;
-}
-
-/// The horizontal extent of the shapes' centres (a 20 m square without any).
-void extent(const qs::WorldGeometry& world, Eigen::Vector2d& lo, Eigen::Vector2d& hi) {
-  lo = Eigen::Vector2d::Constant(1e300), hi = -lo;
-  for (const qs::Shape& s : world.shapes) {
-    lo = lo.cwiseMin(s.position.head<2>());
-    hi = hi.cwiseMax(s.position.head<2>());
-  }
-  if (world.shapes.empty()) lo = Eigen::Vector2d::Constant(-10), hi = -lo;
 }
 
 qs::WorldOptions world_options(const std::string& world_file, int threads) {
@@ -128,18 +113,18 @@ int depth(const std::string& world_file, const qs::Airframe& base, long frames) 
   for (int run = 0; run < 3; ++run) {
     qs::World world(world_options(world_file, 1));
     Eigen::Vector2d lo, hi;
-    extent(world.geometry(), lo, hi);
+    qs::bench::extent(world.geometry(), lo, hi);
     // In the middle of the obstacles, 1.5 m up, looking along +x.
     const Eigen::Vector3d p = free_point(world.scene(), Eigen::Vector3d(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), 1.5));
     qs::Vehicle& v = world.add_vehicle(airframe, hovering_at(p));
     const auto start = Clock::now();
-    const double cpu_start = thread_cpu_seconds();
+    const double cpu_start = qs::bench::thread_cpu_seconds();
     long count = 0;
     for (long k = 0; k < frames; ++k) {
       world.step();
       count += v.sensors().fresh(qs::Sensor::kDepthCamera) ? 1 : 0;
     }
-    const double cpu = thread_cpu_seconds() - cpu_start;
+    const double cpu = qs::bench::thread_cpu_seconds() - cpu_start;
     const double wall = std::chrono::duration<double>(Clock::now() - start).count();
     if (failed(world)) return 1;
     best = std::max(best, count / wall);
@@ -158,7 +143,7 @@ int drones(const std::string& world_file, const qs::Airframe& base, int n, doubl
   const qs::Airframe airframe = with_depth_camera(base, 64, 48, 30.0);
   qs::World world(world_options(world_file, threads));
   Eigen::Vector2d lo, hi;
-  extent(world.geometry(), lo, hi);
+  qs::bench::extent(world.geometry(), lo, hi);
   // A square grid of n cells over the extent, a drone near each centre.
   const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
   for (int i = 0; i < n; ++i) {

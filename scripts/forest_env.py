@@ -8,8 +8,8 @@ in one World. numpy only; no learning library.
 ForestEnv follows Gymnasium's vector-environment convention: reset(seed)
 returns (observations, infos); step(actions) returns (observations,
 rewards, terminations, truncations, infos); a vehicle whose episode ended
-starts a new one on its next step (its action then ignored), as Gymnasium
-1.x does by default.
+starts a new one on its next step, as Gymnasium 1.x does by default, and
+flies that step's action from the new start (Gymnasium would ignore it).
 
   observation  a dict of arrays: "depth", M x 48 x 64 float32 z-depths (m)
                of a forward 64 x 48 camera at 30 Hz (87 deg across; nothing

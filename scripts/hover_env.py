@@ -14,7 +14,7 @@ The policies, each at its own action level (quadrotor_sim/envs/actions.py):
   velocity  a proportional law on the position error: v = -e (saturated)
   rates     a PD law in numpy: the acceleration a = -k_p e - k_d v turned
             into a tilt of the thrust and body rates towards it, the thrust
-            m |a + g| (the cascade's idea in a few lines)
+            m (a + g) . z_body (the cascade's idea in a few lines)
   zero      every action 0: level hover thrust and no rates, whatever the
             start (a baseline)
 """
@@ -24,8 +24,6 @@ import numpy as np
 
 from quadrotor_sim.envs import VectorEnv
 from quadrotor_sim.envs.tasks import rotate
-
-GRAVITY = np.array([0.0, 0.0, 9.81])
 
 
 def velocity_policy(env, obs):
@@ -39,7 +37,7 @@ def rates_policy(env, obs, k_p=4.0, k_d=3.0, k_att=6.0):
     direction, and the thrust that gives the wanted acceleration."""
     q, v_body = obs[:, 3:7], obs[:, 7:10]
     v = rotate(q, v_body)                        # world velocity
-    acceleration = -k_p * obs[:, 0:3] - k_d * v + GRAVITY
+    acceleration = -k_p * obs[:, 0:3] - k_d * v + np.array([0.0, 0.0, env.airframe.gravity])
     z_wanted = acceleration / np.linalg.norm(acceleration, axis=1, keepdims=True)
     q_inverse = q * np.array([1.0, -1.0, -1.0, -1.0])
     z_wanted_body = rotate(q_inverse, z_wanted)  # in the body frame

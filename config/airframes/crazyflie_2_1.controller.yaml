@@ -9,10 +9,9 @@
 # 4.5 1/s in roll and pitch, the velocity loop 2 1/s, the position loop
 # 1 1/s (1.5 1/s and 4 1/s along z); the geometric law's gains are the same
 # loops' (k_x = velocity.p position.p, k_v = velocity.p, k_R = rate.p
-# attitude.p, k_Omega = rate.p). Chosen by sweeping those gains over 2 m steps
-# in simulation (test/control/test_airframes.cpp flies them): each settles
-# within 5 cm in 3.5 s, tilting at most 28 deg; rate.p 14 still settles,
-# rate.p 4 or attitude.p 1.5 no longer does.
+# attitude.p, k_Omega = rate.p). test/control/test_airframes.cpp flies them
+# through 2 m steps: within 5 cm and 5 cm/s 8 s after each, tilting under
+# 40 deg.
 
 position:
   p: [1.0, 1.0, 1.5]          # 1/s: position error -> velocity command

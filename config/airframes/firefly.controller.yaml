@@ -6,7 +6,7 @@
 # The Firefly's lags are the Hummingbird's (RotorS: 0.0125 s up, 0.025 s
 # down) and the gains are accelerations (the rate stage multiplies by its
 # inertia, the thrust by its mass): config/controller.yaml's gains fly it
-# unchanged, through 2 m steps within 5 cm in 4 s (test/control/
+# unchanged, through 2 m steps within 5 cm 8 s after each (test/control/
 # test_airframes.cpp), and with any one rotor out (yaw given up) within
 # 0.2 m. They stand here to be tuned for the Firefly alone.
 

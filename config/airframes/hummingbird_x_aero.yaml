@@ -21,7 +21,6 @@
 # Hover (out of ground effect): Omega = sqrt(m g / (4 k_f)) = 453.2 rad/s, 54 % of the maximum.
 base: hummingbird_x.yaml           # the rest of the airframe
 rotors:
-  time_constant: 0.0125            # tau_m while spinning up, s
   time_constant_down: 0.025        # tau_m while spinning down, s (RotorS)
   spin_up_torque: true             # -J_r sum_i s_i Omega_dot_i about body z
 aerodynamics:

@@ -7,7 +7,7 @@
 #
 # The depth camera runs the D435's 424 x 240 mode at 15 Hz rather than
 # the default 640 x 480 at 30 Hz: 1.5 million rays a second instead of 9.2,
-# so that the simulator, rviz and the planner share two cores in real time.
+# leaving room on the cores for rviz and the planner.
 base: hummingbird_x.yaml           # the rest of the airframe
 sensors:
   depth_camera:

@@ -5,7 +5,7 @@
 #
 # The octocopter's motors lag 0.019 s and its yaw torque is small
 # (k_m / k_f = 0.0068 m, Izz = 0.1051 kg m^2): config/controller.yaml's
-# gains fly it, through 2 m steps within 5 cm in 4 s, a quarter turn of
+# gains fly it, through 2 m steps within 5 cm 8 s after each, a quarter turn of
 # yaw desaturated as far as the rotors allow (test/control/
 # test_airframes.cpp). They stand here to be tuned for this airframe alone.
 

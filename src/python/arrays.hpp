@@ -138,21 +138,32 @@ inline std::vector<int> chosen(const py::object& which, py::ssize_t m, const std
   return out;
 }
 
-/// The buffer a batch is written to: `out` if given (float64, C order,
-/// writeable, shape (rows, cols), else ValueError naming `what`), a new
-/// array otherwise.
-inline OutArray output(const py::object& out, py::ssize_t rows, py::ssize_t cols, const std::string& what) {
-  if (out.is_none()) return OutArray({rows, cols});
-  if (!OutArray::check_(out)) {
-    throw py::value_error(what + ": out must be a C-contiguous float64 numpy array");
+/// The buffer a batch of T is written to: `out` if given (of T, named
+/// `dtype`, C order, writeable, of `shape`, else ValueError naming `what`),
+/// a new array otherwise.
+template <typename T>
+py::array_t<T, py::array::c_style> output_of(const py::object& out, const std::vector<py::ssize_t>& shape,
+                                             const char* dtype, const std::string& what) {
+  using Array = py::array_t<T, py::array::c_style>;
+  if (out.is_none()) return Array(shape);
+  if (!Array::check_(out)) {
+    throw py::value_error(what + ": out must be a C-contiguous " + dtype + " numpy array");
   }
-  OutArray a = py::reinterpret_borrow<OutArray>(out);
-  if (a.ndim() != 2 || a.shape(0) != rows || a.shape(1) != cols) {
-    throw py::value_error(what + ": out must have shape (" + std::to_string(rows) + ", " + std::to_string(cols) +
-                          ")");
+  Array a = py::reinterpret_borrow<Array>(out);
+  bool same = a.ndim() == static_cast<py::ssize_t>(shape.size());
+  for (std::size_t d = 0; same && d < shape.size(); ++d) same = a.shape(static_cast<py::ssize_t>(d)) == shape[d];
+  if (!same) {
+    std::string s;
+    for (const py::ssize_t n : shape) s += (s.empty() ? "" : ", ") + std::to_string(n);
+    throw py::value_error(what + ": out must have shape (" + s + ")");
   }
   if (!a.writeable()) throw py::value_error(what + ": out is read-only");
   return a;
+}
+
+/// A float64 batch's buffer, rows x cols (output_of).
+inline OutArray output(const py::object& out, py::ssize_t rows, py::ssize_t cols, const std::string& what) {
+  return output_of<double>(out, {rows, cols}, "float64", what);
 }
 
 }  // namespace quadrotor_sim::python

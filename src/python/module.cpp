@@ -8,6 +8,7 @@
 #include "bindings.hpp"
 #include "quadrotor_sim/core/dynamics/airframe.hpp"
 #include "quadrotor_sim/core/dynamics/allocation.hpp"
+#include "quadrotor_sim/core/dynamics/attitude.hpp"
 #include "quadrotor_sim/core/runtime/world.hpp"
 
 namespace quadrotor_sim::python {
@@ -55,6 +56,24 @@ void bind_airframe(py::module_& m) {
         "Reads an airframe YAML file; AirframeError (a ValueError) names the file and the key.");
   m.def("parse_airframe", &parse_airframe, py::arg("yaml_text"), py::arg("source"),
         "The same from YAML text; `source` names it in errors.");
+  m.def(
+      "quaternions_from_euler",
+      [](const Eigen::VectorXd& phi, const Eigen::VectorXd& theta, const Eigen::VectorXd& psi) {
+        if (theta.size() != phi.size() || psi.size() != phi.size()) {
+          throw py::value_error("quaternions_from_euler: " + std::to_string(phi.size()) + " rolls, " +
+                                std::to_string(theta.size()) + " pitches and " + std::to_string(psi.size()) +
+                                " yaws: they must be as many");
+        }
+        Eigen::Matrix<double, Eigen::Dynamic, 4, Eigen::RowMajor> q(phi.size(), 4);
+        for (Eigen::Index i = 0; i < phi.size(); ++i) {
+          const Eigen::Quaterniond e = quaternion_from_euler({phi(i), theta(i), psi(i)});
+          q.row(i) << e.w(), e.x(), e.y(), e.z();
+        }
+        return q;
+      },
+      py::arg("roll"), py::arg("pitch"), py::arg("yaw"),
+      "(w, x, y, z) of R = Rz(yaw) Ry(pitch) Rx(roll), a row per angle triple (the core's "
+      "quaternion_from_euler).");
 }
 
 }  // namespace quadrotor_sim::python

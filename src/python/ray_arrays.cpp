@@ -21,22 +21,9 @@ namespace {
 using FloatArray = py::array_t<float, py::array::c_style>;
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
-/// The buffer a batch of float32 readings is written to: `out` if given
-/// (float32, C order, writeable, of `shape`, else ValueError naming
-/// `what`), a new array otherwise.
+/// The buffer a batch of float32 readings is written to (output_of).
 FloatArray float_output(const py::object& out, const std::vector<py::ssize_t>& shape, const std::string& what) {
-  if (out.is_none()) return FloatArray(shape);
-  if (!FloatArray::check_(out)) throw py::value_error(what + ": out must be a C-contiguous float32 numpy array");
-  FloatArray a = py::reinterpret_borrow<FloatArray>(out);
-  bool same = a.ndim() == static_cast<py::ssize_t>(shape.size());
-  for (std::size_t d = 0; same && d < shape.size(); ++d) same = a.shape(static_cast<py::ssize_t>(d)) == shape[d];
-  if (!same) {
-    std::string s;
-    for (const py::ssize_t n : shape) s += (s.empty() ? "" : ", ") + std::to_string(n);
-    throw py::value_error(what + ": out must have shape (" + s + ")");
-  }
-  if (!a.writeable()) throw py::value_error(what + ": out is read-only");
-  return a;
+  return output_of<float>(out, shape, "float32", what);
 }
 
 /// Every vehicle's `key` sensor's configuration, which must be on for each

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -29,6 +30,22 @@ inline double parse_number(const std::string& text, const std::string& option) {
   if (used != text.size()) bad(option + ": '" + text + "' is not a number");
   if (!std::isfinite(value)) bad(option + ": '" + text + "' is not finite");
   return value;
+}
+
+/// A whole number from lo to hi (hi the largest long: no upper bound), or a
+/// UsageError naming the option and the range.
+inline long parse_whole(const std::string& text, const std::string& option, long lo,
+                        long hi = std::numeric_limits<long>::max()) {
+  const double value = parse_number(text, option);
+  const bool unbounded = hi == std::numeric_limits<long>::max();
+  // The largest long as a double is 2^63, one past it: strictly below that.
+  const double top = static_cast<double>(hi);
+  const bool within = value >= static_cast<double>(lo) && (unbounded ? value < top : value <= top);
+  if (!within || value != std::floor(value)) {
+    bad(option + ": expected a whole number " +
+        (unbounded ? ">= " + std::to_string(lo) : "from " + std::to_string(lo) + " to " + std::to_string(hi)));
+  }
+  return static_cast<long>(value);
 }
 
 /// argv[i] as an option: --help prints `usage` and exits 0; anything not

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -58,6 +59,7 @@ const char* const kUsage =
 
 using qs::cli::bad;
 using qs::cli::parse_number;
+using qs::cli::parse_whole;
 using qs::cli::UsageError;
 
 std::vector<double> parse_list(const std::string& text, const std::string& option) {
@@ -168,17 +170,13 @@ Options parse_args(int argc, char** argv) {
         bad(opt + ": expected quaternion or euler, got '" + val + "'");
       }
     } else if (opt == "--every") {
-      const double every = parse_number(val, opt);
-      if (every < 1 || every != std::floor(every)) bad(opt + ": expected a whole number >= 1");
-      o.every = static_cast<long>(every);
+      o.every = parse_whole(val, opt, 1);
     } else if (opt == "--sensors") {
       o.sensors = val;
     } else if (opt == "--output") {
       o.output = val;
     } else if (opt == "--seed") {
-      const double seed = parse_number(val, opt);
-      if (seed < 0 || seed > 2147483647.0 || seed != std::floor(seed)) bad(opt + ": expected a whole number from 0 to 2147483647");
-      o.seed = static_cast<int>(seed);
+      o.seed = static_cast<int>(parse_whole(val, opt, 0, std::numeric_limits<int>::max()));
     } else {
       bad("unknown option '" + opt + "'");
     }

@@ -49,7 +49,7 @@ class DroneSearch(unittest.TestCase):
         self.assertEqual(rb.realtime_estimate(POINTS), 5280)
 
     def test_counts_either_side_of_real_time_give_the_count_between_at_factor_1(self):
-        # 200 at 4.0 and 400 at 0.7: f = 4 (n / 200)^-2.515, 1 at 200 x 2^0.7953 = 347.
+        # 200 at 4.0 and 400 at 0.7: f = 4 (n / 200)^-2.515, 1 at 200 x 2^0.7953 = 347, floored to tens: 340.
         self.assertEqual(rb.realtime_estimate([(100, 10.0), (200, 4.0), (400, 0.7)]), 340)
         # A factor that falls as the square of the count: 400 at 2 crosses 1 at 400 sqrt(2).
         self.assertEqual(rb.realtime_estimate([(400, 2.0), (800, 0.5)]), 560)

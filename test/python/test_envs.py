@@ -61,7 +61,7 @@ class ForestEnv(unittest.TestCase):
             finished = terminated | truncated
             if finished.any():
                 ends += int(np.count_nonzero(finished))
-                # Next step: those start again at x = 0 (their action ignored, no reward).
+                # Next step: those start again at x = 0 and fly one control step from there (no reward).
                 obs, rewards, terminated, truncated, _ = env.step(forest_env.straight(obs))
                 np.testing.assert_array_equal(rewards[finished], 0.0)
                 self.assertTrue(np.all(obs["state"][finished, 5] > env.goal_x - 0.2))

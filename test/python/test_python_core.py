@@ -42,6 +42,18 @@ def hover_world(m, velocity, rates, speeds):
 
 
 class HoverMatchesOfflineRunner(unittest.TestCase):
+    def test_quaternions_from_euler_are_rz_ry_rx(self):
+        # A quarter turn about each axis alone: (cos pi/4, sin pi/4 along it).
+        h = math.sqrt(0.5)
+        q = core.quaternions_from_euler([math.pi / 2, 0.0, 0.0], [0.0, math.pi / 2, 0.0], [0.0, 0.0, math.pi / 2])
+        np.testing.assert_allclose(q, [[h, h, 0, 0], [h, 0, h, 0], [h, 0, 0, h]], atol=1e-15)
+        # Yaw after pitch: R = Rz Ry, so q = q_z q_y = (c c, -s s, c s, s c) at half angles.
+        c, s = math.cos(0.15), math.sin(0.15)
+        np.testing.assert_allclose(core.quaternions_from_euler([0.0], [0.3], [0.3]), [[c * c, -s * s, c * s, s * c]],
+                                   atol=1e-15)
+        with self.assertRaisesRegex(ValueError, "2 rolls, 1 pitches and 1 yaws"):
+            core.quaternions_from_euler([0.0, 0.0], [0.0], [0.0])
+
     def test_a_batch_hover_matches_the_runner_csv(self):
         airframe = core.load_airframe(AIRFRAME)
         speeds = airframe.hover_speeds()

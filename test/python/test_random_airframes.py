@@ -19,12 +19,8 @@ from quadrotor_sim import core, processes
 REPO = rospkg.RosPack().get_path("quadrotor_sim")
 BASE = os.path.join(REPO, "config", "airframes", "hummingbird_x.yaml")
 DT = 0.001
-RANDOMISED = """base: %s
-mass: {normal: [0.68, 0.02], low: 0.6, high: 0.76}
-inertia: [{value: 0.007, scale: [0.9, 1.1]}, {value: 0.007, scale: [0.9, 1.1]}, 0.012]
-rotors:
-  thrust_coefficient: {uniform: [8.0e-6, 9.0e-6]}
-""" % BASE
+# The simulator's test file: mass, two inertias and the thrust coefficient drawn.
+RANDOMISED = os.path.join(REPO, "test", "config", "randomised_airframe.yaml")
 
 
 def airframe_file(text):
@@ -43,7 +39,7 @@ def fleet(airframe, seed, m=4, **options):
 class RandomisedAirframes(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.path = airframe_file(RANDOMISED)
+        cls.path = RANDOMISED
         cls.airframe = core.load_airframe(cls.path)
 
     def test_the_loaded_airframe_holds_the_centres(self):

@@ -13,15 +13,28 @@ namespace quadrotor_sim {
 
 namespace {
 
-/// Rank of the given rows of A. Entries are of very different sizes
-/// (k_f ~ 1e-6, k_m ~ 1e-7): each row is scaled to norm 1 first.
-int row_rank(const AllocationMatrix& A, const std::vector<int>& rows) {
-  Eigen::MatrixXd scaled(static_cast<int>(rows.size()), A.cols());
-  for (int k = 0; k < static_cast<int>(rows.size()); ++k) {
-    scaled.row(k) = A.row(rows[k]);
-    const double norm = scaled.row(k).norm();
-    if (norm > 0.0) scaled.row(k) /= norm;
+/// D of D M with every row of norm 1 (1 for a zero row): A's rows are of
+/// very different sizes (k_f ~ 1e-6, k_m ~ 1e-7).
+Eigen::VectorXd row_normalisers(const Eigen::MatrixXd& M) {
+  Eigen::VectorXd D = Eigen::VectorXd::Ones(M.rows());
+  for (int row = 0; row < M.rows(); ++row) {
+    const double norm = M.row(row).norm();
+    if (norm > 0.0) D(row) = 1.0 / norm;
   }
+  return D;
+}
+
+/// The minimum-norm right inverse A^T (A A^T)^-1 of a rank-4 A.
+AllocationInverse min_norm_inverse(const AllocationMatrix& A) {
+  const Eigen::Matrix4d AAt = A * A.transpose();
+  return A.transpose() * AAt.inverse();
+}
+
+/// Rank of the given rows of A, each scaled to norm 1 first.
+int row_rank(const AllocationMatrix& A, const std::vector<int>& rows) {
+  Eigen::MatrixXd chosen(static_cast<int>(rows.size()), A.cols());
+  for (int k = 0; k < static_cast<int>(rows.size()); ++k) chosen.row(k) = A.row(rows[k]);
+  const Eigen::MatrixXd scaled = row_normalisers(chosen).asDiagonal() * chosen;
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(scaled);
   qr.setThreshold(1e-9);
   return static_cast<int>(qr.rank());
@@ -60,8 +73,7 @@ Allocation::Allocation(const Airframe& airframe) {
     // seed 003 tau_i = d_p Omega_i^2, signs from s_i, not from either table).
     A_(3, i) = tau_i.z() - s_i * k_m;
   }
-  const Eigen::Matrix4d AAt = A_ * A_.transpose();
-  A_inv_ = A_.transpose() * AAt.inverse();
+  A_inv_ = min_norm_inverse(A_);
 }
 
 Allocation::Allocation(const Airframe& airframe, const RotorVector& efficiency) : Allocation(airframe) {
@@ -84,9 +96,8 @@ Allocation::Allocation(const Airframe& airframe, const RotorVector& efficiency) 
   const double margin = 1e-9 * hi;
   const bool full_rank = rank() == 4;
   if (full_rank) {
-    const Eigen::Matrix4d AAt = A_ * A_.transpose();
-    A_inv_ = A_.transpose() * AAt.inverse();
-    const RotorVector hover = A_inv_.col(0) * (airframe.mass * airframe.gravity);
+    A_inv_ = min_norm_inverse(A_);
+    const RotorVector hover = hover_squared_speeds(airframe);
     bool within = true;
     for (int i = 0; i < hover.size(); ++i) {
       if (efficiency(i) > 0.0) within = within && hover(i) > lo + margin && hover(i) < hi - margin;
@@ -105,11 +116,7 @@ Allocation::Allocation(const Airframe& airframe, const RotorVector& efficiency) 
   // as far as the rotors allow; none below rank 4.
   yaw_given_up_ = true;
   Eigen::MatrixXd A_3 = A_.topRows<3>();
-  Eigen::Vector3d D = Eigen::Vector3d::Ones();
-  for (int row = 0; row < 3; ++row) {
-    const double norm = A_3.row(row).norm();
-    if (norm > 0.0) D(row) = 1.0 / norm;
-  }
+  const Eigen::VectorXd D = row_normalisers(A_3);
   A_3 = D.asDiagonal() * A_3;
   const Eigen::MatrixXd A_3_inv = Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(A_3).pseudoInverse();
   const RotorVector yaw = full_rank ? RotorVector(A_inv_.col(3)) : RotorVector::Zero(A_.cols());
@@ -150,10 +157,14 @@ RotorVector Allocation::squared_speeds(const Wrench& wrench) const {
   return A_inv_ * w;
 }
 
-RotorVector Allocation::hover_speeds(const Airframe& airframe) const {
+RotorVector Allocation::hover_squared_speeds(const Airframe& airframe) const {
   Wrench hover;
   hover.thrust = airframe.mass * airframe.gravity;
-  return squared_speeds(hover).cwiseMax(0.0).cwiseSqrt();
+  return squared_speeds(hover);
+}
+
+RotorVector Allocation::hover_speeds(const Airframe& airframe) const {
+  return hover_squared_speeds(airframe).cwiseMax(0.0).cwiseSqrt();
 }
 
 }  // namespace quadrotor_sim

@@ -260,12 +260,11 @@ Scene::Scene(const WorldGeometry& world, SceneOptions options) : impl_(std::make
 
   // Embree starts no threads of its own: the scene is built on this one,
   // and the queries run on the callers'. Its kernels are capped at
-  // options.max_isa: on an AMD EPYC with AVX-512, its AVX2 kernels cast
-  // 1.08 times the random rays a CPU second of its AVX-512 ones (10.1 to
-  // 10.3 million against 9.3 to 9.5 in the forest, bench/core_bench.cpp
-  // --raycast, side by side), and the depth camera's packets as many
-  // frames (43.9 to 44.1 a CPU second either way). The hits are the same
-  // whichever kernels ran (test/core/geometry/test_scene.cpp).
+  // options.max_isa: on the benchmarks' AVX-512 processor its AVX2 kernels
+  // cast more random rays a CPU second than its AVX-512 ones
+  // (core_raycast_isa_ratio, docs/benchmarks.md "The world: the forest").
+  // The hits are the same whichever kernels ran
+  // (test/core/geometry/test_scene.cpp).
   std::string config = "threads=1";
   if (!options.max_isa.empty()) config += ",max_isa=" + options.max_isa;
   s.device = rtcNewDevice(config.c_str());
@@ -355,12 +354,12 @@ void Scene::cast_rays(const Eigen::Ref<const Rows3>& origins, const Eigen::Ref<c
       rays[k].hit.instID[0] = kInvalid;
     }
     // Eight rays from one point (a camera's or a lidar's neighbours: they
-    // visit much the same nodes) as one packet, any others one at a time. On
-    // the depth camera's rays in the forest the packets of 8 gave 1.5 times
-    // the frames of single rays (16: the same); on random rays
-    // (bench/core_bench.cpp --raycast) single rays were 1.8 times as fast as
-    // packets of 8 and 1.5 times as fast as rtcIntersect1M's stream. The
-    // hits are the same either way: the bounds are padded beyond Embree's
+    // visit much the same nodes) as one packet, any others one at a time:
+    // on the depth camera's rays in the forest (quadrotor_sim_world_bench
+    // depth) the packets give more frames than single rays, and packets of
+    // 16 no more than of 8; on random rays (quadrotor_sim_bench --raycast)
+    // single rays are faster than packets and than rtcIntersect1M's stream,
+    // as measured when this was chosen. The hits are the same either way: the bounds are padded beyond Embree's
     // float error, and the callbacks keep each ray's best in double.
     for (unsigned k = 0; k < m;) {
       if (k + kPacket <= m && same_origin(&rays[k])) {
@@ -375,10 +374,8 @@ void Scene::cast_rays(const Eigen::Ref<const Rows3>& origins, const Eigen::Ref<c
       // The planes after Embree's search rather than as the bound of it:
       // the same nearest hit (Best keeps the nearest, ties to the lower
       // shape, whatever the order), and on random rays in the forest with
-      // the ground (bench/core_bench.cpp --raycast) 10.0 to 10.1 million
-      // rays per CPU second against 9.45 to 9.50 with the search cut at
-      // each ray's ground hit, measured in turns (9.22 against 8.8 on
-      // Embree's AVX-512 kernels).
+      // the ground (bench/core_bench.cpp --raycast) faster than cutting the
+      // search at each ray's ground hit, measured in turns.
       const Vector3d o = context.origin(k), d = context.direction(k);
       for (const PlanePrim& p : s.planes) {
         SurfaceHit hit;

@@ -10,9 +10,11 @@ its spaces are Gymnasium's, and the tasks are registered
     obs, infos = env.reset(seed=0)
     obs, rewards, terminations, truncations, infos = env.step(env.action_space.sample())
 
-A vehicle whose episode ended starts its next one on its next step (its
-action then ignored, its reward 0, neither flag set): Gymnasium 1.x's
-default, next-step autoreset. Each episode starts from the task's random
+A vehicle whose episode ended starts its next one on its next step, as in
+Gymnasium 1.x's default next-step autoreset, with one difference: that
+step's action is flown for one control step from the new start rather than
+ignored, so its observation is one control step into the new episode (its
+reward 0, neither flag set). Each episode starts from the task's random
 start (tasks.py) and, for an airframe file with distributions
 (docs/airframe_keys.md "Randomised airframes"), on an airframe drawn again
 for the episode from the environment's seed, the vehicle's index and its
@@ -136,7 +138,8 @@ class VectorEnv(_Base):
     def step(self, actions):
         """(observations, rewards, terminations, truncations, infos) after
         one control step of every vehicle; a vehicle that finished at the
-        last step starts again instead (next-step autoreset)."""
+        last step starts again first and flies its action from the new start
+        (next-step autoreset, the action not ignored: see the module's doc)."""
         actions = np.asarray(actions, dtype=float)
         if actions.shape != (self.num_envs, self.actions.size):
             raise ValueError("step: the actions must be %d x %d, got %s"

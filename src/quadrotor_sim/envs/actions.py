@@ -14,17 +14,9 @@ import math
 
 import numpy as np
 
+from quadrotor_sim import core
+
 LEVELS = ("rotor_speeds", "rates", "attitude", "velocity")
-
-
-def quaternions_from_euler(roll, pitch, yaw):
-    """(w, x, y, z) of R = Rz(yaw) Ry(pitch) Rx(roll), the package's
-    convention (README "Conventions"), one row per angle triple."""
-    cr, sr = np.cos(0.5 * roll), np.sin(0.5 * roll)
-    cp, sp = np.cos(0.5 * pitch), np.sin(0.5 * pitch)
-    cy, sy = np.cos(0.5 * yaw), np.sin(0.5 * yaw)
-    return np.column_stack([cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy,
-                            cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy])
 
 
 class ActionLevel:
@@ -44,10 +36,6 @@ class ActionLevel:
         self.references = np.empty((m, 5 if level == "attitude" else 4))
         self.speeds = np.empty((m, airframe.rotor_count))
 
-    def set_weights(self, weights):
-        """m g of each vehicle (a drawn airframe's own)."""
-        self.weight[:] = weights
-
     def apply(self, a):
         """Commands each vehicle from its row of `a` (M x size, clipped to [-1, 1])."""
         a = np.clip(a, -1.0, 1.0)
@@ -59,7 +47,7 @@ class ActionLevel:
             r[:, 0:3] = a[:, 0:3] * self.max_rate
             r[:, 3] = (1.0 + a[:, 3]) * self.weight
         elif self.level == "attitude":
-            r[:, 0:4] = quaternions_from_euler(a[:, 0] * self.max_tilt, a[:, 1] * self.max_tilt, a[:, 2] * math.pi)
+            r[:, 0:4] = core.quaternions_from_euler(a[:, 0] * self.max_tilt, a[:, 1] * self.max_tilt, a[:, 2] * math.pi)
             r[:, 4] = (1.0 + a[:, 3]) * self.weight
         else:
             r[:, 0:2] = a[:, 0:2] * self.max_speed[0]

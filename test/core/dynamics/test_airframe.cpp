@@ -114,17 +114,7 @@ TEST(Airframe, LayoutsThatCannotControlEveryAxisAreRejected) {
   same_spin = std::regex_replace(same_spin, std::regex("spin: ccw"), "spin: cw");
   EXPECT_NE(error_of(same_spin).find("'rotors.layout': cannot produce"), std::string::npos);
   // All rotors on the x axis: no roll torque.
-  const std::string on_a_line = R"(
-mass: 1.0
-inertia: [0.01, 0.01, 0.02]
-gravity: 9.81
-rotors:
-  thrust_coefficient: 1.0e-5
-  torque_coefficient: 1.0e-7
-  time_constant: 0.02
-  min_speed: 0.0
-  max_speed: 1000.0
-  layout:
+  const std::string on_a_line = kGood.substr(0, kGood.find("  layout:\n")) + R"(  layout:
     - {position: [ 0.2, 0.0, 0.0], spin: cw}
     - {position: [ 0.1, 0.0, 0.0], spin: ccw}
     - {position: [-0.1, 0.0, 0.0], spin: cw}

@@ -396,8 +396,8 @@ struct HeadOn {
 
 }  // namespace
 
-// Issue: each vehicle of a touching pair keeps the contact as a world
-// contact is kept. Head-on at 1 m/s each (e = 0.5: parting at 1 m/s, never
+// Each vehicle of a touching pair keeps the contact, as a world contact
+// is kept. Head-on at 1 m/s each (e = 0.5: parting at 1 m/s, never
 // touching again): one contact begun each, on the step the spheres first
 // overlap; normals opposite, along the line of centres, from the other
 // towards each; the point between them; the impact speed the closing speed,
@@ -536,7 +536,7 @@ TEST(VehicleList, ParsesEntriesAndNamesWhatIsWrong) {
   EXPECT_EQ(*grid[4].initial_position, Vector3d(2.0, 2.0, 0.0));  // 3 per row
 }
 
-// Issue: the World on a pool of threads gives the same bits whatever their
+// The World on a pool of threads gives the same bits whatever their
 // count: a swarm flying at each other in pairs, with collisions, wind
 // turbulence and noisy sensors (each vehicle its own streams), stepped on
 // 1, 2 and 3 threads.

@@ -62,8 +62,12 @@ class Allocation {
   /// range: the caller saturates).
   RotorVector squared_speeds(const Wrench& wrench) const;
 
+  /// The squared speeds for thrust m g and zero torque (may be negative
+  /// where a rotor cannot help: the caller saturates).
+  RotorVector hover_squared_speeds(const Airframe& airframe) const;
+
   /// Rotor speeds (rad/s) that hold the airframe still against gravity:
-  /// the squared speeds for thrust m g and zero torque.
+  /// hover_squared_speeds, each at least 0, square-rooted.
   RotorVector hover_speeds(const Airframe& airframe) const;
 
   /// Rank of A; 4 means thrust and all three torques can be commanded.

@@ -43,10 +43,10 @@ struct SceneOptions {
   /// The widest instruction set Embree's kernels may use (Embree's
   /// `max_isa`): "sse2", "sse4.2", "avx", "avx2" or "avx512"; a CPU without
   /// it uses its own widest. "" leaves the choice to Embree (the CPU's
-  /// widest). AVX2 by default: on the AVX-512 AMD EPYC of the benchmarks,
+  /// widest). AVX2 by default: on the AVX-512 processor of the benchmarks,
   /// Embree's AVX2 kernels cast more random rays a second than its AVX-512
-  /// ones and as many camera rays (docs/benchmarks.md, "The world";
-  /// quadrotor_sim_bench --raycast measures the two side by side).
+  /// ones (docs/benchmarks.md, "The world"; quadrotor_sim_bench --raycast
+  /// measures the two side by side).
   std::string max_isa = "avx2";
 };
 

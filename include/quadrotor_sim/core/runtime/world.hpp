@@ -75,8 +75,8 @@ class World {
   /// Vehicle i flies draw `episode` of the airframe it was added with
   /// (episode 0: the draw it was added with; a vector environment's
   /// per-episode randomisation), rebuilt with its options and back at its
-  /// initial state at time(); its counters start again. A vehicle of a
-  /// plain airframe is only reset. Throws AirframeError for a draw refused
+  /// initial state at time(), its counters starting again. A vehicle of a
+  /// plain airframe is only reset (start_at): its counters go on. Throws AirframeError for a draw refused
   /// (the vehicle is then unchanged), std::out_of_range for a bad index.
   void redraw(int i, std::uint64_t episode);
 
