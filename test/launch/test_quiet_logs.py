@@ -20,9 +20,12 @@ from quadrotor_sim import processes
 NOISE = re.compile(r"\[ ?WARN\]|\[ERROR\]|\[FATAL\]|Traceback|has died")
 # Not this package's: nodelet's own loader, stopped by the same Ctrl-C as its
 # manager, sometimes finds the manager gone when it asks it to unload (a race
-# of ROS 1's nodelet loader and roslaunch's parallel shutdown, seen in one run
-# of a loaded machine with 20 controller nodelets).
-NODELET_UNLOAD_RACE = re.compile(r"\[FATAL\].*Failed to unload nodelet '[^']*` from manager `/controllers'")
+# of ROS 1's nodelet loader and roslaunch's parallel shutdown, seen on a
+# loaded machine with 20 controller nodelets): its FATAL when the unload call
+# fails, its WARN when the manager's unload service is already gone.
+NODELET_UNLOAD_RACE = re.compile(r"\[FATAL\].*Failed to unload nodelet '[^']*` from manager `/controllers'"
+                                 r"|\[ WARN\].*Couldn't find service /controllers/unload_nodelet, perhaps the "
+                                 r"manager is already shut down")
 FLYING = "at the take-off height"
 
 
